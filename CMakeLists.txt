@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(naokick VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(NAOKICK_BUILD_TESTS "Build the unit and integration tests" ON)
+option(NAOKICK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(NAOKICK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Werror)
+if(NAOKICK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+# Debian 12's libmsgpack-cxx-dev installs its config as msgpackc-cxx/msgpack-config.cmake.
+find_package(msgpackc-cxx REQUIRED CONFIG NAMES msgpackc-cxx msgpack)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# The YAML files are data; the binaries find them at <bin>/../config, so copy them beside the build.
+file(GLOB NAOKICK_CONFIG_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/config/*.yaml)
+file(COPY ${NAOKICK_CONFIG_FILES} DESTINATION ${CMAKE_BINARY_DIR}/config)
+
+add_subdirectory(lola)
+add_subdirectory(config)
+add_subdirectory(motion)
+add_subdirectory(fakelola)
+
+if(NAOKICK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
