@@ -1,0 +1,13 @@
+add_library(naokick_motion
+  src/motion_config.cpp
+  src/safety_filter.cpp
+  src/joint_motion.cpp
+  src/motion_module.cpp
+  src/latency_histogram.cpp
+)
+add_library(naokick::motion ALIAS naokick_motion)
+target_include_directories(naokick_motion PUBLIC include)
+target_link_libraries(naokick_motion PUBLIC naokick::lola naokick::config PRIVATE fmt::fmt)
+
+add_executable(naokick app/naokick_main.cpp app/event_log.cpp app/run_loop.cpp)
+target_link_libraries(naokick PRIVATE naokick::motion CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)

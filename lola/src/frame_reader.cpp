@@ -1,5 +1,6 @@
 #include "naokick/lola/frame_reader.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace naokick::lola {
@@ -10,6 +11,11 @@ std::span<char> FrameReader::writable() {
     size_ = 0;
   }
   return {buffer_.data() + size_, buffer_.size() - size_};
+}
+
+void FrameReader::keepBytes(std::size_t start, std::size_t n) {
+  lastSize_ = std::min(n, lastBytes_.size());
+  std::memcpy(lastBytes_.data(), buffer_.data() + start, lastSize_);
 }
 
 TakeResult FrameReader::takeNewest(FrameDecoder& decoder, SensorFrame& out) {
@@ -26,6 +32,7 @@ TakeResult FrameReader::takeNewest(FrameDecoder& decoder, SensorFrame& out) {
       start = size_;
       break;
     }
+    keepBytes(start, r.consumed);
     start += r.consumed;
     if (!r.ok()) {
       ++stats_.invalid;

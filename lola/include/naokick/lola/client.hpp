@@ -48,6 +48,8 @@ class Client {
   /// Writes one whole reply. Returns false (and disconnects) on failure.
   bool send(std::span<const char> bytes);
 
+  /// The raw bytes of the frame receive() last returned, for recording.
+  std::span<const char> lastFrameBytes() const { return reader_.lastFrameBytes(); }
   bool connected() const { return socket_.is_open(); }
   ClientStats stats() const;
   const std::string& socketPath() const { return path_; }

@@ -39,8 +39,13 @@ class FrameReader {
   void clear() { size_ = 0; }
   std::size_t buffered() const { return size_; }
   const ReaderStats& stats() const { return stats_; }
+  /// The bytes of the frame takeNewest() last handed out (valid or faulty), for recording.
+  std::span<const char> lastFrameBytes() const { return {lastBytes_.data(), lastSize_}; }
 
  private:
+  void keepBytes(std::size_t start, std::size_t n);
+  std::array<char, kMaxFrameBytes> lastBytes_{};
+  std::size_t lastSize_ = 0;
   std::array<char, 4 * kMaxFrameBytes> buffer_{};
   std::size_t size_ = 0;
   ReaderStats stats_;

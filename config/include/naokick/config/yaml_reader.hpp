@@ -1,0 +1,39 @@
+#pragma once
+// Small helpers for reading YAML config with errors that name the file and the key path.
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <string>
+
+#include "naokick/config/config_error.hpp"
+#include "naokick/lola/joints.hpp"
+
+namespace naokick::config {
+
+/// A YAML node together with the file it came from and its key path, for error messages.
+class YamlNode {
+ public:
+  /// Loads a file; throws ConfigError if it is missing or not YAML.
+  static YamlNode load(const std::filesystem::path& file);
+
+  YamlNode child(const std::string& key) const;  // throws if missing
+  bool has(const std::string& key) const;
+  double number(const std::string& key) const;   // throws if missing or not a number
+  /// A number that must satisfy lo ≤ v ≤ hi.
+  double number(const std::string& key, double lo, double hi) const;
+  /// A map that names all 25 joints; throws on a missing or unknown joint name.
+  lola::JointArray<double> jointMap(const std::string& key) const;
+  [[noreturn]] void fail(const std::string& what) const;
+  const std::string& path() const { return path_; }
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  YamlNode(YAML::Node node, std::string file, std::string path)
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace naokick::config

@@ -1,0 +1,74 @@
+# Stand-up, sit-down and safety settings for the naokick module. Angles in rad, times in s.
+
+stand:
+  # A knee-bent stand: thigh and tibia each 0.45 rad off vertical, torso upright, hips about
+  # 0.228 m above the ground. Issue 3 replaces this list with the posture computed by IK.
+  posture_rad:
+    HeadYaw: 0.0
+    HeadPitch: 0.0
+    LShoulderPitch: 1.50
+    LShoulderRoll: 0.15
+    LElbowYaw: -1.20
+    LElbowRoll: -0.50
+    LWristYaw: 0.0
+    LHipYawPitch: 0.0
+    LHipRoll: 0.0
+    LHipPitch: -0.45
+    LKneePitch: 0.90
+    LAnklePitch: -0.45
+    LAnkleRoll: 0.0
+    RHipRoll: 0.0
+    RHipPitch: -0.45
+    RKneePitch: 0.90
+    RAnklePitch: -0.45
+    RAnkleRoll: 0.0
+    RShoulderPitch: 1.50
+    RShoulderRoll: -0.15
+    RElbowYaw: 1.20
+    RElbowRoll: 0.50
+    RWristYaw: 0.0
+    LHand: 0.0
+    RHand: 0.0
+  duration_s: 3.0          # at least; longer where a joint would otherwise move too fast
+  stiffness_ramp_s: 1.0    # 0 → full stiffness
+  stiffness:               # per group, 0–1
+    head: 0.6
+    arms: 0.5
+    legs: 0.8
+    hands: 0.3
+
+sit:
+  # The pose of a real NAO v6 sitting (the recorded fixture frame), head centred.
+  posture_rad:
+    HeadYaw: 0.0
+    HeadPitch: 0.0
+    LShoulderPitch: 0.544528
+    LShoulderRoll: 0.0674541
+    LElbowYaw: -1.45734
+    LElbowRoll: -0.0349
+    LWristYaw: -0.122762
+    LHipYawPitch: -0.513848
+    LHipRoll: -0.30369
+    LHipPitch: -1.44038
+    LKneePitch: 2.1
+    LAnklePitch: -1.18
+    LAnkleRoll: 0.024586
+    RHipRoll: 0.222472
+    RHipPitch: -1.43126
+    RKneePitch: 2.1
+    RAnklePitch: -1.18
+    RAnkleRoll: 0.0322559
+    RShoulderPitch: 0.503194
+    RShoulderRoll: -0.0276539
+    RElbowYaw: 1.58305
+    RElbowRoll: 0.0349
+    RWristYaw: -0.0997519
+    LHand: 0.0188
+    RHand: 0.036
+  duration_s: 3.0
+  stiffness_release_s: 0.5  # full → 0 once seated
+
+safety:
+  speed_fraction: 0.9       # commanded change per tick ≤ this × no-load speed × 12 ms
+  stiffness_rate_per_s: 2.0 # no stiffness step faster than this, up or down
+  lost_frames_limp: 25      # after this many frames without a valid sensor frame, go limp

@@ -1,0 +1,128 @@
+// naokick: the motion module. Connects to LoLA, stays limp until told to stand (chest button
+// or --stand), stands up, and sits down again on a second press or SIGINT/SIGTERM before it
+// exits. See README.md.
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "event_log.hpp"
+#include "naokick/config/joint_limits.hpp"
+#include "naokick/motion/motion_config.hpp"
+#include "run_loop.hpp"
+
+namespace {
+
+std::atomic<bool> gStop{false};
+extern "C" void onSignal(int) { gStop.store(true); }
+
+nlohmann::json histogramJson(const naokick::motion::LatencyHistogram& h) {
+  return {{"count", h.count()},
+          {"p50", h.percentile(0.5)},
+          {"p99", h.percentile(0.99)},
+          {"p999", h.percentile(0.999)},
+          {"max", h.max()},
+          {"mean", h.mean()}};
+}
+
+std::string_view reasonName(naokick::app::ExitReason r) {
+  switch (r) {
+    case naokick::app::ExitReason::Finished: return "finished";
+    case naokick::app::ExitReason::LostLoLAWhileStopping: return "lost-lola-while-stopping";
+    case naokick::app::ExitReason::EncodeFailed: return "encode-failed";
+  }
+  return "?";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace naokick;
+  CLI::App cli{"naokick: NAOqi-free motion module for the NAO v6 (talks to LoLA)"};
+  std::string socketPath = "/tmp/robocup";
+  std::string configDir = config::defaultConfigDir().string();
+  std::string recordPath;
+  std::string reportPath;
+  bool stand = false;
+  std::uint64_t maxFrames = 0;
+  cli.add_option("--lola", socketPath, "LoLA socket path")->capture_default_str();
+  cli.add_option("--config", configDir, "folder with joints.yaml and motion.yaml")->capture_default_str();
+  cli.add_flag("--stand", stand, "stand up at once instead of waiting for a chest-button press");
+  cli.add_option("--record", recordPath, "record every sensor and actuator frame to this frame log");
+  cli.add_option("--report", reportPath, "write the run's report as JSON here");
+  cli.add_option("--max-frames", maxFrames, "sit down and exit after this many frames (0: never)");
+  CLI11_PARSE(cli, argc, argv);
+
+  // Configure: every config error is found before any stiffness is set.
+  motion::MotionConfig cfg;
+  try {
+    cfg = motion::loadMotionConfig(configDir);
+  } catch (const std::exception& e) {
+    spdlog::error("config: {}", e.what());
+    return 2;
+  }
+
+  std::unique_ptr<lola::FrameLogWriter> recorder;
+  if (!recordPath.empty()) {
+    try {
+      recorder = std::make_unique<lola::FrameLogWriter>(recordPath);
+    } catch (const std::exception& e) {
+      spdlog::error("{}", e.what());
+      return 2;
+    }
+  }
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  std::signal(SIGPIPE, SIG_IGN);  // a closed socket is an error code, not a death
+
+  auto module = std::make_unique<motion::MotionModule>(cfg);
+  auto report = std::make_unique<app::LoopReport>();
+  lola::Client client(socketPath);
+  spdlog::info("naokick: waiting for LoLA at {} (stiffness 0 until {})", socketPath,
+               stand ? "connected" : "the chest button is pressed");
+  {
+    app::EventLog events;
+    app::LoopOptions options;
+    options.standAtStart = stand;
+    options.recorder = recorder.get();
+    options.stop = &gStop;
+    options.maxFrames = maxFrames;
+    app::runLoop(client, *module, events, options, *report);
+  }
+  recorder.reset();  // flushes
+
+  const lola::ClientStats cs = client.stats();
+  const auto& stiff = module->lastCommand().stiffness;
+  const float maxStiffness = *std::max_element(stiff.begin(), stiff.end());
+  const auto& sc = module->safety().counters();
+  spdlog::info(
+      "naokick: {} frames answered, {} faulty, {} dropped as stale, {} connects, tick p50 {} us "
+      "p99 {} us max {} us, final state {}, final max stiffness {:.3f}, exit: {}",
+      report->framesAnswered, report->faultyFrames, cs.reader.dropped, cs.connects,
+      report->tickMicros.percentile(0.5), report->tickMicros.percentile(0.99),
+      report->tickMicros.max(), motion::stateName(module->state()), maxStiffness,
+      reasonName(report->reason));
+
+  if (!reportPath.empty()) {
+    nlohmann::json j = {
+        {"frames_answered", report->framesAnswered},
+        {"faulty_frames", report->faultyFrames},
+        {"send_failures", report->sendFailures},
+        {"stale_frames_dropped", cs.reader.dropped},
+        {"resyncs", cs.reader.resyncs},
+        {"connects", cs.connects},
+        {"disconnects", cs.disconnects},
+        {"tick_us", histogramJson(report->tickMicros)},
+        {"final_state", motion::stateName(module->state())},
+        {"final_max_stiffness", maxStiffness},
+        {"safety", {{"clamped", sc.clamped}, {"rate_limited", sc.rateLimited},
+                    {"non_finite", sc.nonFinite}, {"stiffness_limited", sc.stiffnessLimited}}},
+        {"exit", reasonName(report->reason)},
+    };
+    std::ofstream(reportPath) << j.dump(2) << "\n";
+  }
+  return report->reason == app::ExitReason::Finished ? 0 : 1;
+}

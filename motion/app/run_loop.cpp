@@ -1,0 +1,77 @@
+#include "run_loop.hpp"
+
+#include <chrono>
+
+#include "naokick/lola/encode.hpp"
+
+namespace naokick::app {
+
+using Clock = std::chrono::steady_clock;
+
+void runLoop(lola::Client& client, motion::MotionModule& module, EventLog& events,
+             const LoopOptions& options, LoopReport& report) {
+  lola::SensorFrame sensors;
+  lola::FrameBuffer out;
+  motion::Requests requests;
+  requests.stand = options.standAtStart;
+  Clock::time_point lostSince{};
+  std::uint64_t frame = 0;
+
+  auto answer = [&](const lola::ActuatorFrame& cmd, Clock::time_point t0) {
+    if (!lola::encodeActuator(cmd, out)) {
+      report.reason = ExitReason::EncodeFailed;
+      return false;
+    }
+    report.tickMicros.record(static_cast<std::uint64_t>(
+        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - t0).count()));
+    if (!client.send(out.bytes())) ++report.sendFailures;
+    if (options.recorder != nullptr) {
+      options.recorder->push(lola::Direction::Sensor, client.lastFrameBytes());
+      options.recorder->push(lola::Direction::Actuator, out.bytes());
+    }
+    ++report.framesAnswered;
+    return true;
+  };
+
+  for (;;) {
+    requests.stop = options.stop != nullptr && options.stop->load(std::memory_order_relaxed);
+    if (options.maxFrames != 0 && frame >= options.maxFrames) requests.stop = true;
+    const motion::State before = module.state();
+    const lola::ReceiveStatus status = client.receive(sensors);
+    const auto t0 = Clock::now();
+    switch (status) {
+      case lola::ReceiveStatus::Connected:
+        module.onReconnect();
+        events.post({EventKind::Connected, frame, before, before, 0});
+        continue;
+      case lola::ReceiveStatus::Disconnected:
+        lostSince = t0;
+        events.post({EventKind::Disconnected, frame, before, before, 0});
+        continue;
+      case lola::ReceiveStatus::Timeout:
+        // Without LoLA nothing can be made safe; once asked to stop, give it a second to return.
+        if (requests.stop && !client.connected()) {
+          if (lostSince == Clock::time_point{}) lostSince = t0;
+          if (t0 - lostSince > std::chrono::seconds(1)) {
+            report.reason = ExitReason::LostLoLAWhileStopping;
+            return;
+          }
+        }
+        continue;
+      case lola::ReceiveStatus::FaultyFrame:
+        ++report.faultyFrames;
+        events.post({EventKind::FaultyFrame, frame, before, before, report.faultyFrames});
+        if (!answer(module.tickWithoutSensors(requests), t0)) return;
+        break;
+      case lola::ReceiveStatus::Frame:
+        lostSince = {};
+        if (!answer(module.tick(sensors, requests), t0)) return;
+        break;
+    }
+    ++frame;
+    if (module.state() != before) events.post({EventKind::StateChanged, frame, before, module.state(), 0});
+    if (module.finished()) return;
+  }
+}
+
+}  // namespace naokick::app

@@ -1,0 +1,37 @@
+#pragma once
+// The motion thread's loop: block on LoLA, tick, answer, repeat — until the module is done.
+
+#include <atomic>
+#include <cstdint>
+
+#include "event_log.hpp"
+#include "naokick/lola/client.hpp"
+#include "naokick/lola/frame_log.hpp"
+#include "naokick/motion/latency_histogram.hpp"
+#include "naokick/motion/motion_module.hpp"
+
+namespace naokick::app {
+
+struct LoopOptions {
+  bool standAtStart = false;
+  lola::FrameLogWriter* recorder = nullptr;   // optional
+  const std::atomic<bool>* stop = nullptr;    // set by SIGINT/SIGTERM
+  std::uint64_t maxFrames = 0;                // 0: no limit; otherwise stop after this many
+};
+
+enum class ExitReason : std::uint8_t { Finished, LostLoLAWhileStopping, EncodeFailed };
+
+struct LoopReport {
+  std::uint64_t framesAnswered = 0;
+  std::uint64_t faultyFrames = 0;
+  std::uint64_t sendFailures = 0;
+  ExitReason reason = ExitReason::Finished;
+  motion::LatencyHistogram tickMicros;  // compute time of one tick (decode excluded)
+};
+
+/// Not real-time safe as a whole (it waits on the socket); everything between a frame's
+/// arrival and its answer is.
+void runLoop(lola::Client& client, motion::MotionModule& module, EventLog& events,
+             const LoopOptions& options, LoopReport& report);
+
+}  // namespace naokick::app

@@ -1,0 +1,48 @@
+#pragma once
+// Stand, sit and safety settings from config/motion.yaml, checked against the joint limits
+// before the module ever sets a stiffness.
+
+#include <filesystem>
+
+#include "naokick/config/joint_limits.hpp"
+#include "naokick/lola/joints.hpp"
+
+namespace naokick::motion {
+
+using JointAngles = lola::JointArray<double>;
+using JointStiffness = lola::JointArray<double>;
+
+struct StandConfig {
+  JointAngles postureRad;
+  double durationS = 3.0;
+  double stiffnessRampS = 1.0;
+  JointStiffness stiffness;  // target per joint, from the per-group values
+};
+
+struct SitConfig {
+  JointAngles postureRad;
+  double durationS = 3.0;
+  double stiffnessReleaseS = 0.5;
+};
+
+struct SafetyConfig {
+  double speedFraction = 0.9;      // of the no-load speed, per tick
+  double stiffnessRatePerS = 2.0;  // stiffness change per second, at most
+  int lostFramesLimp = 25;         // consecutive faulty frames before sitting down
+};
+
+struct MotionConfig {
+  config::JointLimits limits;
+  StandConfig stand;
+  SitConfig sit;
+  SafetyConfig safety;
+};
+
+/// Loads joints.yaml and motion.yaml from `dir`. Throws config::ConfigError naming the file and
+/// key at fault, including a posture outside a joint's limits. Not real-time safe.
+MotionConfig loadMotionConfig(const std::filesystem::path& dir);
+
+/// The LoLA cycle: one sensor frame every 12 ms (83 Hz).
+inline constexpr double kCycleS = 0.012;
+
+}  // namespace naokick::motion

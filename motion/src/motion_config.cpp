@@ -1,0 +1,78 @@
+#include "naokick/motion/motion_config.hpp"
+
+#include <fmt/format.h>
+
+#include "naokick/config/yaml_reader.hpp"
+
+namespace naokick::motion {
+namespace {
+
+using config::YamlNode;
+using lola::Joint;
+
+void checkPosture(const YamlNode& section, const JointAngles& q, const config::JointLimits& limits) {
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    if (!limits[i].contains(q[i])) {
+      section.child("posture_rad").fail(fmt::format("{} = {} rad is outside its limits [{}, {}]",
+                                                     lola::kJointNames[i], q[i], limits[i].minRad,
+                                                     limits[i].maxRad));
+    }
+  }
+}
+
+JointStiffness groupStiffness(const YamlNode& s) {
+  const double head = s.number("head", 0.0, 1.0);
+  const double arms = s.number("arms", 0.0, 1.0);
+  const double legs = s.number("legs", 0.0, 1.0);
+  const double hands = s.number("hands", 0.0, 1.0);
+  JointStiffness out;
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    const auto j = static_cast<Joint>(i);
+    if (j == Joint::HeadYaw || j == Joint::HeadPitch) {
+      out[i] = head;
+    } else if (j == Joint::LHand || j == Joint::RHand) {
+      out[i] = hands;
+    } else if (lola::isLegJoint(j)) {
+      out[i] = legs;
+    } else {
+      out[i] = arms;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+MotionConfig loadMotionConfig(const std::filesystem::path& dir) {
+  MotionConfig c;
+  c.limits = config::loadJointLimits(dir / "joints.yaml");
+  const YamlNode root = YamlNode::load(dir / "motion.yaml");
+
+  const YamlNode stand = root.child("stand");
+  c.stand.postureRad = stand.jointMap("posture_rad");
+  checkPosture(stand, c.stand.postureRad, c.limits);
+  c.stand.durationS = stand.number("duration_s", 0.5, 30.0);
+  c.stand.stiffnessRampS = stand.number("stiffness_ramp_s", 0.05, 10.0);
+  c.stand.stiffness = groupStiffness(stand.child("stiffness"));
+
+  const YamlNode sit = root.child("sit");
+  c.sit.postureRad = sit.jointMap("posture_rad");
+  checkPosture(sit, c.sit.postureRad, c.limits);
+  c.sit.durationS = sit.number("duration_s", 0.5, 30.0);
+  c.sit.stiffnessReleaseS = sit.number("stiffness_release_s", 0.05, 10.0);
+
+  const YamlNode safety = root.child("safety");
+  c.safety.speedFraction = safety.number("speed_fraction", 0.05, 1.0);
+  c.safety.stiffnessRatePerS = safety.number("stiffness_rate_per_s", 0.1, 100.0);
+  c.safety.lostFramesLimp = static_cast<int>(safety.number("lost_frames_limp", 1, 10000));
+  // The stiffness ramps must be possible within the safety filter's stiffness rate.
+  const double maxStiffness = *std::max_element(c.stand.stiffness.begin(), c.stand.stiffness.end());
+  if (maxStiffness / c.stand.stiffnessRampS > c.safety.stiffnessRatePerS + 1e-9) {
+    stand.child("stiffness_ramp_s").fail(fmt::format(
+        "ramping to {} in {} s is faster than safety.stiffness_rate_per_s = {}", maxStiffness,
+        c.stand.stiffnessRampS, c.safety.stiffnessRatePerS));
+  }
+  return c;
+}
+
+}  // namespace naokick::motion

@@ -1,0 +1,171 @@
+#include "naokick/motion/motion_module.hpp"
+
+#include <algorithm>
+
+namespace naokick::motion {
+
+std::string_view stateName(State s) {
+  switch (s) {
+    case State::Limp: return "limp";
+    case State::StandingUp: return "standing-up";
+    case State::Standing: return "standing";
+    case State::SittingDown: return "sitting-down";
+    case State::Releasing: return "releasing";
+    case State::Done: return "done";
+  }
+  return "?";
+}
+
+namespace {
+
+template <typename T>
+void copyToDouble(const lola::JointArray<float>& in, lola::JointArray<T>& out) {
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) out[i] = in[i];
+}
+
+}  // namespace
+
+MotionModule::MotionModule(const MotionConfig& config)
+    : config_(config), safety_(config.limits, config.safety) {
+  // Even before the first frame the command is defined: limp, at the limits' safe centre.
+  command_.stiffness.fill(0.0F);
+  command_.position = safety_.lastPosition();
+  command_.sonar = {true, true};
+}
+
+void MotionModule::resync(const lola::SensorFrame& sensors) {
+  safety_.reset(sensors.position, sensors.stiffness);
+  copyToDouble(sensors.position, position_);
+  copyToDouble(sensors.stiffness, stiffness_);
+  // Resume what was asked for, from where the robot is now.
+  switch (state_) {
+    case State::StandingUp:
+    case State::Standing: startStandUp(sensors); break;
+    case State::SittingDown:
+    case State::Releasing: startSitDown(); break;
+    case State::Limp:
+    case State::Done: break;
+  }
+  resyncPending_ = false;
+}
+
+void MotionModule::startStandUp(const lola::SensorFrame& sensors) {
+  JointAngles from;
+  JointStiffness stiffFrom;
+  copyToDouble(sensors.position, from);
+  copyToDouble(sensors.stiffness, stiffFrom);
+  position_ = from;
+  stiffness_ = stiffFrom;
+  const StandConfig& s = config_.stand;
+  motion_.start(from, s.postureRad, s.durationS, stiffFrom, s.stiffness, s.stiffnessRampS,
+                config_.limits, config_.safety.speedFraction);
+  state_ = State::StandingUp;
+}
+
+void MotionModule::startSitDown() {
+  // From the pose and stiffness last commanded: no jump, and the legs stay stiff while sitting.
+  const SitConfig& s = config_.sit;
+  const JointStiffness stiffFrom = stiffness_;
+  JointStiffness stiffTo = config_.stand.stiffness;
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) stiffTo[i] = std::max(stiffTo[i], stiffFrom[i]);
+  motion_.start(position_, s.postureRad, s.durationS, stiffFrom, stiffTo,
+                config_.stand.stiffnessRampS, config_.limits, config_.safety.speedFraction);
+  state_ = State::SittingDown;
+}
+
+void MotionModule::holdMeasured(const lola::SensorFrame& sensors) {
+  copyToDouble(sensors.position, position_);
+  stiffness_.fill(0.0);
+}
+
+void MotionModule::advance() {
+  switch (state_) {
+    case State::StandingUp:
+      motion_.step(position_, stiffness_);
+      if (motion_.done()) state_ = State::Standing;
+      break;
+    case State::Standing: position_ = config_.stand.postureRad; break;
+    case State::SittingDown:
+      motion_.step(position_, stiffness_);
+      if (motion_.done()) {
+        // Seated: let go of the stiffness where the robot is.
+        const JointStiffness zero{};
+        motion_.start(position_, position_, 0.0, stiffness_, zero, config_.sit.stiffnessReleaseS,
+                      config_.limits, config_.safety.speedFraction);
+        state_ = State::Releasing;
+      }
+      break;
+    case State::Releasing:
+      motion_.step(position_, stiffness_);
+      break;
+    case State::Limp:
+    case State::Done: break;
+  }
+}
+
+void MotionModule::finalise() {
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    command_.position[i] = static_cast<float>(position_[i]);
+    command_.stiffness[i] = static_cast<float>(stiffness_[i]);
+  }
+  safety_.apply(command_);
+  // Done only once a command of stiffness 0 everywhere has actually passed the filter.
+  if (state_ == State::Releasing && motion_.done()) {
+    const auto& s = safety_.lastStiffness();
+    if (std::all_of(s.begin(), s.end(), [](float v) { return v == 0.0F; })) state_ = State::Done;
+  }
+  ++ticks_;
+}
+
+const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
+                                              const Requests& requests) {
+  faultyInARow_ = 0;
+  if (resyncPending_) resync(sensors);
+
+  const bool chestDown = sensors.touched(lola::Touch::ChestButton);
+  const bool pressed = chestDown && !chestWasDown_;
+  chestWasDown_ = chestDown;
+  if (requests.stand && !standRequested_) {
+    standRequested_ = true;
+    if (state_ == State::Limp) startStandUp(sensors);
+  }
+
+  switch (state_) {
+    case State::Limp:
+      if (requests.stop) {
+        state_ = State::Done;  // already limp: nothing to undo
+      } else if (pressed) {
+        startStandUp(sensors);
+      }
+      break;
+    case State::StandingUp:
+    case State::Standing:
+      if (pressed || requests.stop) startSitDown();
+      break;
+    case State::SittingDown:
+    case State::Releasing:
+    case State::Done: break;
+  }
+
+  if (state_ == State::Limp || state_ == State::Done) {
+    holdMeasured(sensors);
+  } else {
+    advance();
+  }
+  finalise();
+  return command_;
+}
+
+const lola::ActuatorFrame& MotionModule::tickWithoutSensors(const Requests& requests) {
+  ++faultyInARow_;
+  const bool active = state_ == State::StandingUp || state_ == State::Standing;
+  if (active && (faultyInARow_ >= config_.safety.lostFramesLimp || requests.stop)) startSitDown();
+  if (state_ == State::Limp && requests.stop) state_ = State::Done;
+  if (state_ != State::Limp && state_ != State::Done) {
+    advance();
+  }
+  finalise();
+  return command_;
+}
+
+}  // namespace naokick::motion

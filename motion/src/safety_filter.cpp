@@ -1,0 +1,65 @@
+#include "naokick/motion/safety_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace naokick::motion {
+
+SafetyFilter::SafetyFilter(const config::JointLimits& limits, const SafetyConfig& safety)
+    : limits_(limits),
+      maxStiffnessStep_(static_cast<float>(safety.stiffnessRatePerS * kCycleS)) {
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    maxStep_[i] = static_cast<float>(limits[i].speedRadPerS * safety.speedFraction * kCycleS);
+    lastPosition_[i] = static_cast<float>(std::clamp(0.0, limits[i].minRad, limits[i].maxRad));
+  }
+}
+
+void SafetyFilter::reset(const lola::JointArray<float>& positionRad,
+                         const lola::JointArray<float>& stiffness) {
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    const auto lo = static_cast<float>(limits_[i].minRad);
+    const auto hi = static_cast<float>(limits_[i].maxRad);
+    lastPosition_[i] = std::isfinite(positionRad[i]) ? std::clamp(positionRad[i], lo, hi) : lastPosition_[i];
+    lastStiffness_[i] = std::isfinite(stiffness[i]) ? std::clamp(stiffness[i], 0.0F, 1.0F) : 0.0F;
+  }
+}
+
+void SafetyFilter::apply(lola::ActuatorFrame& cmd) {
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    float q = cmd.position[i];
+    if (!std::isfinite(q)) {
+      ++counters_.nonFinite;
+      q = lastPosition_[i];
+    }
+    const auto lo = static_cast<float>(limits_[i].minRad);
+    const auto hi = static_cast<float>(limits_[i].maxRad);
+    if (q < lo || q > hi) {
+      ++counters_.clamped;
+      q = std::clamp(q, lo, hi);
+    }
+    const float step = q - lastPosition_[i];
+    if (std::abs(step) > maxStep_[i]) {
+      ++counters_.rateLimited;
+      // The last position is inside the limits and so is q: the cut step stays inside too.
+      q = lastPosition_[i] + std::copysign(maxStep_[i], step);
+    }
+    cmd.position[i] = q;
+    lastPosition_[i] = q;
+
+    float s = cmd.stiffness[i];
+    if (!std::isfinite(s)) {
+      ++counters_.nonFinite;
+      s = lastStiffness_[i];
+    }
+    s = std::clamp(s, 0.0F, 1.0F);
+    const float ds = s - lastStiffness_[i];
+    if (std::abs(ds) > maxStiffnessStep_) {
+      ++counters_.stiffnessLimited;
+      s = lastStiffness_[i] + std::copysign(maxStiffnessStep_, ds);
+    }
+    cmd.stiffness[i] = s;
+    lastStiffness_[i] = s;
+  }
+}
+
+}  // namespace naokick::motion

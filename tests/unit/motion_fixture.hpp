@@ -1,0 +1,25 @@
+#pragma once
+// The project's real config, loaded as the module loads it.
+
+#include "naokick/lola/frames.hpp"
+#include "naokick/motion/motion_config.hpp"
+
+namespace naokick::test {
+
+inline const motion::MotionConfig& realConfig() {
+  static const motion::MotionConfig cfg = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
+  return cfg;
+}
+
+/// A sensor frame of a robot sitting where the sit posture is, limp.
+inline lola::SensorFrame sittingFrame() {
+  lola::SensorFrame f;
+  const auto& cfg = realConfig();
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    f.position[i] = static_cast<float>(cfg.sit.postureRad[i]);
+  }
+  f.accelerometer = {0.0F, 0.0F, -9.81F};
+  return f;
+}
+
+}  // namespace naokick::test

@@ -1,0 +1,138 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "motion_fixture.hpp"
+#include "naokick/motion/motion_module.hpp"
+
+namespace naokick::motion {
+namespace {
+
+using lola::Joint;
+using test::realConfig;
+
+/// A perfect body: measured = commanded, one frame late.
+struct Body {
+  lola::SensorFrame frame = test::sittingFrame();
+  void follow(const lola::ActuatorFrame& cmd) {
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      if (cmd.stiffness[i] > 0.0F) frame.position[i] = cmd.position[i];
+      frame.stiffness[i] = cmd.stiffness[i];
+    }
+  }
+  void press(bool down) { frame.touch[0] = down ? 1.0F : 0.0F; }
+};
+
+int runUntil(MotionModule& m, Body& body, State s, int maxTicks, Requests req = {}) {
+  for (int n = 0; n < maxTicks; ++n) {
+    if (m.state() == s) return n;
+    body.follow(m.tick(body.frame, req));
+  }
+  return -1;
+}
+
+TEST(MotionModule, StaysLimpUntilAskedThenStandsAndSitsOnChestPresses) {
+  MotionModule m(realConfig());
+  Body body;
+  for (int n = 0; n < 100; ++n) {
+    const auto& cmd = m.tick(body.frame, {});
+    for (float s : cmd.stiffness) ASSERT_EQ(s, 0.0F);
+    body.follow(cmd);
+  }
+  EXPECT_EQ(m.state(), State::Limp);
+
+  body.press(true);
+  body.follow(m.tick(body.frame, {}));
+  EXPECT_EQ(m.state(), State::StandingUp);
+  body.press(true);  // holding the button is one press, not many
+  body.follow(m.tick(body.frame, {}));
+  body.press(false);
+  ASSERT_GT(runUntil(m, body, State::Standing, 2000), 0);
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    EXPECT_NEAR(body.frame.position[i], realConfig().stand.postureRad[i], 1e-4) << lola::kJointNames[i];
+  }
+
+  body.press(true);
+  body.follow(m.tick(body.frame, {}));
+  body.press(false);
+  EXPECT_EQ(m.state(), State::SittingDown);
+  ASSERT_GT(runUntil(m, body, State::Done, 2000), 0);
+  for (float s : m.lastCommand().stiffness) EXPECT_EQ(s, 0.0F);
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    EXPECT_NEAR(body.frame.position[i], realConfig().sit.postureRad[i], 1e-4) << lola::kJointNames[i];
+  }
+}
+
+TEST(MotionModule, StopWhileStandingSitsDownFirstAndStopWhileLimpEndsAtOnce) {
+  {
+    MotionModule m(realConfig());
+    Body body;
+    ASSERT_GT(runUntil(m, body, State::Standing, 2000, {.stand = true, .stop = false}), 0);
+    body.follow(m.tick(body.frame, {.stand = true, .stop = true}));
+    EXPECT_EQ(m.state(), State::SittingDown);
+    EXPECT_GT(runUntil(m, body, State::Done, 2000, {.stand = true, .stop = true}), 100)
+        << "sitting down takes seconds, not a tick";
+  }
+  {
+    MotionModule m(realConfig());
+    Body body;
+    m.tick(body.frame, {.stand = false, .stop = true});
+    EXPECT_TRUE(m.finished());
+  }
+}
+
+TEST(MotionModule, StandUpKeepsStiffnessUnderItsRampAndJointsUnderTheirSpeed) {
+  const auto& cfg = realConfig();
+  MotionModule m(cfg);
+  Body body;
+  lola::ActuatorFrame prev = m.tick(body.frame, {});
+  body.follow(prev);
+  double t = 0.0;
+  for (int n = 0; n < 600; ++n) {
+    const lola::ActuatorFrame cmd = m.tick(body.frame, {.stand = true, .stop = false});
+    t += kCycleS;
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      ASSERT_LE(cmd.stiffness[i], cfg.stand.stiffness[i] * std::min(1.0, t / cfg.stand.stiffnessRampS) + 1e-5)
+          << lola::kJointNames[i] << " at t = " << t;
+      ASSERT_LE(std::abs(cmd.position[i] - prev.position[i]),
+                cfg.limits[i].speedRadPerS * cfg.safety.speedFraction * kCycleS + 1e-5);
+    }
+    prev = cmd;
+    body.follow(cmd);
+  }
+  EXPECT_EQ(m.state(), State::Standing);
+  EXPECT_EQ(m.safety().counters().rateLimited, 0U) << "the plan itself respects the speeds";
+}
+
+TEST(MotionModule, ReconnectRestartsFromTheMeasuredPoseWithoutAJump) {
+  const auto& cfg = realConfig();
+  MotionModule m(cfg);
+  Body body;
+  ASSERT_GT(runUntil(m, body, State::Standing, 2000, {.stand = true, .stop = false}), 0);
+  // LoLA restarts: the robot collapsed to the sitting pose and is limp.
+  m.onReconnect();
+  Body fresh;
+  const lola::ActuatorFrame& cmd = m.tick(fresh.frame, {.stand = true, .stop = false});
+  EXPECT_EQ(m.state(), State::StandingUp);
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    EXPECT_LE(std::abs(cmd.position[i] - fresh.frame.position[i]),
+              cfg.limits[i].speedRadPerS * cfg.safety.speedFraction * kCycleS + 1e-5)
+        << lola::kJointNames[i];
+    EXPECT_LE(cmd.stiffness[i], cfg.safety.stiffnessRatePerS * kCycleS + 1e-6);
+  }
+}
+
+TEST(MotionModule, FaultyFramesHoldThenSitDown) {
+  const auto& cfg = realConfig();
+  MotionModule m(cfg);
+  Body body;
+  ASSERT_GT(runUntil(m, body, State::Standing, 2000, {.stand = true, .stop = false}), 0);
+  const lola::ActuatorFrame before = m.lastCommand();
+  const lola::ActuatorFrame& held = m.tickWithoutSensors({});
+  EXPECT_EQ(held.position, before.position);
+  for (int n = 1; n < cfg.safety.lostFramesLimp; ++n) m.tickWithoutSensors({});
+  EXPECT_EQ(m.state(), State::SittingDown);
+}
+
+}  // namespace
+}  // namespace naokick::motion

@@ -1,0 +1,90 @@
+// (GCC warns that free() meets operator new here; this file replaces both, so it is right.)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+// Proves the real-time path allocates nothing: global operator new is counted while a whole
+// stand-up and sit-down runs through decode → tick → encode, frame by frame.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "motion_fixture.hpp"
+#include "naokick/lola/decode.hpp"
+#include "naokick/lola/encode.hpp"
+#include "naokick/lola/frame_reader.hpp"
+#include "naokick/motion/motion_module.hpp"
+
+namespace {
+std::atomic<bool> gCounting{false};
+std::atomic<std::uint64_t> gAllocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (gCounting.load(std::memory_order_relaxed)) gAllocations.fetch_add(1);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace naokick {
+namespace {
+
+TEST(NoAllocation, TheCounterSeesAllocations) {
+  gAllocations = 0;
+  gCounting = true;
+  auto* p = new int(3);
+  gCounting = false;
+  delete p;
+  EXPECT_EQ(gAllocations.load(), 1U) << "the counting operator new is in effect";
+}
+
+TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
+  const auto& cfg = test::realConfig();
+  motion::MotionModule module(cfg);
+  lola::FrameDecoder decoder;
+  lola::FrameReader reader;
+  lola::FrameBuffer sensorBytes;
+  lola::FrameBuffer actuatorBytes;
+  lola::SensorFrame body = test::sittingFrame();
+  for (auto& s : body.robotConfig) s.assign("P0000073A03S83I00011");
+  lola::SensorFrame decoded;
+  lola::ActuatorFrame echoed;
+
+  gAllocations = 0;
+  gCounting = true;
+  int frames = 0;
+  for (; frames < 3000 && !module.finished(); ++frames) {
+    body.touch[0] = (frames == 10 || frames == 1000) ? 1.0F : 0.0F;
+    // robot side: encode the sensor frame, deliver it in two short reads
+    ASSERT_TRUE(lola::encodeSensor(body, sensorBytes));
+    const auto bytes = sensorBytes.bytes();
+    auto w = reader.writable();
+    std::copy(bytes.begin(), bytes.begin() + 300, w.begin());
+    reader.commit(300);
+    ASSERT_EQ(reader.takeNewest(decoder, decoded), lola::TakeResult::Nothing);
+    w = reader.writable();
+    std::copy(bytes.begin() + 300, bytes.end(), w.begin());
+    reader.commit(bytes.size() - 300);
+    ASSERT_EQ(reader.takeNewest(decoder, decoded), lola::TakeResult::Frame);
+    // module side: the tick and the answer
+    const lola::ActuatorFrame& cmd = module.tick(decoded, {});
+    ASSERT_TRUE(lola::encodeActuator(cmd, actuatorBytes));
+    // robot side again: read the command
+    ASSERT_TRUE(decoder.decodeActuator(actuatorBytes.bytes(), echoed).ok());
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      if (echoed.stiffness[i] > 0.0F) body.position[i] = echoed.position[i];
+    }
+  }
+  gCounting = false;
+  EXPECT_TRUE(module.finished()) << "stood up and sat down within " << frames << " frames";
+  EXPECT_GT(frames, 500);
+  EXPECT_EQ(gAllocations.load(), 0U);
+}
+
+}  // namespace
+}  // namespace naokick
