@@ -2,23 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 namespace naokick::motion {
+namespace {
+
+/// The float range inside [lo, hi]: float(0.5149) is above 0.5149, so round inwards.
+std::pair<float, float> floatRangeInside(double lo, double hi) {
+  auto flo = static_cast<float>(lo);
+  auto fhi = static_cast<float>(hi);
+  if (static_cast<double>(flo) < lo) flo = std::nextafter(flo, fhi);
+  if (static_cast<double>(fhi) > hi) fhi = std::nextafter(fhi, flo);
+  return {flo, fhi};
+}
+
+}  // namespace
 
 SafetyFilter::SafetyFilter(const config::JointLimits& limits, const SafetyConfig& safety)
-    : limits_(limits),
-      maxStiffnessStep_(static_cast<float>(safety.stiffnessRatePerS * kCycleS)) {
+    : maxStiffnessStep_(static_cast<float>(safety.stiffnessRatePerS * kCycleS)) {
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     maxStep_[i] = static_cast<float>(limits[i].speedRadPerS * safety.speedFraction * kCycleS);
-    lastPosition_[i] = static_cast<float>(std::clamp(0.0, limits[i].minRad, limits[i].maxRad));
+    std::tie(minF_[i], maxF_[i]) = floatRangeInside(limits[i].minRad, limits[i].maxRad);
+    lastPosition_[i] = std::clamp(0.0F, minF_[i], maxF_[i]);
   }
 }
 
 void SafetyFilter::reset(const lola::JointArray<float>& positionRad,
                          const lola::JointArray<float>& stiffness) {
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-    const auto lo = static_cast<float>(limits_[i].minRad);
-    const auto hi = static_cast<float>(limits_[i].maxRad);
+    const float lo = minF_[i];
+    const float hi = maxF_[i];
     lastPosition_[i] = std::isfinite(positionRad[i]) ? std::clamp(positionRad[i], lo, hi) : lastPosition_[i];
     lastStiffness_[i] = std::isfinite(stiffness[i]) ? std::clamp(stiffness[i], 0.0F, 1.0F) : 0.0F;
   }
@@ -31,8 +45,8 @@ void SafetyFilter::apply(lola::ActuatorFrame& cmd) {
       ++counters_.nonFinite;
       q = lastPosition_[i];
     }
-    const auto lo = static_cast<float>(limits_[i].minRad);
-    const auto hi = static_cast<float>(limits_[i].maxRad);
+    const float lo = minF_[i];
+    const float hi = maxF_[i];
     if (q < lo || q > hi) {
       ++counters_.clamped;
       q = std::clamp(q, lo, hi);

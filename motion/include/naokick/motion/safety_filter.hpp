@@ -34,8 +34,9 @@ class SafetyFilter {
   const SafetyCounters& counters() const { return counters_; }
 
  private:
-  const config::JointLimits& limits_;
   lola::JointArray<float> maxStep_;
+  lola::JointArray<float> minF_;  // the limits as floats, rounded inwards
+  lola::JointArray<float> maxF_;
   float maxStiffnessStep_;
   lola::JointArray<float> lastPosition_;
   lola::JointArray<float> lastStiffness_;

@@ -1,0 +1,106 @@
+// naokick against fakelola --echo, both real executables over a real Unix socket: limp,
+// chest press, stand up, hold, chest press, sit down, exit — checked frame by frame.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "loop_run.hpp"
+#include "naokick/motion/motion_config.hpp"
+
+namespace naokick::test {
+namespace {
+
+using namespace std::chrono_literals;
+constexpr double kOneDegree = 3.14159265358979 / 180.0;
+
+const motion::MotionConfig& config() {
+  static const motion::MotionConfig c = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
+  return c;
+}
+
+/// Every command within the joint limits and the joint speeds, stiffness under its ramp.
+void expectSafeCommands(const std::vector<lola::ActuatorFrame>& cmds) {
+  const auto& c = config();
+  ASSERT_FALSE(cmds.empty());
+  const double stiffnessStep = c.safety.stiffnessRatePerS * motion::kCycleS;
+  for (std::size_t k = 0; k < cmds.size(); ++k) {
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      const float q = cmds[k].position[i];
+      ASSERT_TRUE(c.limits[i].contains(q)) << lola::kJointNames[i] << " = " << q << " at command " << k;
+      const float s = cmds[k].stiffness[i];
+      ASSERT_LE(s, c.stand.stiffness[i] + 1e-6) << lola::kJointNames[i] << " at command " << k;
+      if (k == 0) {
+        ASSERT_LE(s, stiffnessStep + 1e-6) << "the first command cannot already be stiff";
+        continue;
+      }
+      const double dq = std::abs(q - cmds[k - 1].position[i]);
+      ASSERT_LE(dq, c.limits[i].speedRadPerS * motion::kCycleS + 1e-5)
+          << lola::kJointNames[i] << " moves " << dq / motion::kCycleS << " rad/s at command " << k;
+      // The stand-up ramp: never faster than target / ramp time, up.
+      const double ds = s - cmds[k - 1].stiffness[i];
+      const double rampStep = c.stand.stiffness[i] / c.stand.stiffnessRampS * motion::kCycleS;
+      ASSERT_LE(ds, rampStep + 1e-5) << lola::kJointNames[i] << " stiffness jumps at command " << k;
+    }
+  }
+}
+
+TEST(StandSit, NaokickStandsHoldsAndSitsAgainstFakelolaEcho) {
+  const fs::path dir = scratchDir("stand-sit");
+  const fs::path sock = dir / "lola.sock";
+  // Stand at frame 100; sit at frame 1400, after ~12 s; ≥ 2000 frames in all.
+  ChildProcess fake({NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--press-chest-at", "100",
+                     "--press-chest-at", "1400", "--exit-on-disconnect", "--frames", "6000",
+                     "--record", (dir / "fake.framelog").string(), "--report",
+                     (dir / "fake.json").string(), "--config", NAOKICK_CONFIG_DIR},
+                    (dir / "fake.txt").string());
+  ASSERT_TRUE(waitForSocket(sock, 5s)) << readText(dir / "fake.txt");
+  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--report", (dir / "nao.json").string(),
+                    "--config", NAOKICK_CONFIG_DIR},
+                   (dir / "nao.txt").string());
+
+  const auto naoExit = nao.waitFor(90s);
+  ASSERT_TRUE(naoExit.has_value()) << "naokick did not finish\n" << readText(dir / "nao.txt");
+  EXPECT_EQ(*naoExit, 0) << readText(dir / "nao.txt");
+  const auto fakeExit = fake.waitFor(10s);
+  ASSERT_TRUE(fakeExit.has_value()) << "fakelola did not stop when naokick left";
+  EXPECT_EQ(*fakeExit, 0) << readText(dir / "fake.txt");
+
+  const auto rep = readJsonFile(dir / "fake.json");
+  const auto nrep = readJsonFile(dir / "nao.json");
+  std::cout << "fakelola: " << rep.dump() << "\nnaokick: " << nrep.dump() << "\n";
+  EXPECT_GE(rep["frames_sent"].get<int>(), 2000);
+  EXPECT_LE(rep["missed_cycles"].get<int>(), 2) << "0 expected; CI machines are shared";
+  for (const auto& [reason, n] : rep["invalid_replies"].items()) {
+    EXPECT_EQ(n.get<int>(), 0) << "invalid replies: " << reason;
+  }
+  EXPECT_EQ(nrep["final_state"], "done");
+  EXPECT_EQ(nrep["final_max_stiffness"].get<double>(), 0.0);
+
+  const Recording rec = readRecording(dir / "fake.framelog");
+  ASSERT_GE(rec.sensors.size(), 2000U);
+  ASSERT_GE(rec.commands.size(), 2000U);
+  expectSafeCommands(rec.commands);
+
+  // Limp until the press at frame 100 (its answer is command 100).
+  for (std::size_t k = 0; k < 100; ++k) {
+    for (float s : rec.commands[k].stiffness) ASSERT_EQ(s, 0.0F) << "stiff before the press, command " << k;
+  }
+  // Just before the sit press the robot stands: every leg joint within 1° of the posture.
+  const lola::SensorFrame& standing = rec.sensors[1399];
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    if (!lola::isLegJoint(static_cast<lola::Joint>(i))) continue;
+    EXPECT_NEAR(standing.position[i], config().stand.postureRad[i], kOneDegree) << lola::kJointNames[i];
+  }
+  // The last command naokick sent before exiting is limp.
+  for (float s : rec.commands.back().stiffness) EXPECT_EQ(s, 0.0F);
+  // And the robot sat down: legs near the sitting pose.
+  const lola::SensorFrame& last = rec.sensors.back();
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    if (!lola::isLegJoint(static_cast<lola::Joint>(i))) continue;
+    EXPECT_NEAR(last.position[i], config().sit.postureRad[i], 2 * kOneDegree) << lola::kJointNames[i];
+  }
+}
+
+}  // namespace
+}  // namespace naokick::test
