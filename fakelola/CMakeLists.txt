@@ -1,0 +1,24 @@
+# fakelola: a stand-in for the robot's LoLA socket server. It knows lola/ and config/ only,
+# never motion/: it plays the robot, not the module.
+add_library(naokick_fakelola
+  src/sitting_pose.cpp
+  src/joint_command.cpp
+  src/echo_body.cpp
+  src/chest_presses.cpp
+  src/reply_outcome.cpp
+  src/reply_stream.cpp
+  src/reply_accounting.cpp
+  src/summary.cpp
+  src/report.cpp
+  src/echo_source.cpp
+  src/replay_source.cpp
+  src/server.cpp
+)
+add_library(naokick::fakelola ALIAS naokick_fakelola)
+target_include_directories(naokick_fakelola PUBLIC include)
+target_link_libraries(naokick_fakelola
+  PUBLIC naokick::lola naokick::config nlohmann_json::nlohmann_json
+  PRIVATE Boost::headers spdlog::spdlog fmt::fmt)
+
+add_executable(fakelola app/main.cpp)
+target_link_libraries(fakelola PRIVATE naokick::fakelola CLI11::CLI11 spdlog::spdlog)

@@ -10,3 +10,55 @@ add_executable(naokick_unit_tests
 target_link_libraries(naokick_unit_tests PRIVATE naokick::lola GTest::gtest_main nlohmann_json::nlohmann_json msgpackc-cxx)
 target_compile_definitions(naokick_unit_tests PRIVATE NAOKICK_FIXTURES_DIR="${NAOKICK_FIXTURES_DIR}")
 gtest_discover_tests(naokick_unit_tests)
+
+add_executable(motion_unit_tests
+  unit/test_safety_filter.cpp
+  unit/test_motion_module.cpp
+  unit/test_motion_config.cpp
+)
+target_link_libraries(motion_unit_tests PRIVATE naokick::motion GTest::gtest_main)
+target_compile_definitions(motion_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(motion_unit_tests)
+
+# Its own executable: it replaces the global operator new to count allocations.
+add_executable(no_allocation_tests unit/test_no_allocation.cpp)
+target_link_libraries(no_allocation_tests PRIVATE naokick::motion GTest::gtest_main)
+target_compile_definitions(no_allocation_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+if(NOT NAOKICK_SANITIZE)  # ASan brings its own operator new
+  gtest_discover_tests(no_allocation_tests)
+endif()
+
+# The real executables against each other over a real socket. Timing-sensitive: run serially.
+foreach(name stand_sit reconnect)
+  add_executable(integration_${name} integration/test_${name}.cpp)
+  target_link_libraries(integration_${name} PRIVATE naokick::motion GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(integration_${name} PRIVATE
+    NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
+    NAOKICK_BINARY="$<TARGET_FILE:naokick>"
+    NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
+  add_dependencies(integration_${name} naokick fakelola)
+  add_test(NAME integration.${name} COMMAND integration_${name})
+  set_tests_properties(integration.${name} PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 LABELS integration)
+endforeach()
+
+# fakelola's logic as pure classes (echo body, chest presses, reply accounting, replay), and
+# its Server over a Unix socket in the test's own temp directory.
+add_executable(fakelola_unit_tests
+  unit/test_fakelola_echo.cpp
+  unit/test_fakelola_replies.cpp
+  unit/test_fakelola_replay.cpp
+  unit/test_fakelola_server.cpp
+)
+target_link_libraries(fakelola_unit_tests PRIVATE naokick::fakelola GTest::gtest_main nlohmann_json::nlohmann_json msgpackc-cxx)
+target_compile_definitions(fakelola_unit_tests PRIVATE
+  NAOKICK_FIXTURES_DIR="${NAOKICK_FIXTURES_DIR}"
+  NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(fakelola_unit_tests)
+
+if(NAOKICK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_tick bench/bench_tick.cpp)
+  target_link_libraries(bench_tick PRIVATE naokick::motion benchmark::benchmark)
+  target_compile_definitions(bench_tick PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+endif()
+

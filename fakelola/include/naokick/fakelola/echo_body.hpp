@@ -1,0 +1,49 @@
+#pragma once
+// A kinematic stand-in for the NAO's body. Each joint with stiffness > 0 moves toward its
+// commanded position at no more than its motor's no-load speed; with stiffness 0 it stays where
+// it is (no gravity, no falling: fakelola has no dynamics). A command reaches the motors three
+// frames late, as on LoLA (≈36 ms, HULKs/hulk#38): the reply to frame n first shows in frame n+3.
+
+#include <array>
+#include <cstdint>
+
+#include "naokick/config/joint_limits.hpp"
+#include "naokick/fakelola/joint_command.hpp"
+#include "naokick/lola/frames.hpp"
+
+namespace naokick::fakelola {
+
+/// Frames between a reply and the first sensor frame that shows it.
+inline constexpr std::size_t kCommandDelayFrames = 3;
+
+class EchoBody {
+ public:
+  /// Starts at `start` clamped to the limits, with stiffness 0 commanded.
+  EchoBody(const config::JointLimits& limits, const lola::JointArray<float>& start);
+
+  /// A valid reply arrived (to the frame last produced). Merged into the newest command.
+  void command(const lola::ActuatorFrame& reply, std::uint16_t keyMask);
+  /// Advances one 12 ms frame; call once before producing each sensor frame. The command as
+  /// it stood three frames ago becomes effective and the joints move one step toward it.
+  void step();
+
+  /// Measured Position (rad) after the last step().
+  const lola::JointArray<float>& position() const { return position_; }
+  /// Measured Stiffness: the effective (delayed) commanded stiffness.
+  const lola::JointArray<float>& stiffness() const { return effective().stiffness; }
+  /// The newest command, not yet delayed.
+  const JointCommand& latestCommand() const { return latest_; }
+
+ private:
+  const JointCommand& effective() const { return pending_[oldest_]; }
+
+  config::JointLimits limits_;
+  lola::JointArray<float> position_;
+  JointCommand latest_;
+  // The command as it stood at each of the last three steps; pending_[oldest_] is the one
+  // from two steps ago, i.e. the command as it was after the reply three frames back.
+  std::array<JointCommand, kCommandDelayFrames> pending_;
+  std::size_t oldest_ = 0;
+};
+
+}  // namespace naokick::fakelola

@@ -1,0 +1,41 @@
+#pragma once
+// The socket side of fakelola: a Unix stream socket served one client at a time, a sensor
+// frame every 12 ms on absolute deadlines while a client is connected, the client's replies
+// read continuously and accounted, and a report when it stops.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "naokick/config/joint_limits.hpp"
+#include "naokick/fakelola/report.hpp"
+#include "naokick/fakelola/sensor_source.hpp"
+
+namespace naokick::fakelola {
+
+struct ServerOptions {
+  std::string socketPath = "/tmp/robocup";
+  std::uint64_t maxFrames = 0;       // stop after this many frames; 0: no limit
+  bool exitOnDisconnect = false;     // stop when the connected client goes away
+  std::string recordPath;            // frame log of everything sent and received; empty: none
+  std::string mode = "echo";         // for the report
+};
+
+class Server {
+ public:
+  /// Binds the socket (removing a stale socket file first). Throws std::runtime_error naming
+  /// the path on failure.
+  Server(ServerOptions options, SensorSource& source, const config::JointLimits& limits);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  /// Serves until a stop condition (frames, disconnect, SIGINT/SIGTERM, replay end).
+  Report run();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace naokick::fakelola

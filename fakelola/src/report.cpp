@@ -1,0 +1,76 @@
+#include "naokick/fakelola/report.hpp"
+
+#include <fmt/format.h>
+
+namespace naokick::fakelola {
+
+Report makeReport(const ReplyAccounting& accounting) {
+  Report r;
+  r.replies = accounting.counts();
+  r.latencyUs = summarize(accounting.latenciesUs());
+  r.sendJitterUs = summarize(accounting.sendJitterUs());
+  return r;
+}
+
+nlohmann::json toJson(const Report& r) {
+  nlohmann::json invalid = nlohmann::json::object();
+  for (std::size_t i = 1; i < kReplyOutcomeCount; ++i) {  // 0 is Valid
+    invalid[std::string(outcomeName(static_cast<ReplyOutcome>(i)))] = r.replies.byOutcome[i];
+  }
+  invalid["extra_replies"] = r.replies.extraReplies;
+  return {
+      {"mode", r.mode},
+      {"stop_reason", r.stopReason},
+      {"frames_sent", r.replies.framesSent},
+      {"replies_valid", r.replies.repliesValid},
+      {"latency_us",
+       {{"p50", r.latencyUs.p50},
+        {"p99", r.latencyUs.p99},
+        {"max", r.latencyUs.max},
+        {"mean", r.latencyUs.mean},
+        {"count", r.latencyUs.count}}},
+      {"missed_cycles", r.replies.missedCycles},
+      {"invalid_replies", invalid},
+      {"send_jitter_us",
+       {{"p50", r.sendJitterUs.p50},
+        {"p99", r.sendJitterUs.p99},
+        {"max", r.sendJitterUs.max},
+        {"mean", r.sendJitterUs.mean},
+        {"count", r.sendJitterUs.count}}},
+      {"clients_connected", r.clientsConnected},
+      {"sends_skipped", r.sendsSkipped},
+      {"deadlines_skipped", r.deadlinesSkipped},
+      {"record_dropped", r.recordDropped},
+      {"final_measured_position", r.finalMeasuredPosition.values},
+      {"final_commanded_stiffness", r.finalCommandedStiffness.values},
+  };
+}
+
+std::string toText(const Report& r) {
+  std::string invalid;
+  for (std::size_t i = 1; i < kReplyOutcomeCount; ++i) {
+    if (r.replies.byOutcome[i] == 0) continue;
+    invalid += fmt::format(" {}={}", outcomeName(static_cast<ReplyOutcome>(i)), r.replies.byOutcome[i]);
+  }
+  if (r.replies.extraReplies > 0) invalid += fmt::format(" extra_replies={}", r.replies.extraReplies);
+  if (invalid.empty()) invalid = " none";
+  std::string s;
+  s += fmt::format("fakelola ({}) stopped: {}\n", r.mode, r.stopReason);
+  s += fmt::format("  frames sent {}, clients {}, valid replies {}, missed cycles {}\n",
+                   r.replies.framesSent, r.clientsConnected, r.replies.repliesValid,
+                   r.replies.missedCycles);
+  s += fmt::format("  invalid:{}\n", invalid);
+  s += fmt::format("  reply latency us: p50 {:.0f}, p99 {:.0f}, max {:.0f}, mean {:.0f} ({} replies)\n",
+                   r.latencyUs.p50, r.latencyUs.p99, r.latencyUs.max, r.latencyUs.mean,
+                   r.latencyUs.count);
+  s += fmt::format("  send jitter us:   p50 {:.0f}, p99 {:.0f}, max {:.0f}\n", r.sendJitterUs.p50,
+                   r.sendJitterUs.p99, r.sendJitterUs.max);
+  if (r.sendsSkipped + r.deadlinesSkipped + r.recordDropped > 0) {
+    s += fmt::format("  sends skipped (client not reading) {}, deadlines skipped (fakelola late) {}, "
+                     "record dropped {}\n",
+                     r.sendsSkipped, r.deadlinesSkipped, r.recordDropped);
+  }
+  return s;
+}
+
+}  // namespace naokick::fakelola

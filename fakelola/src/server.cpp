@@ -1,0 +1,254 @@
+#include "naokick/fakelola/server.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <sys/stat.h>
+
+#include <array>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/local/stream_protocol.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/write.hpp>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+
+#include "naokick/fakelola/cycle.hpp"
+#include "naokick/fakelola/joint_command.hpp"
+#include "naokick/fakelola/reply_accounting.hpp"
+#include "naokick/fakelola/reply_stream.hpp"
+#include "naokick/lola/frame_log.hpp"
+
+namespace naokick::fakelola {
+
+namespace asio = boost::asio;
+using asio::local::stream_protocol;
+using boost::system::error_code;
+
+namespace {
+
+/// Removes a socket file left by an earlier run; refuses to delete anything that is not a socket.
+void removeStaleSocket(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return;  // nothing there
+  if (!S_ISSOCK(st.st_mode)) {
+    throw std::runtime_error(fmt::format("'{}' exists and is not a socket; not removing it", path));
+  }
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot remove stale socket '{}': {}", path, ec.message()));
+}
+
+}  // namespace
+
+struct Server::Impl {
+  Impl(ServerOptions o, SensorSource& s, const config::JointLimits& jointLimits)
+      : options(std::move(o)),
+        source(s),
+        acceptor(io),
+        socket(io),
+        timer(io),
+        signals(io, SIGINT, SIGTERM),
+        stream(jointLimits),
+        limits(jointLimits) {
+    removeStaleSocket(options.socketPath);
+    error_code ec;
+    acceptor.open(stream_protocol(), ec);
+    if (!ec) acceptor.bind(stream_protocol::endpoint(options.socketPath), ec);
+    if (!ec) acceptor.listen(asio::socket_base::max_listen_connections, ec);
+    if (ec) throw std::runtime_error(fmt::format("cannot serve '{}': {}", options.socketPath, ec.message()));
+    if (!options.recordPath.empty()) recorder.emplace(options.recordPath);  // throws naming the file
+  }
+
+  ~Impl() {
+    if (stopping) return;  // stop() removed the socket file already
+    std::error_code ec;
+    std::filesystem::remove(options.socketPath, ec);
+  }
+
+  Report run() {
+    signals.async_wait([this](const error_code& ec, int) {
+      if (!ec) stop("signal");
+    });
+    startAccept();
+    io.run();
+    Report r = makeReport(accounting);
+    r.mode = options.mode;
+    r.stopReason = stopReason;
+    r.clientsConnected = clients;
+    r.sendsSkipped = sendsSkipped;
+    r.deadlinesSkipped = deadlinesSkipped;
+    r.finalMeasuredPosition = source.measuredPosition();
+    r.finalCommandedStiffness = command.stiffness;
+    if (recorder) r.recordDropped = recorder->dropped();
+    return r;
+  }
+
+  void startAccept() {
+    acceptor.async_accept(socket, [this](const error_code& ec) {
+      if (stopping) return;
+      if (ec) {
+        spdlog::warn("accept on '{}' failed: {}", options.socketPath, ec.message());
+        return startAccept();
+      }
+      clientConnected();
+    });
+  }
+
+  void clientConnected() {
+    ++clients;
+    ++generation;
+    writing = false;
+    stream.clear();
+    spdlog::info("client {} connected", clients);
+    startRead();
+    deadline = Clock::now();  // the first frame goes out at once, then every 12 ms from here
+    onDeadline(generation);
+  }
+
+  void clientGone(const error_code& ec) {
+    if (!socket.is_open()) return;
+    const auto now = Clock::now();
+    accounting.abandon(now, deadline);
+    error_code ignored;
+    socket.close(ignored);
+    timer.cancel();
+    ++generation;
+    spdlog::info("client {} went away ({})", clients, ec ? ec.message() : "closed");
+    if (options.exitOnDisconnect) return stop("client_disconnected");
+    startAccept();
+  }
+
+  void startRead() {
+    const std::span<char> into = stream.writable();
+    socket.async_read_some(asio::buffer(into.data(), into.size()),
+                           [this, g = generation](const error_code& ec, std::size_t n) {
+                             if (g != generation || stopping) return;
+                             if (ec) return clientGone(ec);
+                             onBytes(n);
+                             startRead();
+                           });
+  }
+
+  void onBytes(std::size_t n) {
+    const auto now = Clock::now();
+    stream.commit(n);
+    Reply reply;
+    while (stream.next(reply)) {
+      if (recorder) record(lola::Direction::Actuator, reply.bytes);
+      accounting.replyArrived(now, reply.outcome);
+      if (reply.outcome == ReplyOutcome::Valid) {
+        command.merge(stream.frame(), reply.keyMask);
+        source.command(stream.frame(), reply.keyMask);
+      } else if (!warnedInvalid) {
+        warnedInvalid = true;  // once: a faulty client would flood the log every 12 ms
+        spdlog::warn("invalid reply ({}): {} (reported once; all are counted)", outcomeName(reply.outcome),
+                     describe(reply));
+      }
+    }
+  }
+
+  std::string describe(const Reply& reply) const {
+    if (reply.outcome != ReplyOutcome::OutOfLimits) return reply.decode.describe();
+    const auto joint = firstOutOfLimits(stream.frame().position, limits);
+    if (!joint) return "out of limits";
+    const auto& l = limits[*joint];
+    return fmt::format("Position of {} = {} outside [{}, {}]", lola::name(*joint),
+                       stream.frame().position[*joint], l.minRad, l.maxRad);
+  }
+
+  void record(lola::Direction d, std::span<const char> bytes) {
+    while (!bytes.empty()) {  // a lump of garbage may exceed one record
+      const std::size_t n = std::min(bytes.size(), lola::kMaxFrameBytes);
+      recorder->push(d, bytes.first(n));
+      bytes = bytes.subspan(n);
+    }
+  }
+
+  void onDeadline(std::uint64_t g) {
+    if (g != generation || stopping) return;
+    accounting.cycleEnded();  // the previous frame's time to answer is over
+    if (options.maxFrames > 0 && framesSent >= options.maxFrames) return stop("frames");
+    if (writing) {
+      ++sendsSkipped;  // the client has not read what it was sent: LoLA would not queue more
+    } else {
+      const std::span<const char> bytes = source.nextFrame(framesSent);
+      if (bytes.empty()) return stop("replay_end");
+      std::memcpy(sendBuffer.data(), bytes.data(), bytes.size());
+      const std::size_t size = bytes.size();
+      writing = true;
+      const auto sentAt = Clock::now();
+      accounting.frameSent(deadline, sentAt);
+      ++framesSent;
+      asio::async_write(socket, asio::buffer(sendBuffer.data(), size),
+                        [this, g](const error_code& ec, std::size_t) {
+                          if (g != generation || stopping) return;
+                          writing = false;
+                          if (ec) clientGone(ec);
+                        });
+      if (recorder) record(lola::Direction::Sensor, {sendBuffer.data(), size});
+    }
+    // Absolute deadlines: the next one is 12 ms after this one's, never 12 ms after now. If
+    // fakelola itself fell a whole cycle behind, the deadlines it missed are skipped, not bunched.
+    deadline += kCycle;
+    const auto now = Clock::now();
+    while (deadline <= now) {
+      deadline += kCycle;
+      ++deadlinesSkipped;
+    }
+    timer.expires_at(deadline);
+    timer.async_wait([this, g](const error_code& ec) {
+      if (!ec) onDeadline(g);
+    });
+  }
+
+  void stop(const char* reason) {
+    if (stopping) return;
+    stopping = true;
+    stopReason = reason;
+    if (socket.is_open()) accounting.abandon(Clock::now(), deadline);
+    error_code ignored;
+    socket.close(ignored);
+    acceptor.close(ignored);
+    std::error_code removeError;
+    std::filesystem::remove(options.socketPath, removeError);  // nobody can connect any more
+    timer.cancel();
+    signals.cancel(ignored);
+    io.stop();
+  }
+
+  ServerOptions options;
+  SensorSource& source;
+  asio::io_context io;
+  stream_protocol::acceptor acceptor;
+  stream_protocol::socket socket;
+  asio::steady_timer timer;
+  asio::signal_set signals;
+  ReplyStream stream;
+  config::JointLimits limits;
+  ReplyAccounting accounting;
+  JointCommand command;
+  std::optional<lola::FrameLogWriter> recorder;
+  std::array<char, lola::kMaxFrameBytes> sendBuffer{};
+  Clock::time_point deadline{};
+  std::uint64_t generation = 0;  // bumped per connection: handlers of an old one do nothing
+  std::uint64_t framesSent = 0;
+  std::uint64_t clients = 0;
+  std::uint64_t sendsSkipped = 0;
+  std::uint64_t deadlinesSkipped = 0;
+  bool writing = false;
+  bool stopping = false;
+  bool warnedInvalid = false;
+  std::string stopReason = "unknown";
+};
+
+Server::Server(ServerOptions options, SensorSource& source, const config::JointLimits& limits)
+    : impl_(std::make_unique<Impl>(std::move(options), source, limits)) {}
+Server::~Server() = default;
+
+Report Server::run() { return impl_->run(); }
+
+}  // namespace naokick::fakelola
