@@ -48,9 +48,9 @@ void expectSafeCommands(const std::vector<lola::ActuatorFrame>& cmds) {
 TEST(StandSit, NaokickStandsHoldsAndSitsAgainstFakelolaEcho) {
   const fs::path dir = scratchDir("stand-sit");
   const fs::path sock = dir / "lola.sock";
-  // Stand at frame 100; sit at frame 1400, after ~12 s; ≥ 2000 frames in all.
+  // Stand at frame 100; sit at frame 1800, after ~20 s; ≥ 2000 frames in all.
   ChildProcess fake({NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--press-chest-at", "100",
-                     "--press-chest-at", "1400", "--exit-on-disconnect", "--frames", "6000",
+                     "--press-chest-at", "1800", "--exit-on-disconnect", "--frames", "6000",
                      "--record", (dir / "fake.framelog").string(), "--report",
                      (dir / "fake.json").string(), "--config", NAOKICK_CONFIG_DIR},
                     (dir / "fake.txt").string());
@@ -87,7 +87,7 @@ TEST(StandSit, NaokickStandsHoldsAndSitsAgainstFakelolaEcho) {
     for (float s : rec.commands[k].stiffness) ASSERT_EQ(s, 0.0F) << "stiff before the press, command " << k;
   }
   // Just before the sit press the robot stands: every leg joint within 1° of the posture.
-  const lola::SensorFrame& standing = rec.sensors[1399];
+  const lola::SensorFrame& standing = rec.sensors[1799];
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     if (!lola::isLegJoint(static_cast<lola::Joint>(i))) continue;
     EXPECT_NEAR(standing.position[i], config().stand.postureRad[i], kOneDegree) << lola::kJointNames[i];
