@@ -25,6 +25,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # The YAML files are data; the binaries find them at <bin>/../config, so copy them beside the build.
 file(GLOB NAOKICK_CONFIG_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/config/*.yaml)
@@ -34,6 +35,7 @@ add_subdirectory(lola)
 add_subdirectory(config)
 add_subdirectory(motion)
 add_subdirectory(fakelola)
+add_subdirectory(tools)
 
 if(NAOKICK_BUILD_TESTS)
   enable_testing()

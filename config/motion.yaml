@@ -1,9 +1,10 @@
 # Stand-up, sit-down and safety settings for the naokick module. Angles in rad, times in s.
 
 stand:
-  # A knee-bent stand: thigh and tibia each 0.45 rad off vertical, torso upright, hips about
-  # 0.228 m above the ground. Issue 3 replaces this list with the posture computed by IK.
-  posture_rad:
+  # The legs are not listed: they are computed by leg IK at start-up from the stand numbers in
+  # nao_v6.yaml (hip height, feet apart, torso pitch, CoM over the centre of the feet), with the
+  # arms and head below taken into the CoM.
+  upper_body_rad:
     HeadYaw: 0.0
     HeadPitch: 0.0
     LShoulderPitch: 1.50
@@ -11,17 +12,6 @@ stand:
     LElbowYaw: -1.20
     LElbowRoll: -0.50
     LWristYaw: 0.0
-    LHipYawPitch: 0.0
-    LHipRoll: 0.0
-    LHipPitch: -0.45
-    LKneePitch: 0.90
-    LAnklePitch: -0.45
-    LAnkleRoll: 0.0
-    RHipRoll: 0.0
-    RHipPitch: -0.45
-    RKneePitch: 0.90
-    RAnklePitch: -0.45
-    RAnkleRoll: 0.0
     RShoulderPitch: 1.50
     RShoulderRoll: -0.15
     RElbowYaw: 1.20

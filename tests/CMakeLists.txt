@@ -62,3 +62,22 @@ if(NAOKICK_BUILD_BENCHMARKS)
   target_compile_definitions(bench_tick PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 endif()
 
+# Issue 3: robot model, FK, analytic leg IK, centre of mass, stand posture.
+add_executable(kinematics_unit_tests
+  unit/test_kinematics_model.cpp
+  unit/test_kinematics_fk.cpp
+  unit/test_kinematics_ik.cpp
+  unit/test_kinematics_com.cpp
+)
+target_link_libraries(kinematics_unit_tests PRIVATE naokick::motion GTest::gtest_main)
+target_compile_definitions(kinematics_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(kinematics_unit_tests)
+
+if(NAOKICK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  find_package(orocos_kdl REQUIRED)  # Debian's liborocos-kdl-dev: variables only, no imported target
+  add_executable(bench_leg_ik bench/bench_leg_ik.cpp)
+  target_include_directories(bench_leg_ik SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(bench_leg_ik PRIVATE naokick::motion benchmark::benchmark ${orocos_kdl_LIBRARIES})
+  target_compile_definitions(bench_leg_ik PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+endif()

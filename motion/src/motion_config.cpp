@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "naokick/config/yaml_reader.hpp"
+#include "naokick/motion/kinematics/stand_posture.hpp"
 
 namespace naokick::motion {
 namespace {
@@ -10,14 +11,34 @@ namespace {
 using config::YamlNode;
 using lola::Joint;
 
-void checkPosture(const YamlNode& section, const JointAngles& q, const config::JointLimits& limits) {
+void checkPosture(const YamlNode& section, const std::string& key, const JointAngles& q,
+                  const config::JointLimits& limits) {
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     if (!limits[i].contains(q[i])) {
-      section.child("posture_rad").fail(fmt::format("{} = {} rad is outside its limits [{}, {}]",
+      section.child(key).fail(fmt::format("{} = {} rad is outside its limits [{}, {}]",
                                                      lola::kJointNames[i], q[i], limits[i].minRad,
                                                      limits[i].maxRad));
     }
   }
+}
+
+/// The head, arm and hand joints; leg joints are refused (they come from the IK).
+JointAngles upperBody(const YamlNode& section, const std::string& key) {
+  const YamlNode m = section.child(key);
+  if (!m.node().IsMap()) m.fail("is not a map of joint names");
+  for (const auto& kv : m.node()) {
+    const auto name = kv.first.as<std::string>();
+    const auto joint = lola::jointFromName(name);
+    if (!joint) m.fail(fmt::format("unknown joint '{}'", name));
+    if (lola::isLegJoint(*joint)) {
+      m.fail(fmt::format("{} is a leg joint: the stand's legs come from the stand numbers in nao_v6.yaml", name));
+    }
+  }
+  JointAngles q{};
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    if (!lola::isLegJoint(static_cast<Joint>(i))) q[i] = m.number(std::string(lola::kJointNames[i]));
+  }
+  return q;
 }
 
 JointStiffness groupStiffness(const YamlNode& s) {
@@ -46,18 +67,20 @@ JointStiffness groupStiffness(const YamlNode& s) {
 MotionConfig loadMotionConfig(const std::filesystem::path& dir) {
   MotionConfig c;
   c.limits = config::loadJointLimits(dir / "joints.yaml");
+  c.model = kinematics::loadRobotModel(dir / "nao_v6.yaml");
   const YamlNode root = YamlNode::load(dir / "motion.yaml");
 
   const YamlNode stand = root.child("stand");
-  c.stand.postureRad = stand.jointMap("posture_rad");
-  checkPosture(stand, c.stand.postureRad, c.limits);
+  const JointAngles upper = upperBody(stand, "upper_body_rad");
+  checkPosture(stand, "upper_body_rad", upper, c.limits);
+  c.stand.postureRad = kinematics::standPosture(c.model, c.limits, upper);
   c.stand.durationS = stand.number("duration_s", 0.5, 30.0);
   c.stand.stiffnessRampS = stand.number("stiffness_ramp_s", 0.05, 10.0);
   c.stand.stiffness = groupStiffness(stand.child("stiffness"));
 
   const YamlNode sit = root.child("sit");
   c.sit.postureRad = sit.jointMap("posture_rad");
-  checkPosture(sit, c.sit.postureRad, c.limits);
+  checkPosture(sit, "posture_rad", c.sit.postureRad, c.limits);
   c.sit.durationS = sit.number("duration_s", 0.5, 30.0);
   c.sit.stiffnessReleaseS = sit.number("stiffness_release_s", 0.05, 10.0);
 

@@ -7,6 +7,8 @@
 
 #include "motion_fixture.hpp"
 #include "naokick/config/config_error.hpp"
+#include "naokick/motion/kinematics/center_of_mass.hpp"
+#include "naokick/motion/kinematics/stand_posture.hpp"
 
 namespace naokick::motion {
 namespace {
@@ -21,7 +23,7 @@ class BrokenConfig : public ::testing::Test {
                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir);
     fs::create_directories(dir);
-    for (const char* f : {"joints.yaml", "motion.yaml"}) fs::copy(fs::path(NAOKICK_CONFIG_DIR) / f, dir / f);
+    for (const char* f : {"joints.yaml", "motion.yaml", "nao_v6.yaml"}) fs::copy(fs::path(NAOKICK_CONFIG_DIR) / f, dir / f);
   }
   void TearDown() override { fs::remove_all(dir); }
   void replace(const std::string& file, const std::string& from, const std::string& to) {
@@ -45,11 +47,23 @@ class BrokenConfig : public ::testing::Test {
   fs::path dir;
 };
 
-TEST(MotionConfig, TheShippedConfigLoads) {
+TEST(MotionConfig, TheShippedConfigLoadsAndTheStandLegsComeFromTheIK) {
   const MotionConfig& c = test::realConfig();
   EXPECT_DOUBLE_EQ(c.limits[lola::Joint::RAnkleRoll].maxRad, 0.3979);
-  EXPECT_DOUBLE_EQ(c.stand.postureRad[lola::Joint::LKneePitch], 0.90);
   EXPECT_DOUBLE_EQ(c.stand.stiffness[lola::Joint::RHipPitch], 0.8);
+  EXPECT_DOUBLE_EQ(c.stand.postureRad[lola::Joint::LShoulderPitch], 1.50);  // from motion.yaml
+  // The legs: bent knees (hips at 0.22 m), mirror-symmetric, soles flat.
+  EXPECT_GT(c.stand.postureRad[lola::Joint::LKneePitch], 0.5);
+  EXPECT_NEAR(c.stand.postureRad[lola::Joint::LKneePitch], c.stand.postureRad[lola::Joint::RKneePitch], 1e-9);
+  EXPECT_NEAR(c.stand.postureRad[lola::Joint::LHipRoll], -c.stand.postureRad[lola::Joint::RHipRoll], 1e-9);
+  // With these arms, the whole-body CoM stands over the centre of the feet (issue 3: ≤ 5 mm).
+  const Eigen::Vector3d com = kinematics::comInRobotFrame(c.model, c.stand.postureRad);
+  const Eigen::Vector2d feetCentre(c.model.sole.centreInSoleM(kinematics::Side::Left).x(), 0.0);
+  EXPECT_LT((com.head<2>() - feetCentre).norm(), 0.005) << com.transpose();
+  const auto expected = kinematics::standPosture(c.model, c.limits, c.stand.postureRad);
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    EXPECT_NEAR(c.stand.postureRad[i], expected[i], 1e-12) << lola::kJointNames[i];
+  }
 }
 
 TEST_F(BrokenConfig, MissingJointIsNamed) {
@@ -58,10 +72,19 @@ TEST_F(BrokenConfig, MissingJointIsNamed) {
 }
 
 TEST_F(BrokenConfig, PostureOutsideTheLimitsIsNamed) {
-  replace("motion.yaml", "LKneePitch: 0.90", "LKneePitch: 2.5");
+  replace("motion.yaml", "LShoulderRoll: 0.15", "LShoulderRoll: 2.5");
   const std::string e = error();
-  EXPECT_NE(e.find("stand.posture_rad"), std::string::npos) << e;
-  EXPECT_NE(e.find("LKneePitch = 2.5"), std::string::npos) << e;
+  EXPECT_NE(e.find("stand.upper_body_rad"), std::string::npos) << e;
+  EXPECT_NE(e.find("LShoulderRoll = 2.5"), std::string::npos) << e;
+}
+
+TEST_F(BrokenConfig, LegJointsInTheStandAreRefusedAndAnUnreachableStandIsNamed) {
+  replace("motion.yaml", "    HeadYaw: 0.0\n    HeadPitch: 0.0\n    LShoulderPitch: 1.50",
+          "    HeadYaw: 0.0\n    HeadPitch: 0.0\n    LKneePitch: 1.0\n    LShoulderPitch: 1.50");
+  EXPECT_NE(error().find("LKneePitch is a leg joint"), std::string::npos) << error();
+  SetUp();
+  replace("nao_v6.yaml", "hip_height_m: 0.220", "hip_height_m: 0.300");
+  EXPECT_NE(error().find("stand.hip_height_m: 0.3 is outside"), std::string::npos) << error();
 }
 
 TEST_F(BrokenConfig, InvertedLimitsNotANumberAndMissingFile) {

@@ -6,6 +6,7 @@
 
 #include "naokick/config/joint_limits.hpp"
 #include "naokick/lola/joints.hpp"
+#include "naokick/motion/kinematics/robot_model.hpp"
 
 namespace naokick::motion {
 
@@ -13,7 +14,7 @@ using JointAngles = lola::JointArray<double>;
 using JointStiffness = lola::JointArray<double>;
 
 struct StandConfig {
-  JointAngles postureRad;
+  JointAngles postureRad;  // legs by IK from model.stand, upper body from motion.yaml
   double durationS = 3.0;
   double stiffnessRampS = 1.0;
   JointStiffness stiffness;  // target per joint, from the per-group values
@@ -33,13 +34,15 @@ struct SafetyConfig {
 
 struct MotionConfig {
   config::JointLimits limits;
+  kinematics::RobotModel model;
   StandConfig stand;
   SitConfig sit;
   SafetyConfig safety;
 };
 
-/// Loads joints.yaml and motion.yaml from `dir`. Throws config::ConfigError naming the file and
-/// key at fault, including a posture outside a joint's limits. Not real-time safe.
+/// Loads joints.yaml, nao_v6.yaml and motion.yaml from `dir` and computes the stand posture's
+/// legs by IK. Throws config::ConfigError naming the file and key at fault, including a posture
+/// outside a joint's limits or a stand the legs cannot reach. Not real-time safe.
 MotionConfig loadMotionConfig(const std::filesystem::path& dir);
 
 /// The LoLA cycle: one sensor frame every 12 ms (83 Hz).

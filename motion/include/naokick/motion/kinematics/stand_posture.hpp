@@ -1,0 +1,27 @@
+#pragma once
+// The stand posture, computed by leg IK from the readable stand numbers in nao_v6.yaml.
+
+#include "naokick/config/joint_limits.hpp"
+#include "naokick/motion/kinematics/forward_kinematics.hpp"
+#include "naokick/motion/kinematics/robot_model.hpp"
+
+namespace naokick::motion::kinematics {
+
+/// Arms hanging at the sides (ShoulderPitch π/2, elbows as straight as their limits allow),
+/// head straight, legs zero; every value inside `limits`. Not real-time safe (not needed).
+JointAngles armsHangingUpperBody(const config::JointLimits& limits);
+
+/// The 11 leg joints for model.stand: hips hipHeightM above flat ground, soles flat, yaw 0 and
+/// feetApartM apart, torso pitched by torsoPitchRad, and the torso shifted forward/back until
+/// the whole-body CoM is comForwardM ahead of the centre of the feet (the soles' outline
+/// centre). The CoM depends on the arms and head, so they are taken from `upperBodyRad`
+/// (its leg entries are ignored and overwritten); the result has them copied through.
+/// Throws config::ConfigError if the stand numbers are not reachable. Not real-time safe
+/// (a short fixed-point search on the torso offset, each step closed-form IK).
+JointAngles standPosture(const RobotModel& model, const config::JointLimits& limits,
+                         const JointAngles& upperBodyRad);
+
+/// standPosture with armsHangingUpperBody(limits). Not real-time safe.
+JointAngles standPosture(const RobotModel& model, const config::JointLimits& limits);
+
+}  // namespace naokick::motion::kinematics

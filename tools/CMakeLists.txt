@@ -1,0 +1,7 @@
+# naokick-tool: command-line access to the model (fk, ik, com) for people and scripts.
+add_executable(naokick-tool
+  naokick_tool/main.cpp
+  naokick_tool/number_list.cpp
+  naokick_tool/kinematics_commands.cpp
+)
+target_link_libraries(naokick-tool PRIVATE naokick::motion CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,0 +1,38 @@
+// naokick-tool: the robot model from the command line. `naokick-tool <command> --help`.
+// Exit codes: 0 answered (an unreachable IK target is an answer: "reachable": false), 2 bad
+// usage (bad numbers, wrong count, unknown option) or a bad config.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <iostream>
+
+#include "kinematics_commands.hpp"
+#include "naokick/config/config_error.hpp"
+#include "number_list.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "naokick-tool: forward and inverse kinematics and centre of mass of the NAO v6 model"};
+  app.require_subcommand(1);
+  std::function<int()> run;
+  naokick::tool::addKinematicsCommands(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "naokick-tool: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    return run ? run() : 2;
+  } catch (const naokick::tool::UsageError& e) {
+    std::cerr << "naokick-tool: " << e.what() << "\n";
+    return 2;
+  } catch (const naokick::config::ConfigError& e) {
+    std::cerr << "naokick-tool: config: " << e.what() << "\n";
+    return 2;
+  }
+}

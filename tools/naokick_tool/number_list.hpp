@@ -1,0 +1,21 @@
+#pragma once
+// "0.1, -0.2,3e-2" → numbers, with an error message that a person can act on.
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace naokick::tool {
+
+/// A bad command-line value; main() prints it and exits 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Exactly `count` comma-separated finite numbers; throws UsageError naming `what`.
+std::vector<double> parseNumberList(const std::string& text, std::size_t count,
+                                    const std::string& what);
+
+}  // namespace naokick::tool
