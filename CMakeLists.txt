@@ -34,6 +34,7 @@ file(COPY ${NAOKICK_CONFIG_FILES} DESTINATION ${CMAKE_BINARY_DIR}/config)
 add_subdirectory(lola)
 add_subdirectory(config)
 add_subdirectory(motion)
+add_subdirectory(kick)
 add_subdirectory(fakelola)
 add_subdirectory(tools)
 

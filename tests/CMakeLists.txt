@@ -81,3 +81,16 @@ if(NAOKICK_BUILD_BENCHMARKS)
   target_link_libraries(bench_leg_ik PRIVATE naokick::motion benchmark::benchmark ${orocos_kdl_LIBRARIES})
   target_compile_definitions(bench_leg_ik PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 endif()
+
+# The KMGS planning geometry: θ, p_Bc, foot contour fit and contact, the cubic segments, kick.yaml.
+add_executable(kick_unit_tests
+  unit/test_kick_geometry.cpp
+  unit/test_kick_contour.cpp
+  unit/test_kick_contact.cpp
+  unit/test_kick_segments.cpp
+  unit/test_kick_config.cpp
+  unit/test_kick_plan.cpp
+)
+target_link_libraries(kick_unit_tests PRIVATE naokick::kick GTest::gtest_main)
+target_compile_definitions(kick_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(kick_unit_tests)

@@ -1,6 +1,7 @@
 #include "naokick/motion/motion_module.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace naokick::motion {
 
@@ -9,6 +10,7 @@ std::string_view stateName(State s) {
     case State::Limp: return "limp";
     case State::StandingUp: return "standing-up";
     case State::Standing: return "standing";
+    case State::Playing: return "playing";
     case State::SittingDown: return "sitting-down";
     case State::Releasing: return "releasing";
     case State::Done: return "done";
@@ -40,7 +42,11 @@ void MotionModule::resync(const lola::SensorFrame& sensors) {
   // Resume what was asked for, from where the robot is now.
   switch (state_) {
     case State::StandingUp:
-    case State::Standing: startStandUp(sensors); break;
+    case State::Standing:
+    case State::Playing:  // a trajectory is not resumed after a lost socket: stand up again
+      playing_ = nullptr;
+      startStandUp(sensors);
+      break;
     case State::SittingDown:
     case State::Releasing: startSitDown(); break;
     case State::Limp:
@@ -85,6 +91,14 @@ void MotionModule::advance() {
       if (motion_.done()) state_ = State::Standing;
       break;
     case State::Standing: position_ = config_.stand.postureRad; break;
+    case State::Playing:
+      position_ = (*playing_)[playIndex_++];
+      if (playIndex_ == playing_->size()) {
+        playing_ = nullptr;
+        ++playsCompleted_;
+        state_ = State::Standing;
+      }
+      break;
     case State::SittingDown:
       motion_.step(position_, stiffness_);
       if (motion_.done()) {
@@ -140,7 +154,17 @@ const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
       break;
     case State::StandingUp:
     case State::Standing:
-      if (pressed || requests.stop) startSitDown();
+    case State::Playing:
+      if (pressed || requests.stop) {
+        playing_ = nullptr;
+        startSitDown();
+      } else if (state_ == State::Standing && requests.play != nullptr &&
+                 requests.play != lastPlayed_ && !requests.play->empty()) {
+        playing_ = requests.play;
+        lastPlayed_ = requests.play;
+        playIndex_ = 0;
+        state_ = State::Playing;
+      }
       break;
     case State::SittingDown:
     case State::Releasing:
@@ -158,14 +182,27 @@ const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
 
 const lola::ActuatorFrame& MotionModule::tickWithoutSensors(const Requests& requests) {
   ++faultyInARow_;
-  const bool active = state_ == State::StandingUp || state_ == State::Standing;
-  if (active && (faultyInARow_ >= config_.safety.lostFramesLimp || requests.stop)) startSitDown();
+  const bool active =
+      state_ == State::StandingUp || state_ == State::Standing || state_ == State::Playing;
+  if (active && (faultyInARow_ >= config_.safety.lostFramesLimp || requests.stop)) {
+    playing_ = nullptr;  // without sensors, finish nothing ambitious: sit down from here
+    startSitDown();
+  }
   if (state_ == State::Limp && requests.stop) state_ = State::Done;
   if (state_ != State::Limp && state_ != State::Done) {
     advance();
   }
   finalise();
   return command_;
+}
+
+bool MotionModule::joinsStand(const JointTrajectory& t, double toleranceRad) const {
+  if (t.empty()) return false;
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    if (std::abs(t.front()[i] - config_.stand.postureRad[i]) > toleranceRad) return false;
+    if (std::abs(t.back()[i] - config_.stand.postureRad[i]) > toleranceRad) return false;
+  }
+  return true;
 }
 
 }  // namespace naokick::motion

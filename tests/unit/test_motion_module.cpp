@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "motion_fixture.hpp"
 #include "naokick/motion/motion_module.hpp"
@@ -132,6 +133,66 @@ TEST(MotionModule, FaultyFramesHoldThenSitDown) {
   EXPECT_EQ(held.position, before.position);
   for (int n = 1; n < cfg.safety.lostFramesLimp; ++n) m.tickWithoutSensors({});
   EXPECT_EQ(m.state(), State::SittingDown);
+}
+
+}  // namespace
+}  // namespace naokick::motion
+
+namespace naokick::motion {
+namespace {
+
+/// Stand → a knee dip of 0.2 rad → stand, as a planned trajectory.
+std::unique_ptr<JointTrajectory> kneeDip(const MotionConfig& cfg, std::size_t ticks) {
+  auto t = std::make_unique<JointTrajectory>();
+  for (std::size_t k = 0; k < ticks; ++k) {
+    JointAngles q = cfg.stand.postureRad;
+    const double s = std::sin(3.14159265358979 * static_cast<double>(k) / static_cast<double>(ticks - 1));
+    q[lola::Joint::LKneePitch] += 0.2 * s * s;
+    t->push(q);
+  }
+  return t;
+}
+
+TEST(MotionModule, PlaysATrajectoryOnceFromStandingAndReturnsToStanding) {
+  const auto& cfg = realConfig();
+  MotionModule m(cfg);
+  Body body;
+  const auto dip = kneeDip(cfg, 200);
+  ASSERT_TRUE(m.joinsStand(*dip));
+  Requests req{.stand = true, .stop = false, .play = dip.get()};
+  ASSERT_GT(runUntil(m, body, State::Standing, 2000, {.stand = true, .stop = false}), 0);
+  body.follow(m.tick(body.frame, req));
+  EXPECT_EQ(m.state(), State::Playing);
+  double deepest = 0.0;
+  int n = 0;
+  for (; n < 400 && m.state() == State::Playing; ++n) {
+    const auto& cmd = m.tick(body.frame, req);
+    deepest = std::max(deepest, cmd.position[Joint::LKneePitch] - cfg.stand.postureRad[Joint::LKneePitch]);
+    body.follow(cmd);
+  }
+  EXPECT_EQ(m.state(), State::Standing);
+  EXPECT_EQ(n, 199) << "one pose per tick";
+  EXPECT_NEAR(deepest, 0.2, 1e-3);
+  EXPECT_EQ(m.playsCompleted(), 1U);
+  for (int k = 0; k < 50; ++k) body.follow(m.tick(body.frame, req));
+  EXPECT_EQ(m.state(), State::Standing) << "the same request is not played twice";
+}
+
+TEST(MotionModule, ATrajectoryIsNotPlayedWhileStandingUpAndAPressStopsIt) {
+  const auto& cfg = realConfig();
+  MotionModule m(cfg);
+  Body body;
+  const auto dip = kneeDip(cfg, 300);
+  Requests req{.stand = true, .stop = false, .play = dip.get()};
+  body.follow(m.tick(body.frame, req));
+  EXPECT_EQ(m.state(), State::StandingUp);
+  ASSERT_GT(runUntil(m, body, State::Playing, 2000, req), 0);
+  for (int k = 0; k < 100; ++k) body.follow(m.tick(body.frame, req));
+  body.press(true);
+  body.follow(m.tick(body.frame, req));
+  EXPECT_EQ(m.state(), State::SittingDown);
+  EXPECT_EQ(m.playsCompleted(), 0U);
+  EXPECT_FALSE(m.joinsStand(JointTrajectory{}));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <functional>
 #include <iostream>
 
+#include "kick_commands.hpp"
 #include "kinematics_commands.hpp"
 #include "naokick/config/config_error.hpp"
 #include "number_list.hpp"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::function<int()> run;
   naokick::tool::addKinematicsCommands(app, run);
+  naokick::tool::addKickCommands(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,48 @@
+#pragma once
+// The kick's configuration, config/kick.yaml: ball, foot contour, contact height, the naive
+// plan's via points and timing, the goal-target rule, and the numbers the whole-body kick
+// (incline / traction / wrap-up, balance margins) will need. SI units.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <vector>
+
+#include "naokick/kick/foot_contour.hpp"
+
+namespace naokick::kick {
+
+struct KickConfig {
+  double ballRadiusM = 0.0;
+
+  /// Measured front-contour points (x, y) in the RIGHT foot's sole frame, the degree of the
+  /// fitted polynomial, and the fit itself (done on load).
+  std::vector<Eigen::Vector2d> contourPointsInRightSoleM;
+  int contourDegree = 0;
+  FootContour contour;
+
+  /// Height above the sole at which the foot's front meets the ball.
+  double contactHeightAboveSoleM = 0.0;
+
+  /// p_Rc,0 and p_Rc,f relative to p_Bc, in the vertical plane of K: (along K, up).
+  Eigen::Vector2d startOffsetAlongKUpM = Eigen::Vector2d::Zero();
+  Eigen::Vector2d endOffsetAlongKUpM = Eigen::Vector2d::Zero();
+  double toContactS = 0.0;     // t_k
+  double afterContactS = 0.0;  // t_f
+
+  /// Target = the chosen post moved toward the other by this fraction of the goal width.
+  double goalTargetInsetFraction = 0.0;
+
+  // For the whole-body kick (not used by the geometry here).
+  double inclineS = 0.0;
+  double tractionS = 0.0;
+  double wrapUpS = 0.0;
+  double comMarginM = 0.0;      // CoM ground point at least this far inside the support sole
+  double footClearanceM = 0.0;  // swing sole above the ground and away from the other foot
+};
+
+/// Loads kick.yaml and fits the contour. Throws config::ConfigError naming the file and the
+/// key at fault (missing, not a number, out of range, a malformed point, a contour that cannot
+/// be fitted). Not real-time safe.
+KickConfig loadKickConfig(const std::filesystem::path& file);
+
+}  // namespace naokick::kick

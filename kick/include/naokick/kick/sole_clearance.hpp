@@ -1,0 +1,28 @@
+#pragma once
+// Distances that keep the swing foot clear: between the two sole outlines seen from above, and
+// of the swing sole above the ground. Real-time safe (fixed-size types).
+
+#include <Eigen/Geometry>
+#include <array>
+
+#include "naokick/motion/kinematics/robot_model.hpp"
+
+namespace naokick::kick {
+
+using motion::kinematics::Side;
+using motion::kinematics::SoleOutline;
+
+/// The four corners of a sole outline in the world frame (the sole's pose in it).
+std::array<Eigen::Vector3d, 4> soleCorners(const SoleOutline& sole, Side side,
+                                           const Eigen::Isometry3d& soleInWorld);
+
+/// The gap (m) between the ground projections of two sole outlines: positive when apart,
+/// 0 when touching or overlapping (then −1e-3 per mm of overlap is not measured: overlap is 0).
+double soleGapM(const SoleOutline& sole, Side sideA, const Eigen::Isometry3d& soleAInWorld,
+                Side sideB, const Eigen::Isometry3d& soleBInWorld);
+
+/// The lowest corner of a sole outline above the ground (z = 0), m; negative below it.
+double soleHeightAboveGroundM(const SoleOutline& sole, Side side,
+                              const Eigen::Isometry3d& soleInWorld);
+
+}  // namespace naokick::kick

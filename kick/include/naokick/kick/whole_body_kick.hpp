@@ -1,0 +1,109 @@
+#pragma once
+// The whole kick as the robot performs it: incline (CoM over the support sole, both feet down),
+// traction (swing foot to p_Rc,0), kick (the two cubics through p_Bc), wrap-up (swing foot back
+// down beside the support foot), return (CoM back to the middle) — every pose from the model,
+// none recorded. The result is a joint trajectory, one pose per 12 ms, planned once per kick
+// (not in the tick) and played by the motion module's tick.
+//
+// World frame: {R} of the standing robot, which stays put while the support sole stands still.
+// During single support the torso is placed, every tick, so that the whole-body CoM sits on a
+// chosen point of the support sole (static balance, the model's own CoM, arms included).
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "naokick/kick/kick_config.hpp"
+#include "naokick/kick/kick_request.hpp"
+#include "naokick/kick/plan_geometry.hpp"
+#include "naokick/motion/joint_trajectory.hpp"
+#include "naokick/motion/motion_config.hpp"
+
+namespace naokick::kick {
+
+/// What the paper leaves free and the plan chooses per kick (kick-feasibility.md).
+struct KickShape {
+  double comForwardM = 0.0;    // CoM target ahead of the support sole's outline centre
+  double comInwardM = 0.0;     // … and toward the swing foot
+  double torsoLeanRad = 0.0;   // torso roll over the support leg
+  double torsoPitchRad = 0.0;  // torso pitch (forward positive)
+  double hipDropM = 0.0;       // torso lowered from the stand height in single support
+  double swingRollRad = 0.0;   // swing sole roll about its x, positive lifts its inner edge
+  double swingPitchRad = 0.0;  // swing sole pitch, positive toe down
+  Eigen::Vector2d startOffsetAlongKUpM{-0.05, 0.02};  // p_Rc,0 − p_Bc: (along K, up)
+  Eigen::Vector2d endOffsetAlongKUpM{0.04, 0.01};     // p_Rc,f − p_Bc
+};
+
+/// The shape the config's defaults give: CoM over the sole centre, torso upright, foot flat.
+KickShape defaultShape(const KickConfig& config);
+
+enum class Phase : std::uint8_t { Incline, Traction, Kick, WrapUp, Return };
+std::string_view phaseName(Phase p);
+
+enum class KickRefusal : std::uint8_t {
+  None,
+  Geometry,       // θ, the contact on the foot or the cubics failed (see the message)
+  Unreachable,    // a pose the legs cannot take inside the joint limits
+  ComMargin,      // the CoM comes closer than margins.com_margin_m to the support sole's edge
+  FootCollision,  // the sole outlines come closer than margins.foot_clearance_m
+  GroundContact,  // the swing sole would dip into the ground
+  JointSpeed,     // a joint would have to move faster than safety.speed_fraction × its speed
+  ContactMiss,    // the contact point or its normal misses p_Bc / K (model mismatch)
+  TooLong,        // more ticks than a JointTrajectory holds
+};
+std::string_view refusalName(KickRefusal r);
+
+/// The figures a kick is judged by, over every tick (or every `stride`-th while searching).
+struct KickDiagnostics {
+  double minComMarginM = 0.0;        // single support: CoM ground point to the support sole edge
+  double minSoleGapM = 0.0;          // the two outlines seen from above
+  double minGroundClearanceM = 0.0;  // swing sole's lowest corner above the ground, mid-swing
+  double minJointSlackRad = 0.0;     // leg joints to their limits
+  lola::Joint tightestJoint = lola::Joint::LHipYawPitch;
+  double maxSpeedRatio = 0.0;  // |Δq| / (speed_fraction · speed · 12 ms), ≤ 1 to pass
+  lola::Joint fastestJoint = lola::Joint::LHipYawPitch;
+  double contactErrorM = 0.0;          // FK of the commanded joints at t_k: contact point to p_Bc
+  double contactNormalErrorRad = 0.0;  // the contour's normal there to K
+  double swingYawErrorRad = 0.0;       // the shared HipYawPitch's cost at contact
+  double contactSpeedMps = 0.0;
+  std::size_t contactTick = 0;              // trajectory index at t_k
+  std::array<std::size_t, 5> phaseStart{};  // trajectory index where each Phase begins
+  std::size_t ticks = 0;
+  double score = 0.0;  // the smallest margin, normalised (m); ≥ 0 passes
+};
+
+struct WholeBodyKick {
+  KickGeometryPlan geometry;
+  KickShape shape;
+  KickDiagnostics diagnostics;
+  Side supportLeg = Side::Left;
+  std::unique_ptr<motion::JointTrajectory> trajectory;  // null when refused
+  /// Per tick, the swing foot's contact point by FK of the commanded joints ({R}), for plots.
+  std::vector<Eigen::Vector3d> contactPointPathInRobot;
+};
+
+struct [[nodiscard]] KickPlanResult {
+  WholeBodyKick kick;
+  KickRefusal reason = KickRefusal::Geometry;
+  std::string message;
+  /// Where the robot would have to step, in {R}, for the kick to fit (zero if not known).
+  Eigen::Vector2d suggestedOffsetM = Eigen::Vector2d::Zero();
+  bool offsetFound = false;
+  [[nodiscard]] bool ok() const { return reason == KickRefusal::None; }
+};
+
+/// One whole-body kick with the given shape, checked at every `stride`-th tick (1 = every tick,
+/// the only setting that may be executed). Not real-time safe (allocates; ~1–3 ms).
+[[nodiscard]] KickPlanResult evaluateKick(const motion::MotionConfig& motion,
+                                          const KickConfig& config, const KickRequest& request,
+                                          const KickShape& shape, std::size_t stride = 1);
+
+/// The kick planned online: searches the shape (coordinate descent over the free parameters,
+/// maximising the smallest margin), then verifies the best one at every tick. A refused kick
+/// says why, and where the robot would have to step for it to fit. Not real-time safe
+/// (tens to hundreds of milliseconds).
+[[nodiscard]] KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& config,
+                                      const KickRequest& request);
+
+}  // namespace naokick::kick

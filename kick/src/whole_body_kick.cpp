@@ -1,0 +1,483 @@
+#include "naokick/kick/whole_body_kick.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "naokick/kick/sole_clearance.hpp"
+#include "naokick/motion/joint_motion.hpp"
+#include "naokick/motion/kinematics/center_of_mass.hpp"
+#include "naokick/motion/kinematics/leg_ik.hpp"
+#include "naokick/motion/kinematics/rotation.hpp"
+#include "naokick/motion/kinematics/support_polygon.hpp"
+
+namespace naokick::kick {
+
+namespace kin = motion::kinematics;
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+using motion::JointAngles;
+
+std::string_view phaseName(Phase p) {
+  switch (p) {
+    case Phase::Incline:
+      return "incline";
+    case Phase::Traction:
+      return "traction";
+    case Phase::Kick:
+      return "kick";
+    case Phase::WrapUp:
+      return "wrap-up";
+    case Phase::Return:
+      return "return";
+  }
+  return "?";
+}
+
+std::string_view refusalName(KickRefusal r) {
+  switch (r) {
+    case KickRefusal::None:
+      return "none";
+    case KickRefusal::Geometry:
+      return "geometry";
+    case KickRefusal::Unreachable:
+      return "unreachable";
+    case KickRefusal::ComMargin:
+      return "com-margin";
+    case KickRefusal::FootCollision:
+      return "foot-collision";
+    case KickRefusal::GroundContact:
+      return "ground-contact";
+    case KickRefusal::JointSpeed:
+      return "joint-speed";
+    case KickRefusal::ContactMiss:
+      return "contact-miss";
+    case KickRefusal::TooLong:
+      return "too-long";
+  }
+  return "?";
+}
+
+KickShape defaultShape(const KickConfig& config) {
+  KickShape s;
+  s.startOffsetAlongKUpM = config.startOffsetAlongKUpM;
+  s.endOffsetAlongKUpM = config.endOffsetAlongKUpM;
+  return s;
+}
+
+namespace {
+
+constexpr double kCycleS = motion::kCycleS;
+/// Requirements the issue sets on an executed kick.
+constexpr double kContactToleranceM = 0.002;
+constexpr double kNormalToleranceRad = 0.5 * 3.14159265358979 / 180.0;
+/// The swing sole may graze the ground by this much at the ends of its swing (numerics).
+constexpr double kGroundToleranceM = 1e-4;
+
+std::size_t ticksFor(double seconds) {
+  return static_cast<std::size_t>(std::max(1.0, std::round(seconds / kCycleS)));
+}
+
+/// A pose blended from a to b by s ∈ [0, 1] (position lerp, rotation slerp).
+Isometry3d blend(const Isometry3d& a, const Isometry3d& b, double sPosition, double sRotation) {
+  Isometry3d out = Isometry3d::Identity();
+  out.translation() = a.translation() + sPosition * (b.translation() - a.translation());
+  const Eigen::Quaterniond qa(a.linear());
+  const Eigen::Quaterniond qb(b.linear());
+  out.linear() = qa.slerp(sRotation, qb).toRotationMatrix();
+  return out;
+}
+
+/// 16 s²(1 − s)²: a bump from 0 to 1 and back with zero slope at both ends.
+double bump(double s) { return 16.0 * s * s * (1.0 - s) * (1.0 - s); }
+
+/// Everything fixed for one kick: the stand, the feet, who supports, the CoM target.
+struct KickFrame {
+  const motion::MotionConfig& motion;
+  const KickConfig& config;
+  Side swing;
+  Side support;
+  Isometry3d torsoAtStand;  // torso in {R}
+  Isometry3d supportSole;   // in {R}, fixed
+  Isometry3d swingSoleAtStand;
+  Vector3d comTarget;             // in {R}, on the ground
+  Eigen::Matrix3d torsoRotation;  // in single support
+  double torsoHeightM = 0.0;
+};
+
+/// The robot's pose for a torso pose and both soles, by the coupled leg IK.
+struct Pose {
+  JointAngles q;
+  Isometry3d torso;
+  bool reachable = false;
+  double missM = 0.0;
+  std::string why;  // filled only when unreachable and asked for
+  double swingYawErrorRad = 0.0;
+};
+
+Pose legsFor(const KickFrame& f, const Isometry3d& torso, const Isometry3d& swingSole,
+             bool explain) {
+  Pose p;
+  p.torso = torso;
+  p.q = f.motion.stand.postureRad;
+  const Isometry3d inv = torso.inverse(Eigen::Isometry);
+  const Isometry3d left = inv * (f.swing == Side::Left ? swingSole : f.supportSole);
+  const Isometry3d right = inv * (f.swing == Side::Right ? swingSole : f.supportSole);
+  const kin::LegsIkResult legs =
+      kin::solveLegsIk(f.motion.model, f.motion.limits, left, right, f.support);
+  legs.writeTo(p.q);
+  p.reachable = legs.reachable();
+  p.swingYawErrorRad = legs.otherLeg.soleYawErrorRad;
+  if (!p.reachable) {
+    const kin::LegIkResult& bad = legs.supportLeg.reachable() ? legs.otherLeg : legs.supportLeg;
+    p.missM = std::max(bad.positionErrorM, 1e-4) + bad.limitExcessRad * 0.05;
+    if (explain) {
+      p.why = kin::describe(bad, legs.supportLeg.reachable() ? f.swing : f.support);
+    }
+  }
+  return p;
+}
+
+/// Single support: the torso (rotation and height fixed) shifted until the CoM is on target.
+Pose balancedPose(const KickFrame& f, const Isometry3d& swingSole, Eigen::Vector2d& torsoXY,
+                  bool explain) {
+  Pose p;
+  for (int it = 0; it < 40; ++it) {
+    Isometry3d torso = Isometry3d::Identity();
+    torso.linear() = f.torsoRotation;
+    torso.translation() = Vector3d(torsoXY.x(), torsoXY.y(), f.torsoHeightM);
+    p = legsFor(f, torso, swingSole, explain);
+    const Vector3d com = torso * kin::comInTorso(f.motion.model, p.q);
+    const Eigen::Vector2d err = com.head<2>() - f.comTarget.head<2>();
+    if (err.norm() < 1e-7) break;
+    torsoXY -= err;  // the torso carries most of the mass: a contraction
+  }
+  return p;
+}
+
+/// The state of a trajectory being built and judged.
+struct Builder {
+  const KickFrame& f;
+  std::size_t stride;
+  bool keep;  // build the trajectory and the path (the verifying pass), not just the figures
+  KickPlanResult& out;
+  std::size_t tick = 0;
+  JointAngles last;
+  bool haveLast = false;
+
+  bool failed() const { return out.reason != KickRefusal::None; }
+
+  void refuse(KickRefusal r, std::string text, double missM) {
+    if (failed()) return;
+    out.reason = r;
+    out.message = std::move(text);
+    out.kick.diagnostics.score = -1.0 - missM;
+  }
+
+  /// Records one tick's pose; `singleSupport` turns on the balance and clearance checks.
+  void add(const Pose& p, Phase phase, bool singleSupport, bool midSwing) {
+    if (failed()) return;
+    KickDiagnostics& d = out.kick.diagnostics;
+    const bool judged = tick % stride == 0 || !midSwing;
+    if (judged && !p.reachable) {
+      refuse(KickRefusal::Unreachable,
+             fmt::format("{} at t = {:.3f} s: {}", phaseName(phase),
+                         static_cast<double>(tick) * kCycleS,
+                         p.why.empty() ? "a leg cannot reach its sole" : p.why),
+             p.missM);
+      return;
+    }
+    const kin::RobotModel& m = f.motion.model;
+    if (judged) {
+      for (std::size_t i = lola::index(lola::Joint::LHipYawPitch);
+           i <= lola::index(lola::Joint::RAnkleRoll); ++i) {
+        const auto& l = f.motion.limits[i];
+        const double slack = std::min(p.q[i] - l.minRad, l.maxRad - p.q[i]);
+        if (slack < d.minJointSlackRad) {
+          d.minJointSlackRad = slack;
+          d.tightestJoint = static_cast<lola::Joint>(i);
+        }
+      }
+    }
+    if (judged && singleSupport) {
+      const Vector3d com = p.torso * kin::comInTorso(m, p.q);
+      const Vector3d inSole = f.supportSole.inverse(Eigen::Isometry) * com;
+      d.minComMarginM =
+          std::min(d.minComMarginM, kin::soleEdgeMarginM(m.sole, f.support, inSole.head<2>()));
+      const Isometry3d swingActual =
+          p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
+      d.minSoleGapM =
+          std::min(d.minSoleGapM, soleGapM(m.sole, f.support, f.supportSole, f.swing, swingActual));
+      if (midSwing) {
+        d.minGroundClearanceM =
+            std::min(d.minGroundClearanceM, soleHeightAboveGroundM(m.sole, f.swing, swingActual));
+      }
+    }
+    if (haveLast) {
+      for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+        const double allowed =
+            f.motion.safety.speedFraction * f.motion.limits[i].speedRadPerS * kCycleS;
+        const double ratio = std::abs(p.q[i] - last[i]) / allowed;
+        if (ratio > d.maxSpeedRatio) {
+          d.maxSpeedRatio = ratio;
+          d.fastestJoint = static_cast<lola::Joint>(i);
+        }
+      }
+    }
+    last = p.q;
+    haveLast = true;
+    if (keep) {
+      if (!out.kick.trajectory->push(p.q)) {
+        refuse(KickRefusal::TooLong,
+               fmt::format("the kick needs more than {} ticks", motion::JointTrajectory::kCapacity),
+               0.0);
+        return;
+      }
+      const Isometry3d swingActual =
+          p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
+      out.kick.contactPointPathInRobot.push_back(swingActual *
+                                                 out.kick.geometry.footContact.contactInSoleM);
+    }
+    ++tick;
+  }
+};
+
+/// Builds and judges the whole kick once, with the swing sole's contact offset `offsetInRobot`
+/// (R_sole · ˢp_c) used to place the sole on the contact point's path.
+void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool keep,
+               const Vector3d& offsetInRobot, const Eigen::Matrix3d& swingRotation) {
+  KickDiagnostics& d = out.kick.diagnostics;
+  d = KickDiagnostics{};
+  d.minComMarginM = d.minSoleGapM = d.minGroundClearanceM = d.minJointSlackRad =
+      std::numeric_limits<double>::max();
+  d.maxSpeedRatio = 0.0;
+  out.reason = KickRefusal::None;
+  out.message.clear();
+  if (keep) {
+    out.kick.trajectory->clear();
+    out.kick.contactPointPathInRobot.clear();
+  }
+  Builder b{f, stride, keep, out, 0, {}, false};
+  const KickGeometryPlan& g = out.kick.geometry;
+  const bool explain = stride == 1;
+
+  Eigen::Vector2d torsoXY = f.torsoAtStand.translation().head<2>();
+  // The single-support torso with the swing foot still at its stand place: where incline ends.
+  const Pose settled = balancedPose(f, f.swingSoleAtStand, torsoXY, explain);
+
+  Isometry3d swingStart = Isometry3d::Identity();
+  swingStart.linear() = swingRotation;
+  swingStart.translation() = g.startInRobotM - offsetInRobot;
+  Isometry3d swingEnd = swingStart;
+  swingEnd.translation() = g.endInRobotM - offsetInRobot;
+
+  const KickConfig& c = f.config;
+  const std::size_t nIncline = ticksFor(c.inclineS);
+  const std::size_t nTraction = ticksFor(c.tractionS);
+  const std::size_t nToContact = ticksFor(g.segments.toContactS);
+  const std::size_t nAfter = ticksFor(g.segments.afterContactS);
+  const std::size_t nWrap = ticksFor(c.wrapUpS);
+  const double lift = std::max(0.0, c.footClearanceM * 2.0);  // extra height mid-traction
+
+  // Tick 0: the stand itself.
+  Pose stand;
+  stand.q = f.motion.stand.postureRad;
+  stand.torso = f.torsoAtStand;
+  stand.reachable = true;
+  d.phaseStart[static_cast<std::size_t>(Phase::Incline)] = b.tick;
+  b.add(stand, Phase::Incline, false, false);
+
+  // Incline: torso from the stand to the settled single-support pose, both feet down.
+  for (std::size_t i = 1; i <= nIncline && !b.failed(); ++i) {
+    const double s = motion::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
+    b.add(legsFor(f, blend(f.torsoAtStand, settled.torso, s, s), f.swingSoleAtStand, explain),
+          Phase::Incline, i == nIncline, false);
+  }
+  // Traction: the swing sole from the ground to p_Rc,0 (lifting first, turning later).
+  d.phaseStart[static_cast<std::size_t>(Phase::Traction)] = b.tick;
+  for (std::size_t i = 1; i <= nTraction && !b.failed(); ++i) {
+    const double s = static_cast<double>(i) / static_cast<double>(nTraction);
+    Isometry3d sole = blend(f.swingSoleAtStand, swingStart, motion::minimumJerk(s),
+                            motion::minimumJerk(std::clamp((s - 0.25) / 0.75, 0.0, 1.0)));
+    sole.translation().z() += lift * bump(s);
+    b.add(balancedPose(f, sole, torsoXY, explain), Phase::Traction, true, true);
+  }
+  // Kick: the contact point along q1 then q2; the sole keeps its orientation.
+  d.phaseStart[static_cast<std::size_t>(Phase::Kick)] = b.tick;
+  for (std::size_t i = 1; i <= nToContact + nAfter && !b.failed(); ++i) {
+    const double t =
+        i <= nToContact
+            ? g.segments.toContactS * static_cast<double>(i) / static_cast<double>(nToContact)
+            : g.segments.toContactS + g.segments.afterContactS *
+                                          static_cast<double>(i - nToContact) /
+                                          static_cast<double>(nAfter);
+    Isometry3d sole = swingStart;
+    sole.translation() = positionAt(g.segments, t) - offsetInRobot;
+    const Pose p = balancedPose(f, sole, torsoXY, explain);
+    if (i == nToContact) {
+      d.contactTick = b.tick;
+      d.swingYawErrorRad = p.swingYawErrorRad;
+      const Isometry3d actual =
+          p.torso * kin::soleInTorso(f.motion.model, f.swing, kin::legAngles(p.q, f.swing));
+      const FootContact fc = solveFootContact(c.contour, f.swing, actual.linear(),
+                                              g.kickDirectionInRobot, c.contactHeightAboveSoleM);
+      if (fc.ok()) {
+        d.contactErrorM = (actual * fc.contactInSoleM - g.ballContactInRobotM).norm();
+        d.contactNormalErrorRad = fc.normalToKickRad;
+      } else {
+        d.contactErrorM = 1.0;
+        d.contactNormalErrorRad = 3.14159265358979;
+      }
+    }
+    b.add(p, Phase::Kick, true, true);
+  }
+  // Wrap-up: the swing sole back down to its stand place.
+  d.phaseStart[static_cast<std::size_t>(Phase::WrapUp)] = b.tick;
+  for (std::size_t i = 1; i <= nWrap && !b.failed(); ++i) {
+    const double s = static_cast<double>(i) / static_cast<double>(nWrap);
+    Isometry3d sole = blend(swingEnd, f.swingSoleAtStand, motion::minimumJerk(s),
+                            motion::minimumJerk(std::clamp(s / 0.75, 0.0, 1.0)));
+    sole.translation().z() += lift * bump(s);
+    b.add(balancedPose(f, sole, torsoXY, explain), Phase::WrapUp, true, i < nWrap);
+  }
+  // Return: the torso back to the stand, both feet down.
+  d.phaseStart[static_cast<std::size_t>(Phase::Return)] = b.tick;
+  Isometry3d settledTorso = settled.torso;
+  settledTorso.translation().head<2>() = torsoXY;  // where wrap-up left it (≈ settledXY)
+  for (std::size_t i = 1; i <= nIncline && !b.failed(); ++i) {
+    const double s = motion::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
+    Pose p = i == nIncline ? stand
+                           : legsFor(f, blend(settledTorso, f.torsoAtStand, s, s),
+                                     f.swingSoleAtStand, explain);
+    b.add(p, Phase::Return, false, false);
+  }
+  d.ticks = b.tick;
+  d.contactSpeedMps = g.contactSpeedMps;
+  if (b.failed()) return;
+
+  // Judge the figures against the requirements; the score is the smallest normalised margin.
+  const double comSlack = d.minComMarginM - c.comMarginM;
+  const double gapSlack = d.minSoleGapM - c.footClearanceM;
+  const double groundSlack = d.minGroundClearanceM + kGroundToleranceM;
+  const double speedSlack = 0.02 * (1.0 - d.maxSpeedRatio);  // 2 cm per 100 % of the speed
+  const double jointSlack = 0.05 * d.minJointSlackRad;       // 5 cm per rad
+  const double contactSlack =
+      0.25 * std::min(kContactToleranceM - d.contactErrorM,
+                      0.01 * (kNormalToleranceRad - d.contactNormalErrorRad));
+  d.score = std::min({comSlack, gapSlack, groundSlack, speedSlack, jointSlack, contactSlack});
+  if (comSlack < 0.0) {
+    out.reason = KickRefusal::ComMargin;
+    out.message =
+        fmt::format("the CoM comes {:.1f} mm from the support sole's edge (needs {:.1f} mm)",
+                    d.minComMarginM * 1e3, c.comMarginM * 1e3);
+  } else if (gapSlack < 0.0) {
+    out.reason = KickRefusal::FootCollision;
+    out.message = fmt::format("the soles come {:.1f} mm apart (needs {:.1f} mm)",
+                              d.minSoleGapM * 1e3, c.footClearanceM * 1e3);
+  } else if (groundSlack < 0.0) {
+    out.reason = KickRefusal::GroundContact;
+    out.message =
+        fmt::format("the swing sole dips {:.1f} mm into the ground", -d.minGroundClearanceM * 1e3);
+  } else if (d.maxSpeedRatio > 1.0) {
+    out.reason = KickRefusal::JointSpeed;
+    out.message = fmt::format("{} would move at {:.0f} % of its allowed speed",
+                              lola::name(d.fastestJoint), d.maxSpeedRatio * 100.0);
+  } else if (contactSlack < 0.0) {
+    out.reason = KickRefusal::ContactMiss;
+    out.message =
+        fmt::format("the foot meets the ball {:.2f} mm from p_Bc with its normal {:.2f}° off K",
+                    d.contactErrorM * 1e3, d.contactNormalErrorRad * 180.0 / 3.14159265358979);
+  }
+}
+
+}  // namespace
+
+KickPlanResult evaluateKick(const motion::MotionConfig& motion, const KickConfig& config,
+                            const KickRequest& request, const KickShape& shape,
+                            std::size_t stride) {
+  KickPlanResult out;
+  out.kick.shape = shape;
+  const kin::RobotModel& m = motion.model;
+
+  // The geometry (θ, leg, p_Bc, cubics) for this shape's via points, contact solved flat first.
+  KickFreeParameters free = defaultFreeParameters(config, m.stand.feetApartM);
+  free.startOffsetAlongKUpM = shape.startOffsetAlongKUpM;
+  free.endOffsetAlongKUpM = shape.endOffsetAlongKUpM;
+  // Whole ticks to contact and after it, so that a tick lands on t_k.
+  free.toContactS = static_cast<double>(ticksFor(config.toContactS)) * kCycleS;
+  free.afterContactS = static_cast<double>(ticksFor(config.afterContactS)) * kCycleS;
+  const Side swing = kickingLeg(request.ballInRobotM);
+  const double s = kin::sideSign(swing);
+  // Roll positive lifts the inner edge: for the right foot (inner side +y) that is a roll about
+  // −x, so the sign follows the side.
+  const Eigen::Matrix3d swingRotation =
+      kin::rotZ(0.0) * kin::rotY(shape.swingPitchRad) * kin::rotX(s * shape.swingRollRad);
+  free.swingSoleRotationInRobot = swingRotation;
+  const KickGeometryResult geometry =
+      planKickGeometry(config, request.ballInRobotM, request.targetInRobotM, free);
+  if (!geometry.ok()) {
+    out.reason = KickRefusal::Geometry;
+    out.message = fmt::format("{}: {}", reasonName(geometry.reason), geometry.message);
+    out.kick.diagnostics.score = -10.0;
+    return out;
+  }
+  out.kick.geometry = geometry.plan;
+  out.kick.supportLeg = kin::otherSide(swing);
+
+  const JointAngles& stand = motion.stand.postureRad;
+  const Isometry3d torsoAtStand = kin::robotFrameInTorso(m, stand).inverse(Eigen::Isometry);
+  KickFrame f{motion,
+              config,
+              swing,
+              kin::otherSide(swing),
+              torsoAtStand,
+              Isometry3d::Identity(),
+              Isometry3d::Identity(),
+              Vector3d::Zero(),
+              Eigen::Matrix3d::Identity(),
+              0.0};
+  f.supportSole = torsoAtStand * kin::soleInTorso(m, f.support, kin::legAngles(stand, f.support));
+  f.swingSoleAtStand = torsoAtStand * kin::soleInTorso(m, f.swing, kin::legAngles(stand, f.swing));
+  const Eigen::Vector2d centre = m.sole.centreInSoleM(f.support);
+  const double inward =
+      -kin::sideSign(f.support);  // toward the swing foot, in the support sole's y
+  f.comTarget = f.supportSole * Vector3d(centre.x() + shape.comForwardM,
+                                         centre.y() + inward * shape.comInwardM, 0.0);
+  f.comTarget.z() = 0.0;
+  // Leaning over the support leg: its top toward the support side, i.e. a roll of −sign·lean.
+  f.torsoRotation = kin::rotY(shape.torsoPitchRad) *
+                    kin::rotX(-kin::sideSign(f.support) * shape.torsoLeanRad) *
+                    torsoAtStand.linear();
+  f.torsoHeightM = torsoAtStand.translation().z() - shape.hipDropM;
+
+  if (stride == 1) out.kick.trajectory = std::make_unique<motion::JointTrajectory>();
+  const bool keep = stride == 1;
+  // The contact offset: start from the flat-foot solve, then twice from the orientation the
+  // legs actually give the swing sole at t_k (the shared HipYawPitch costs it some yaw).
+  Vector3d offset = swingRotation * out.kick.geometry.footContact.contactInSoleM;
+  for (int pass = 0; pass < 3; ++pass) {
+    buildKick(f, out, stride, keep && pass == 2, offset, swingRotation);
+    if (keep && pass == 2) break;  // the trajectory is built with this offset: keep them together
+    if (out.reason == KickRefusal::Unreachable || out.reason == KickRefusal::TooLong) break;
+    // Where is the sole at contact, and which contour point faces K in that orientation?
+    Eigen::Vector2d xy = torsoAtStand.translation().head<2>();
+    Isometry3d sole = Isometry3d::Identity();
+    sole.linear() = swingRotation;
+    sole.translation() = out.kick.geometry.ballContactInRobotM - offset;
+    const Pose p = balancedPose(f, sole, xy, false);
+    const Isometry3d actual = p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
+    const FootContact fc =
+        solveFootContact(config.contour, f.swing, actual.linear(),
+                         out.kick.geometry.kickDirectionInRobot, config.contactHeightAboveSoleM);
+    if (!fc.ok()) break;
+    out.kick.geometry.footContact = fc;
+    offset = actual.linear() * fc.contactInSoleM;
+    if (!keep && pass == 1) break;  // while searching, two passes are enough to rank shapes
+  }
+  if (!out.ok()) out.kick.trajectory.reset();
+  return out;
+}
+
+}  // namespace naokick::kick

@@ -1,0 +1,150 @@
+#include "kick_commands.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "naokick/config/joint_limits.hpp"
+#include "naokick/kick/kick_geometry.hpp"
+#include "naokick/kick/whole_body_kick.hpp"
+#include "number_list.hpp"
+
+namespace naokick::tool {
+namespace {
+
+struct KickOptions {
+  std::string configDir = config::defaultConfigDir().string();
+  bool json = false;
+  std::string ball;
+  std::string target;
+  std::string goal;
+  std::string csv;
+};
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json rows(const kick::CubicCoefficients& c) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < 4; ++i) out.push_back({c(i, 0), c(i, 1), c(i, 2)});
+  return out;
+}
+
+int runPlanKick(const KickOptions& o) {
+  const auto motion = std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(o.configDir));
+  const kick::KickConfig config = kick::loadKickConfig(std::filesystem::path(o.configDir) / "kick.yaml");
+  const std::vector<double> b = parseNumberList(o.ball, 2, "--ball (x,y in m, {R})");
+  kick::KickRequest request;
+  request.ballInRobotM = Eigen::Vector3d(b[0], b[1], config.ballRadiusM);
+  if (!o.goal.empty()) {
+    const std::vector<double> g = parseNumberList(o.goal, 4, "--goal (x1,y1,x2,y2 of the posts in m)");
+    kick::GoalPostsInRobot goal;
+    goal.postAM = Eigen::Vector2d(g[0], g[1]);
+    goal.postBM = Eigen::Vector2d(g[2], g[3]);
+    request.targetInRobotM =
+        kick::goalTarget(goal, kick::kickingLeg(request.ballInRobotM), config.goalTargetInsetFraction);
+  } else {
+    const std::vector<double> t = parseNumberList(o.target, 2, "--target (x,y in m, {R})");
+    request.targetInRobotM = Eigen::Vector3d(t[0], t[1], config.ballRadiusM);
+  }
+
+  const kick::KickPlanResult r = kick::planKick(*motion, config, request);
+  const kick::KickGeometryPlan& g = r.kick.geometry;
+  const kick::KickDiagnostics& d = r.kick.diagnostics;
+  const auto& seg = g.segments;
+  nlohmann::json j = {
+      {"leg", g.kickingLeg == kick::Side::Left ? "left" : "right"},
+      {"theta", g.thetaRad},
+      {"theta_deg", g.thetaRad * 180.0 / 3.14159265358979},
+      {"ball", vec(request.ballInRobotM)},
+      {"target", vec(request.targetInRobotM)},
+      {"ball_contact", vec(g.ballContactInRobotM)},
+      {"foot_contact", vec(g.footContactAtStandInRobotM)},
+      {"foot_contact_in_sole", vec(g.footContact.contactInSoleM)},
+      {"p0", vec(g.startInRobotM)},
+      {"pk", vec(g.contactInRobotM)},
+      {"pf", vec(g.endInRobotM)},
+      {"t_k", seg.toContactS},
+      {"t_f", seg.afterContactS},
+      {"q1", rows(seg.q1)},
+      {"q2", rows(seg.q2)},
+      {"contact_speed", g.contactSpeedMps},
+      {"reachable", r.ok()},
+      {"reason", kick::refusalName(r.reason)},
+      {"message", r.message},
+      {"min_com_margin_m", d.minComMarginM},
+      {"min_sole_gap_m", d.minSoleGapM},
+      {"min_ground_clearance_m", d.minGroundClearanceM},
+      {"min_joint_slack_rad", d.minJointSlackRad},
+      {"tightest_joint", lola::name(d.tightestJoint)},
+      {"max_speed_ratio", d.maxSpeedRatio},
+      {"fastest_joint", lola::name(d.fastestJoint)},
+      {"contact_error_m", d.contactErrorM},
+      {"contact_normal_error_deg", d.contactNormalErrorRad * 180.0 / 3.14159265358979},
+      {"ticks", d.ticks},
+      {"score", d.score},
+      {"shape",
+       {{"com_forward_m", r.kick.shape.comForwardM},
+        {"com_inward_m", r.kick.shape.comInwardM},
+        {"torso_lean_rad", r.kick.shape.torsoLeanRad},
+        {"torso_pitch_rad", r.kick.shape.torsoPitchRad},
+        {"hip_drop_m", r.kick.shape.hipDropM},
+        {"swing_roll_rad", r.kick.shape.swingRollRad},
+        {"swing_pitch_rad", r.kick.shape.swingPitchRad}}},
+  };
+  if (r.offsetFound) j["suggested_offset_m"] = {r.suggestedOffsetM.x(), r.suggestedOffsetM.y()};
+
+  if (!o.csv.empty()) {
+    std::ofstream csv(o.csv);
+    if (!csv) throw UsageError(fmt::format("cannot write --csv file '{}'", o.csv));
+    csv << "t_s,segment,x_m,y_m,z_m\n";
+    const int n = 100;
+    for (int i = 0; i <= n; ++i) {
+      const double t = seg.durationS() * i / n;
+      const Eigen::Vector3d p = kick::positionAt(seg, t);
+      csv << fmt::format("{:.5f},{},{:.6f},{:.6f},{:.6f}\n", t, t <= seg.toContactS ? "q1" : "q2", p.x(), p.y(),
+                         p.z());
+    }
+  }
+
+  if (o.json) {
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << fmt::format(
+        "kick {} toward ({:.3f}, {:.3f}): theta {:.2f} deg, {} leg\n"
+        "  ball contact p_Bc {} ; foot contact (sole frame) {}\n"
+        "  p0 {}  pk {}  pf {}  t_k {:.3f} s  t_f {:.3f} s  contact speed {:.2f} m/s\n"
+        "  {}: {}\n"
+        "  smallest margins: CoM {:.1f} mm, soles {:.1f} mm, ground {:.1f} mm, joint {:.3f} rad ({}), "
+        "speed {:.0f} % ({})\n",
+        j["ball"].dump(), request.targetInRobotM.x(), request.targetInRobotM.y(), j["theta_deg"].get<double>(),
+        j["leg"].get<std::string>(), j["ball_contact"].dump(), j["foot_contact_in_sole"].dump(), j["p0"].dump(),
+        j["pk"].dump(), j["pf"].dump(), seg.toContactS, seg.afterContactS, g.contactSpeedMps,
+        r.ok() ? "executable" : "refused", r.ok() ? "every pose checked" : r.message, d.minComMarginM * 1e3,
+        d.minSoleGapM * 1e3, d.minGroundClearanceM * 1e3, d.minJointSlackRad, lola::name(d.tightestJoint),
+        d.maxSpeedRatio * 100.0, lola::name(d.fastestJoint));
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addKickCommands(CLI::App& app, std::function<int()>& run) {
+  auto o = std::make_shared<KickOptions>();
+  CLI::App* cmd = app.add_subcommand("plan-kick", "plan the paper's kick (KMGS) for a ball and a target in {R}");
+  cmd->add_option("--ball", o->ball, "ball centre x,y in {R}, m")->required();
+  auto* target = cmd->add_option("--target", o->target, "target x,y in {R}, m");
+  auto* goal = cmd->add_option("--goal", o->goal, "goal posts x1,y1,x2,y2 in {R}, m (instead of --target)");
+  target->excludes(goal);
+  cmd->add_option("--csv", o->csv, "write the contact point's path (q1, q2) as CSV");
+  cmd->add_flag("--json", o->json, "machine-readable output");
+  cmd->add_option("--config", o->configDir, "config folder")->capture_default_str();
+  cmd->callback([o, &run, target, goal] {
+    if (target->count() == 0 && goal->count() == 0) throw CLI::ValidationError("plan-kick", "give --target or --goal");
+    run = [o] { return runPlanKick(*o); };
+  });
+}
+
+}  // namespace naokick::tool
