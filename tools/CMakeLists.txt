@@ -4,5 +4,6 @@ add_executable(naokick-tool
   naokick_tool/number_list.cpp
   naokick_tool/kinematics_commands.cpp
   naokick_tool/kick_commands.cpp
+  naokick_tool/path_plot.cpp
 )
-target_link_libraries(naokick-tool PRIVATE naokick::motion naokick::kick CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(naokick-tool PRIVATE naokick::motion naokick::kick CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt ${OpenCV_LIBS})

@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "event_log.hpp"
+#include "kick_setup.hpp"
 #include "naokick/config/joint_limits.hpp"
 #include "naokick/motion/motion_config.hpp"
 #include "run_loop.hpp"
@@ -47,13 +48,27 @@ int main(int argc, char** argv) {
   std::string reportPath;
   bool stand = false;
   std::uint64_t maxFrames = 0;
+  app::KickArguments kickArgs;
+  bool once = false;
   cli.add_option("--lola", socketPath, "LoLA socket path")->capture_default_str();
   cli.add_option("--config", configDir, "folder with joints.yaml and motion.yaml")->capture_default_str();
   cli.add_flag("--stand", stand, "stand up at once instead of waiting for a chest-button press");
   cli.add_option("--record", recordPath, "record every sensor and actuator frame to this frame log");
   cli.add_option("--report", reportPath, "write the run's report as JSON here");
   cli.add_option("--max-frames", maxFrames, "sit down and exit after this many frames (0: never)");
+  auto* kickBall = cli.add_option("--kick-ball", kickArgs.ball, "kick the ball at x,y in {R} (m) once standing");
+  auto* kickTarget = cli.add_option("--kick-target", kickArgs.target, "toward the target x,y in {R} (m)");
+  auto* kickGoal = cli.add_option("--kick-goal", kickArgs.goal,
+                                  "toward the goal with posts x1,y1,x2,y2 in {R} (m), target by the paper's rule");
+  kickTarget->excludes(kickGoal);
+  kickTarget->needs(kickBall);
+  kickGoal->needs(kickBall);
+  cli.add_flag("--once", once, "after standing (and the kick, if any) sit down and exit");
   CLI11_PARSE(cli, argc, argv);
+  if (kickBall->count() > 0 && kickTarget->count() == 0 && kickGoal->count() == 0) {
+    spdlog::error("--kick-ball needs --kick-target or --kick-goal");
+    return 2;
+  }
 
   // Configure: every config error is found before any stiffness is set.
   motion::MotionConfig cfg;
@@ -62,6 +77,18 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     spdlog::error("config: {}", e.what());
     return 2;
+  }
+
+  // Plan the kick before anything moves: a refused plan is reported and the robot just stands.
+  app::PlannedKick kick;
+  if (kickArgs.requested()) {
+    try {
+      kick = app::planRequestedKick(kickArgs, cfg, configDir);
+    } catch (const std::exception& e) {
+      spdlog::error("kick: {}", e.what());
+      return 2;
+    }
+    spdlog::info("{}", kick.text);
   }
 
   std::unique_ptr<lola::FrameLogWriter> recorder;
@@ -79,6 +106,10 @@ int main(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);  // a closed socket is an error code, not a death
 
   auto module = std::make_unique<motion::MotionModule>(cfg);
+  if (kick.trajectory && !module->joinsStand(*kick.trajectory)) {
+    spdlog::error("kick: the planned trajectory does not start and end on the stand posture; not played");
+    kick.trajectory.reset();
+  }
   auto report = std::make_unique<app::LoopReport>();
   lola::Client client(socketPath);
   spdlog::info("naokick: waiting for LoLA at {} (stiffness 0 until {})", socketPath,
@@ -90,6 +121,8 @@ int main(int argc, char** argv) {
     options.recorder = recorder.get();
     options.stop = &gStop;
     options.maxFrames = maxFrames;
+    options.kick = kick.trajectory.get();
+    options.once = once;
     app::runLoop(client, *module, events, options, *report);
   }
   recorder.reset();  // flushes
@@ -121,7 +154,9 @@ int main(int argc, char** argv) {
         {"safety", {{"clamped", sc.clamped}, {"rate_limited", sc.rateLimited},
                     {"non_finite", sc.nonFinite}, {"stiffness_limited", sc.stiffnessLimited}}},
         {"exit", reasonName(report->reason)},
+        {"kicks_played", module->playsCompleted()},
     };
+    if (kickArgs.requested()) j["kick"] = kick.summary;
     std::ofstream(reportPath) << j.dump(2) << "\n";
   }
   return report->reason == app::ExitReason::Finished ? 0 : 1;

@@ -14,6 +14,7 @@ void runLoop(lola::Client& client, motion::MotionModule& module, EventLog& event
   lola::FrameBuffer out;
   motion::Requests requests;
   requests.stand = options.standAtStart;
+  requests.play = options.kick;
   Clock::time_point lostSince{};
   std::uint64_t frame = 0;
 
@@ -36,6 +37,12 @@ void runLoop(lola::Client& client, motion::MotionModule& module, EventLog& event
   for (;;) {
     requests.stop = options.stop != nullptr && options.stop->load(std::memory_order_relaxed);
     if (options.maxFrames != 0 && frame >= options.maxFrames) requests.stop = true;
+    // --once: the job is done when the kick has been played (or there is none) and the robot
+    // stands again.
+    if (options.once && module.state() == motion::State::Standing &&
+        (options.kick == nullptr || module.playsCompleted() > 0)) {
+      requests.stop = true;
+    }
     const motion::State before = module.state();
     const lola::ReceiveStatus status = client.receive(sensors);
     const auto t0 = Clock::now();

@@ -17,6 +17,8 @@ struct LoopOptions {
   lola::FrameLogWriter* recorder = nullptr;   // optional
   const std::atomic<bool>* stop = nullptr;    // set by SIGINT/SIGTERM
   std::uint64_t maxFrames = 0;                // 0: no limit; otherwise stop after this many
+  const motion::JointTrajectory* kick = nullptr;  // played once the robot stands
+  bool once = false;  // after the kick (or at once, if there is none) sit down and exit
 };
 
 enum class ExitReason : std::uint8_t { Finished, LostLoLAWhileStopping, EncodeFailed };

@@ -48,7 +48,9 @@ void SafetyFilter::apply(lola::ActuatorFrame& cmd) {
     const float lo = minF_[i];
     const float hi = maxF_[i];
     if (q < lo || q > hi) {
-      ++counters_.clamped;
+      // A float limit one rounding step outside is not worth counting: a config value right
+      // on its limit (LElbowRoll −0.0349) lands there; anything more is a motion's mistake.
+      if (q < lo - 1e-6F || q > hi + 1e-6F) ++counters_.clamped;
       q = std::clamp(q, lo, hi);
     }
     const float step = q - lastPosition_[i];

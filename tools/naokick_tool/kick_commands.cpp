@@ -11,6 +11,7 @@
 #include "naokick/kick/kick_geometry.hpp"
 #include "naokick/kick/whole_body_kick.hpp"
 #include "number_list.hpp"
+#include "path_plot.hpp"
 
 namespace naokick::tool {
 namespace {
@@ -22,6 +23,7 @@ struct KickOptions {
   std::string target;
   std::string goal;
   std::string csv;
+  std::string plot;
 };
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -109,6 +111,12 @@ int runPlanKick(const KickOptions& o) {
     }
   }
 
+  if (!o.plot.empty()) {
+    writePathPlot(seg, o.plot,
+                  fmt::format("Contact point path: ball ({:.2f}, {:.2f}) -> target ({:.2f}, {:.2f}), theta {:.2f} deg",
+                              request.ballInRobotM.x(), request.ballInRobotM.y(), request.targetInRobotM.x(),
+                              request.targetInRobotM.y(), j["theta_deg"].get<double>()));
+  }
   if (o.json) {
     std::cout << j.dump() << "\n";
   } else {
@@ -139,6 +147,7 @@ void addKickCommands(CLI::App& app, std::function<int()>& run) {
   auto* goal = cmd->add_option("--goal", o->goal, "goal posts x1,y1,x2,y2 in {R}, m (instead of --target)");
   target->excludes(goal);
   cmd->add_option("--csv", o->csv, "write the contact point's path (q1, q2) as CSV");
+  cmd->add_option("--plot", o->plot, "draw the contact point's path (the paper's Fig. 9) as PNG");
   cmd->add_flag("--json", o->json, "machine-readable output");
   cmd->add_option("--config", o->configDir, "config folder")->capture_default_str();
   cmd->callback([o, &run, target, goal] {

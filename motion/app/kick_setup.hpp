@@ -1,0 +1,33 @@
+#pragma once
+// Plans the kick asked for on the command line, before the loop starts: planning takes tens
+// of milliseconds, far more than a tick, so it never runs inside one.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "naokick/motion/joint_trajectory.hpp"
+#include "naokick/motion/motion_config.hpp"
+
+namespace naokick::app {
+
+struct KickArguments {
+  std::string ball;    // "x,y" in {R}
+  std::string target;  // "x,y" in {R}
+  std::string goal;    // "x1,y1,x2,y2": the two posts in {R}
+  bool requested() const { return !ball.empty(); }
+};
+
+struct PlannedKick {
+  std::unique_ptr<motion::JointTrajectory> trajectory;  // null when refused
+  nlohmann::json summary;                               // the plan or the refusal, for people and the report
+  std::string text;                                     // one paragraph for the terminal
+};
+
+/// Throws std::invalid_argument (bad numbers) or config::ConfigError (kick.yaml). Not real-time.
+PlannedKick planRequestedKick(const KickArguments& args, const motion::MotionConfig& motion,
+                              const std::string& configDir);
+
+}  // namespace naokick::app
