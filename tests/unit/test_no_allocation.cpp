@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
+#include <memory>
 #include <cstdlib>
 #include <new>
 
@@ -54,12 +56,20 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
   for (auto& s : body.robotConfig) s.assign("P0000073A03S83I00011");
   lola::SensorFrame decoded;
   lola::ActuatorFrame echoed;
+  // A planned trajectory (a knee dip) to play once standing: the kick's path through the tick.
+  auto dip = std::make_unique<motion::JointTrajectory>();
+  for (int k = 0; k < 300; ++k) {
+    motion::JointAngles q = cfg.stand.postureRad;
+    q[lola::Joint::RKneePitch] += 0.1 * std::sin(3.14159265358979 * k / 299.0);
+    dip->push(q);
+  }
+  const motion::Requests requests{.stand = false, .stop = false, .play = dip.get()};
 
   gAllocations = 0;
   gCounting = true;
   int frames = 0;
   for (; frames < 3000 && !module.finished(); ++frames) {
-    body.touch[0] = (frames == 10 || frames == 1000) ? 1.0F : 0.0F;
+    body.touch[0] = (frames == 10 || frames == 1200) ? 1.0F : 0.0F;
     // robot side: encode the sensor frame, deliver it in two short reads
     ASSERT_TRUE(lola::encodeSensor(body, sensorBytes));
     const auto bytes = sensorBytes.bytes();
@@ -72,7 +82,7 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
     reader.commit(bytes.size() - 300);
     ASSERT_EQ(reader.takeNewest(decoder, decoded), lola::TakeResult::Frame);
     // module side: the tick and the answer
-    const lola::ActuatorFrame& cmd = module.tick(decoded, {});
+    const lola::ActuatorFrame& cmd = module.tick(decoded, requests);
     ASSERT_TRUE(lola::encodeActuator(cmd, actuatorBytes));
     // robot side again: read the command
     ASSERT_TRUE(decoder.decodeActuator(actuatorBytes.bytes(), echoed).ok());
@@ -82,6 +92,7 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
   }
   gCounting = false;
   EXPECT_TRUE(module.finished()) << "stood up and sat down within " << frames << " frames";
+  EXPECT_EQ(module.playsCompleted(), 1U) << "the trajectory was played in between";
   EXPECT_GT(frames, 500);
   EXPECT_EQ(gAllocations.load(), 0U);
 }
