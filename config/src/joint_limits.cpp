@@ -21,7 +21,8 @@ JointLimits loadJointLimits(const std::filesystem::path& file) {
     l.minRad = j.number("min_rad", -3.2, 3.2);
     l.maxRad = j.number("max_rad", -3.2, 3.2);
     l.speedRadPerS = j.number("speed_radps", 0.01, 100.0);
-    if (l.minRad >= l.maxRad) j.fail(fmt::format("min_rad {} is not below max_rad {}", l.minRad, l.maxRad));
+    if (l.minRad >= l.maxRad)
+      j.fail(fmt::format("min_rad {} is not below max_rad {}", l.minRad, l.maxRad));
   }
   return limits;
 }

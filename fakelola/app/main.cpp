@@ -1,9 +1,9 @@
 // fakelola: a stand-in for the NAO v6's LoLA socket server, for running and testing the motion
 // module without a robot. See fakelola --help.
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <fstream>
 #include <iostream>
@@ -20,7 +20,8 @@
 namespace fl = naokick::fakelola;
 
 int main(int argc, char** argv) {
-  CLI::App app{"fakelola: a stand-in for the NAO v6's LoLA socket (83 Hz sensor frames over a Unix socket)"};
+  CLI::App app{
+      "fakelola: a stand-in for the NAO v6's LoLA socket (83 Hz sensor frames over a Unix socket)"};
   fl::ServerOptions server;
   std::string configDir = naokick::config::defaultConfigDir().string();
   std::string replayPath;
@@ -30,14 +31,19 @@ int main(int argc, char** argv) {
   bool loop = false;
 
   app.add_option("--socket", server.socketPath, "Unix socket to serve")->capture_default_str();
-  auto* echoOpt = app.add_flag("--echo", echo, "kinematic body that follows the commands (the default)");
-  auto* replayOpt = app.add_option("--replay", replayPath, "send the sensor frames of this frame log instead");
+  auto* echoOpt =
+      app.add_flag("--echo", echo, "kinematic body that follows the commands (the default)");
+  auto* replayOpt =
+      app.add_option("--replay", replayPath, "send the sensor frames of this frame log instead");
   replayOpt->excludes(echoOpt);
-  app.add_flag("--loop", loop, "with --replay: start again at the end instead of stopping")->needs(replayOpt);
+  app.add_flag("--loop", loop, "with --replay: start again at the end instead of stopping")
+      ->needs(replayOpt);
   app.add_option("--press-chest-at", chestPresses,
-                 "chest button pressed for frames FRAME..FRAME+9 (frames since the first client; repeatable)")
+                 "chest button pressed for frames FRAME..FRAME+9 (frames since the first client; "
+                 "repeatable)")
       ->excludes(replayOpt);
-  app.add_option("--record", server.recordPath, "write every frame sent and received to this frame log");
+  app.add_option("--record", server.recordPath,
+                 "write every frame sent and received to this frame log");
   app.add_option("--frames", server.maxFrames, "stop after sending this many frames (0: never)");
   app.add_flag("--exit-on-disconnect", server.exitOnDisconnect, "stop when the client goes away");
   app.add_option("--report", reportPath, "write the report as JSON to this file");

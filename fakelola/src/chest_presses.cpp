@@ -4,7 +4,8 @@
 
 namespace naokick::fakelola {
 
-ChestPresses::ChestPresses(std::vector<std::uint64_t> startFrames) : starts_(std::move(startFrames)) {
+ChestPresses::ChestPresses(std::vector<std::uint64_t> startFrames)
+    : starts_(std::move(startFrames)) {
   std::sort(starts_.begin(), starts_.end());
 }
 

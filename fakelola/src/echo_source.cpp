@@ -5,7 +5,9 @@
 namespace naokick::fakelola {
 
 EchoSource::EchoSource(const config::JointLimits& limits, ChestPresses presses)
-    : body_(limits, sittingPosition()), presses_(std::move(presses)), frame_(standingStillTemplate()) {
+    : body_(limits, sittingPosition()),
+      presses_(std::move(presses)),
+      frame_(standingStillTemplate()) {
   frame_.position = body_.position();
   frame_.stiffness = body_.stiffness();
 }
@@ -15,7 +17,8 @@ std::span<const char> EchoSource::nextFrame(std::uint64_t frame) {
   frame_.position = body_.position();
   frame_.stiffness = body_.stiffness();
   frame_.touch[static_cast<std::size_t>(lola::Touch::ChestButton)] = presses_.value(frame);
-  if (!lola::encodeSensor(frame_, buffer_)) return {};  // cannot happen: a sensor frame is 896 bytes
+  if (!lola::encodeSensor(frame_, buffer_))
+    return {};  // cannot happen: a sensor frame is 896 bytes
   return buffer_.bytes();
 }
 

@@ -9,8 +9,10 @@ namespace {
 
 std::vector<lola::LogRecord> readSensorRecords(const std::string& path) {
   auto records = lola::readFrameLog(path);  // throws naming the file
-  std::erase_if(records, [](const lola::LogRecord& r) { return r.direction != lola::Direction::Sensor; });
-  if (records.empty()) throw std::runtime_error(fmt::format("frame log '{}' holds no sensor frames", path));
+  std::erase_if(records,
+                [](const lola::LogRecord& r) { return r.direction != lola::Direction::Sensor; });
+  if (records.empty())
+    throw std::runtime_error(fmt::format("frame log '{}' holds no sensor frames", path));
   return records;
 }
 

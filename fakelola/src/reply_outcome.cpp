@@ -4,14 +4,22 @@ namespace naokick::fakelola {
 
 std::string_view outcomeName(ReplyOutcome o) {
   switch (o) {
-    case ReplyOutcome::Valid: return "valid";
-    case ReplyOutcome::WrongType: return "wrong_type";
-    case ReplyOutcome::WrongLength: return "wrong_length";
-    case ReplyOutcome::UnknownKey: return "unknown_key";
-    case ReplyOutcome::NaN: return "nan";
-    case ReplyOutcome::OutOfLimits: return "out_of_limits";
-    case ReplyOutcome::Malformed: return "malformed";
-    case ReplyOutcome::Count: break;
+    case ReplyOutcome::Valid:
+      return "valid";
+    case ReplyOutcome::WrongType:
+      return "wrong_type";
+    case ReplyOutcome::WrongLength:
+      return "wrong_length";
+    case ReplyOutcome::UnknownKey:
+      return "unknown_key";
+    case ReplyOutcome::NaN:
+      return "nan";
+    case ReplyOutcome::OutOfLimits:
+      return "out_of_limits";
+    case ReplyOutcome::Malformed:
+      return "malformed";
+    case ReplyOutcome::Count:
+      break;
   }
   return "malformed";
 }
@@ -19,12 +27,18 @@ std::string_view outcomeName(ReplyOutcome o) {
 ReplyOutcome outcomeOf(lola::DecodeFault fault) {
   using lola::DecodeFault;
   switch (fault) {
-    case DecodeFault::None: return ReplyOutcome::Valid;
-    case DecodeFault::WrongType: return ReplyOutcome::WrongType;
-    case DecodeFault::WrongLength: return ReplyOutcome::WrongLength;
-    case DecodeFault::UnknownKey: return ReplyOutcome::UnknownKey;
-    case DecodeFault::NonFinite: return ReplyOutcome::NaN;
-    default: return ReplyOutcome::Malformed;
+    case DecodeFault::None:
+      return ReplyOutcome::Valid;
+    case DecodeFault::WrongType:
+      return ReplyOutcome::WrongType;
+    case DecodeFault::WrongLength:
+      return ReplyOutcome::WrongLength;
+    case DecodeFault::UnknownKey:
+      return ReplyOutcome::UnknownKey;
+    case DecodeFault::NonFinite:
+      return ReplyOutcome::NaN;
+    default:
+      return ReplyOutcome::Malformed;
   }
 }
 

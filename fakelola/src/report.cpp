@@ -50,9 +50,11 @@ std::string toText(const Report& r) {
   std::string invalid;
   for (std::size_t i = 1; i < kReplyOutcomeCount; ++i) {
     if (r.replies.byOutcome[i] == 0) continue;
-    invalid += fmt::format(" {}={}", outcomeName(static_cast<ReplyOutcome>(i)), r.replies.byOutcome[i]);
+    invalid +=
+        fmt::format(" {}={}", outcomeName(static_cast<ReplyOutcome>(i)), r.replies.byOutcome[i]);
   }
-  if (r.replies.extraReplies > 0) invalid += fmt::format(" extra_replies={}", r.replies.extraReplies);
+  if (r.replies.extraReplies > 0)
+    invalid += fmt::format(" extra_replies={}", r.replies.extraReplies);
   if (invalid.empty()) invalid = " none";
   std::string s;
   s += fmt::format("fakelola ({}) stopped: {}\n", r.mode, r.stopReason);
@@ -60,15 +62,16 @@ std::string toText(const Report& r) {
                    r.replies.framesSent, r.clientsConnected, r.replies.repliesValid,
                    r.replies.missedCycles);
   s += fmt::format("  invalid:{}\n", invalid);
-  s += fmt::format("  reply latency us: p50 {:.0f}, p99 {:.0f}, max {:.0f}, mean {:.0f} ({} replies)\n",
-                   r.latencyUs.p50, r.latencyUs.p99, r.latencyUs.max, r.latencyUs.mean,
-                   r.latencyUs.count);
+  s += fmt::format(
+      "  reply latency us: p50 {:.0f}, p99 {:.0f}, max {:.0f}, mean {:.0f} ({} replies)\n",
+      r.latencyUs.p50, r.latencyUs.p99, r.latencyUs.max, r.latencyUs.mean, r.latencyUs.count);
   s += fmt::format("  send jitter us:   p50 {:.0f}, p99 {:.0f}, max {:.0f}\n", r.sendJitterUs.p50,
                    r.sendJitterUs.p99, r.sendJitterUs.max);
   if (r.sendsSkipped + r.deadlinesSkipped + r.recordDropped > 0) {
-    s += fmt::format("  sends skipped (client not reading) {}, deadlines skipped (fakelola late) {}, "
-                     "record dropped {}\n",
-                     r.sendsSkipped, r.deadlinesSkipped, r.recordDropped);
+    s += fmt::format(
+        "  sends skipped (client not reading) {}, deadlines skipped (fakelola late) {}, "
+        "record dropped {}\n",
+        r.sendsSkipped, r.deadlinesSkipped, r.recordDropped);
   }
   return s;
 }

@@ -39,7 +39,9 @@ void removeStaleSocket(const std::string& path) {
   }
   std::error_code ec;
   std::filesystem::remove(path, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot remove stale socket '{}': {}", path, ec.message()));
+  if (ec)
+    throw std::runtime_error(
+        fmt::format("cannot remove stale socket '{}': {}", path, ec.message()));
 }
 
 }  // namespace
@@ -59,8 +61,11 @@ struct Server::Impl {
     acceptor.open(stream_protocol(), ec);
     if (!ec) acceptor.bind(stream_protocol::endpoint(options.socketPath), ec);
     if (!ec) acceptor.listen(asio::socket_base::max_listen_connections, ec);
-    if (ec) throw std::runtime_error(fmt::format("cannot serve '{}': {}", options.socketPath, ec.message()));
-    if (!options.recordPath.empty()) recorder.emplace(options.recordPath);  // throws naming the file
+    if (ec)
+      throw std::runtime_error(
+          fmt::format("cannot serve '{}': {}", options.socketPath, ec.message()));
+    if (!options.recordPath.empty())
+      recorder.emplace(options.recordPath);  // throws naming the file
   }
 
   ~Impl() {
@@ -145,8 +150,8 @@ struct Server::Impl {
         source.command(stream.frame(), reply.keyMask);
       } else if (!warnedInvalid) {
         warnedInvalid = true;  // once: a faulty client would flood the log every 12 ms
-        spdlog::warn("invalid reply ({}): {} (reported once; all are counted)", outcomeName(reply.outcome),
-                     describe(reply));
+        spdlog::warn("invalid reply ({}): {} (reported once; all are counted)",
+                     outcomeName(reply.outcome), describe(reply));
       }
     }
   }

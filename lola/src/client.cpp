@@ -61,8 +61,8 @@ ReceiveStatus Client::receive(SensorFrame& out) {
     // Drain everything queued so that only the newest frame is answered.
     do {
       boost::system::error_code ec;
-      const std::size_t n = socket_.read_some(
-          asio::buffer(reader_.writable().data(), reader_.writable().size()), ec);
+      const std::size_t n =
+          socket_.read_some(asio::buffer(reader_.writable().data(), reader_.writable().size()), ec);
       if (ec || n == 0) {
         disconnect();
         return ReceiveStatus::Disconnected;
@@ -70,9 +70,12 @@ ReceiveStatus Client::receive(SensorFrame& out) {
       reader_.commit(n);
     } while (socket_.available() > 0);
     switch (reader_.takeNewest(decoder_, out)) {
-      case TakeResult::Frame: return ReceiveStatus::Frame;
-      case TakeResult::FaultyFrame: return ReceiveStatus::FaultyFrame;
-      case TakeResult::Nothing: break;  // a short read: wait for the rest
+      case TakeResult::Frame:
+        return ReceiveStatus::Frame;
+      case TakeResult::FaultyFrame:
+        return ReceiveStatus::FaultyFrame;
+      case TakeResult::Nothing:
+        break;  // a short read: wait for the rest
     }
   }
 }

@@ -315,20 +315,34 @@ DecodeResult FrameDecoder::decodeActuator(std::span<const char> bytes, ActuatorF
 
 std::string_view faultName(DecodeFault f) {
   switch (f) {
-    case DecodeFault::None: return "none";
-    case DecodeFault::Incomplete: return "incomplete";
-    case DecodeFault::Malformed: return "malformed";
-    case DecodeFault::TooLarge: return "too_large";
-    case DecodeFault::NotAMap: return "not_a_map";
-    case DecodeFault::NonStringKey: return "non_string_key";
-    case DecodeFault::UnknownKey: return "unknown_key";
-    case DecodeFault::DuplicateKey: return "duplicate_key";
-    case DecodeFault::MissingKey: return "missing_key";
-    case DecodeFault::WrongType: return "wrong_type";
-    case DecodeFault::WrongLength: return "wrong_length";
-    case DecodeFault::NonFinite: return "non_finite";
-    case DecodeFault::OutOfRange: return "out_of_range";
-    case DecodeFault::StringTooLong: return "string_too_long";
+    case DecodeFault::None:
+      return "none";
+    case DecodeFault::Incomplete:
+      return "incomplete";
+    case DecodeFault::Malformed:
+      return "malformed";
+    case DecodeFault::TooLarge:
+      return "too_large";
+    case DecodeFault::NotAMap:
+      return "not_a_map";
+    case DecodeFault::NonStringKey:
+      return "non_string_key";
+    case DecodeFault::UnknownKey:
+      return "unknown_key";
+    case DecodeFault::DuplicateKey:
+      return "duplicate_key";
+    case DecodeFault::MissingKey:
+      return "missing_key";
+    case DecodeFault::WrongType:
+      return "wrong_type";
+    case DecodeFault::WrongLength:
+      return "wrong_length";
+    case DecodeFault::NonFinite:
+      return "non_finite";
+    case DecodeFault::OutOfRange:
+      return "out_of_range";
+    case DecodeFault::StringTooLong:
+      return "string_too_long";
   }
   return "unknown_fault";
 }

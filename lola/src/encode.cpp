@@ -53,7 +53,8 @@ std::span<const float> span(const JointArray<float>& a) { return {a.data(), kJoi
 bool encodeActuator(const ActuatorFrame& f, FrameBuffer& out, ActuatorKeyMask keys) {
   out.clear();
   Packer p(out);
-  p.pack_map(static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keys & kAllActuatorKeys))));
+  p.pack_map(
+      static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keys & kAllActuatorKeys))));
   auto has = [keys](ActuatorKey k) { return (keys & (1U << static_cast<unsigned>(k))) != 0; };
   if (has(ActuatorKey::Position)) putFloats(p, out, "Position", span(f.position));
   if (has(ActuatorKey::Stiffness)) putFloats(p, out, "Stiffness", span(f.stiffness));

@@ -49,9 +49,9 @@ void FrameLogWriter::push(Direction direction, std::span<const char> bytes) {
     return;
   }
   Slot& slot = *staging_;  // one producer: a member staging slot, copied into the ring
-  slot.timeNs = static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start_)
-          .count());
+  slot.timeNs = static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                               std::chrono::steady_clock::now() - start_)
+                                               .count());
   slot.direction = direction;
   slot.size = static_cast<std::uint16_t>(bytes.size());
   std::copy(bytes.begin(), bytes.end(), slot.bytes.begin());
@@ -90,8 +90,8 @@ FrameLogReader::FrameLogReader(const std::string& path) : path_(path) {
     const auto header = h.get().as<std::tuple<std::string, std::uint32_t, std::uint64_t>>();
     if (std::get<0>(header) != kFrameLogMagic) throw std::runtime_error("bad magic");
     if (std::get<1>(header) != kFrameLogVersion) {
-      throw std::runtime_error(fmt::format("version {} (this build reads {})", std::get<1>(header),
-                                           kFrameLogVersion));
+      throw std::runtime_error(
+          fmt::format("version {} (this build reads {})", std::get<1>(header), kFrameLogVersion));
     }
     startUnixNs_ = std::get<2>(header);
   } catch (const std::exception& e) {

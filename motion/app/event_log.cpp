@@ -17,17 +17,22 @@ void EventLog::run(std::stop_token stop) {
   auto print = [](const Event& e) {
     switch (e.kind) {
       case EventKind::StateChanged:
-        spdlog::info("frame {}: {} -> {}", e.frame, motion::stateName(e.from), motion::stateName(e.to));
+        spdlog::info("frame {}: {} -> {}", e.frame, motion::stateName(e.from),
+                     motion::stateName(e.to));
         break;
-      case EventKind::Connected: spdlog::info("frame {}: connected to LoLA", e.frame); break;
+      case EventKind::Connected:
+        spdlog::info("frame {}: connected to LoLA", e.frame);
+        break;
       case EventKind::Disconnected:
         spdlog::warn("frame {}: LoLA socket lost; reconnecting", e.frame);
         break;
       case EventKind::FaultyFrame:
-        spdlog::warn("frame {}: sensor frame failed to decode ({} so far); holding the last safe command",
-                     e.frame, e.value);
+        spdlog::warn(
+            "frame {}: sensor frame failed to decode ({} so far); holding the last safe command",
+            e.frame, e.value);
         break;
-      case EventKind::Info: break;
+      case EventKind::Info:
+        break;
     }
   };
   Event e;

@@ -31,7 +31,8 @@ std::vector<double> numbers(const std::string& text, std::size_t count, const st
     out.push_back(v);
   }
   if (out.size() != count) {
-    throw std::invalid_argument(fmt::format("{}: expected {} comma-separated numbers, got {}", what, count, out.size()));
+    throw std::invalid_argument(
+        fmt::format("{}: expected {} comma-separated numbers, got {}", what, count, out.size()));
   }
   return out;
 }
@@ -42,7 +43,8 @@ nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 PlannedKick planRequestedKick(const KickArguments& args, const motion::MotionConfig& motion,
                               const std::string& configDir) {
-  const kick::KickConfig config = kick::loadKickConfig(std::filesystem::path(configDir) / "kick.yaml");
+  const kick::KickConfig config =
+      kick::loadKickConfig(std::filesystem::path(configDir) / "kick.yaml");
   const std::vector<double> b = numbers(args.ball, 2, "--kick-ball");
   kick::KickRequest request;
   request.ballInRobotM = Eigen::Vector3d(b[0], b[1], config.ballRadiusM);
@@ -51,8 +53,8 @@ PlannedKick planRequestedKick(const KickArguments& args, const motion::MotionCon
     kick::GoalPostsInRobot goal;
     goal.postAM = Eigen::Vector2d(g[0], g[1]);
     goal.postBM = Eigen::Vector2d(g[2], g[3]);
-    request.targetInRobotM =
-        kick::goalTarget(goal, kick::kickingLeg(request.ballInRobotM), config.goalTargetInsetFraction);
+    request.targetInRobotM = kick::goalTarget(goal, kick::kickingLeg(request.ballInRobotM),
+                                              config.goalTargetInsetFraction);
   } else {
     const std::vector<double> t = numbers(args.target, 2, "--kick-target");
     request.targetInRobotM = Eigen::Vector3d(t[0], t[1], config.ballRadiusM);
@@ -80,17 +82,22 @@ PlannedKick planRequestedKick(const KickArguments& args, const motion::MotionCon
       {"ticks", d.ticks},
       {"contact_tick", d.contactTick},
   };
-  if (plan.offsetFound) out.summary["suggested_offset_m"] = {plan.suggestedOffsetM.x(), plan.suggestedOffsetM.y()};
+  if (plan.offsetFound)
+    out.summary["suggested_offset_m"] = {plan.suggestedOffsetM.x(), plan.suggestedOffsetM.y()};
   out.text = fmt::format(
-      "kick: ball ({:.3f}, {:.3f}) -> target ({:.3f}, {:.3f}): theta {:.2f} deg, {} leg, p_Bc ({:.4f}, {:.4f}, "
+      "kick: ball ({:.3f}, {:.3f}) -> target ({:.3f}, {:.3f}): theta {:.2f} deg, {} leg, p_Bc "
+      "({:.4f}, {:.4f}, "
       "{:.4f}), contact speed {:.2f} m/s — {}",
-      request.ballInRobotM.x(), request.ballInRobotM.y(), request.targetInRobotM.x(), request.targetInRobotM.y(),
-      g.thetaRad * 180.0 / 3.14159265358979, g.kickingLeg == kick::Side::Left ? "left" : "right",
-      g.ballContactInRobotM.x(), g.ballContactInRobotM.y(), g.ballContactInRobotM.z(), g.contactSpeedMps,
-      plan.ok() ? fmt::format("accepted: {} ticks, CoM margin {:.1f} mm, soles {:.1f} mm apart, {:.0f} % of the "
-                              "joint speed",
-                              d.ticks, d.minComMarginM * 1e3, d.minSoleGapM * 1e3, d.maxSpeedRatio * 100.0)
-                : fmt::format("refused ({}): {}", kick::refusalName(plan.reason), plan.message));
+      request.ballInRobotM.x(), request.ballInRobotM.y(), request.targetInRobotM.x(),
+      request.targetInRobotM.y(), g.thetaRad * 180.0 / 3.14159265358979,
+      g.kickingLeg == kick::Side::Left ? "left" : "right", g.ballContactInRobotM.x(),
+      g.ballContactInRobotM.y(), g.ballContactInRobotM.z(), g.contactSpeedMps,
+      plan.ok()
+          ? fmt::format(
+                "accepted: {} ticks, CoM margin {:.1f} mm, soles {:.1f} mm apart, {:.0f} % of the "
+                "joint speed",
+                d.ticks, d.minComMarginM * 1e3, d.minSoleGapM * 1e3, d.maxSpeedRatio * 100.0)
+          : fmt::format("refused ({}): {}", kick::refusalName(plan.reason), plan.message));
   if (plan.ok()) out.trajectory = std::move(plan.kick.trajectory);
   return out;
 }

@@ -3,10 +3,9 @@
 // of milliseconds, far more than a tick, so it never runs inside one.
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "naokick/motion/joint_trajectory.hpp"
 #include "naokick/motion/motion_config.hpp"
@@ -22,8 +21,8 @@ struct KickArguments {
 
 struct PlannedKick {
   std::unique_ptr<motion::JointTrajectory> trajectory;  // null when refused
-  nlohmann::json summary;                               // the plan or the refusal, for people and the report
-  std::string text;                                     // one paragraph for the terminal
+  nlohmann::json summary;  // the plan or the refusal, for people and the report
+  std::string text;        // one paragraph for the terminal
 };
 
 /// Throws std::invalid_argument (bad numbers) or config::ConfigError (kick.yaml). Not real-time.

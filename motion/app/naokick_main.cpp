@@ -2,11 +2,12 @@
 // or --stand), stands up, and sits down again on a second press or SIGINT/SIGTERM before it
 // exits. See README.md.
 
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include "event_log.hpp"
 #include "kick_setup.hpp"
@@ -20,19 +21,18 @@ std::atomic<bool> gStop{false};
 extern "C" void onSignal(int) { gStop.store(true); }
 
 nlohmann::json histogramJson(const naokick::motion::LatencyHistogram& h) {
-  return {{"count", h.count()},
-          {"p50", h.percentile(0.5)},
-          {"p99", h.percentile(0.99)},
-          {"p999", h.percentile(0.999)},
-          {"max", h.max()},
-          {"mean", h.mean()}};
+  return {{"count", h.count()},          {"p50", h.percentile(0.5)}, {"p99", h.percentile(0.99)},
+          {"p999", h.percentile(0.999)}, {"max", h.max()},           {"mean", h.mean()}};
 }
 
 std::string_view reasonName(naokick::app::ExitReason r) {
   switch (r) {
-    case naokick::app::ExitReason::Finished: return "finished";
-    case naokick::app::ExitReason::LostLoLAWhileStopping: return "lost-lola-while-stopping";
-    case naokick::app::ExitReason::EncodeFailed: return "encode-failed";
+    case naokick::app::ExitReason::Finished:
+      return "finished";
+    case naokick::app::ExitReason::LostLoLAWhileStopping:
+      return "lost-lola-while-stopping";
+    case naokick::app::ExitReason::EncodeFailed:
+      return "encode-failed";
   }
   return "?";
 }
@@ -51,15 +51,20 @@ int main(int argc, char** argv) {
   app::KickArguments kickArgs;
   bool once = false;
   cli.add_option("--lola", socketPath, "LoLA socket path")->capture_default_str();
-  cli.add_option("--config", configDir, "folder with joints.yaml and motion.yaml")->capture_default_str();
+  cli.add_option("--config", configDir, "folder with joints.yaml and motion.yaml")
+      ->capture_default_str();
   cli.add_flag("--stand", stand, "stand up at once instead of waiting for a chest-button press");
-  cli.add_option("--record", recordPath, "record every sensor and actuator frame to this frame log");
+  cli.add_option("--record", recordPath,
+                 "record every sensor and actuator frame to this frame log");
   cli.add_option("--report", reportPath, "write the run's report as JSON here");
   cli.add_option("--max-frames", maxFrames, "sit down and exit after this many frames (0: never)");
-  auto* kickBall = cli.add_option("--kick-ball", kickArgs.ball, "kick the ball at x,y in {R} (m) once standing");
-  auto* kickTarget = cli.add_option("--kick-target", kickArgs.target, "toward the target x,y in {R} (m)");
-  auto* kickGoal = cli.add_option("--kick-goal", kickArgs.goal,
-                                  "toward the goal with posts x1,y1,x2,y2 in {R} (m), target by the paper's rule");
+  auto* kickBall =
+      cli.add_option("--kick-ball", kickArgs.ball, "kick the ball at x,y in {R} (m) once standing");
+  auto* kickTarget =
+      cli.add_option("--kick-target", kickArgs.target, "toward the target x,y in {R} (m)");
+  auto* kickGoal = cli.add_option(
+      "--kick-goal", kickArgs.goal,
+      "toward the goal with posts x1,y1,x2,y2 in {R} (m), target by the paper's rule");
   kickTarget->excludes(kickGoal);
   kickTarget->needs(kickBall);
   kickGoal->needs(kickBall);
@@ -107,7 +112,8 @@ int main(int argc, char** argv) {
 
   auto module = std::make_unique<motion::MotionModule>(cfg);
   if (kick.trajectory && !module->joinsStand(*kick.trajectory)) {
-    spdlog::error("kick: the planned trajectory does not start and end on the stand posture; not played");
+    spdlog::error(
+        "kick: the planned trajectory does not start and end on the stand posture; not played");
     kick.trajectory.reset();
   }
   auto report = std::make_unique<app::LoopReport>();
@@ -151,8 +157,11 @@ int main(int argc, char** argv) {
         {"tick_us", histogramJson(report->tickMicros)},
         {"final_state", motion::stateName(module->state())},
         {"final_max_stiffness", maxStiffness},
-        {"safety", {{"clamped", sc.clamped}, {"rate_limited", sc.rateLimited},
-                    {"non_finite", sc.nonFinite}, {"stiffness_limited", sc.stiffnessLimited}}},
+        {"safety",
+         {{"clamped", sc.clamped},
+          {"rate_limited", sc.rateLimited},
+          {"non_finite", sc.nonFinite},
+          {"stiffness_limited", sc.stiffnessLimited}}},
         {"exit", reasonName(report->reason)},
         {"kicks_played", module->playsCompleted()},
     };

@@ -76,7 +76,8 @@ void runLoop(lola::Client& client, motion::MotionModule& module, EventLog& event
         break;
     }
     ++frame;
-    if (module.state() != before) events.post({EventKind::StateChanged, frame, before, module.state(), 0});
+    if (module.state() != before)
+      events.post({EventKind::StateChanged, frame, before, module.state(), 0});
     if (module.finished()) return;
   }
 }

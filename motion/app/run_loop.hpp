@@ -14,9 +14,9 @@ namespace naokick::app {
 
 struct LoopOptions {
   bool standAtStart = false;
-  lola::FrameLogWriter* recorder = nullptr;   // optional
-  const std::atomic<bool>* stop = nullptr;    // set by SIGINT/SIGTERM
-  std::uint64_t maxFrames = 0;                // 0: no limit; otherwise stop after this many
+  lola::FrameLogWriter* recorder = nullptr;       // optional
+  const std::atomic<bool>* stop = nullptr;        // set by SIGINT/SIGTERM
+  std::uint64_t maxFrames = 0;                    // 0: no limit; otherwise stop after this many
   const motion::JointTrajectory* kick = nullptr;  // played once the robot stands
   bool once = false;  // after the kick (or at once, if there is none) sit down and exit
 };

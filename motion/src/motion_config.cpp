@@ -16,8 +16,8 @@ void checkPosture(const YamlNode& section, const std::string& key, const JointAn
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     if (!limits[i].contains(q[i])) {
       section.child(key).fail(fmt::format("{} = {} rad is outside its limits [{}, {}]",
-                                                     lola::kJointNames[i], q[i], limits[i].minRad,
-                                                     limits[i].maxRad));
+                                          lola::kJointNames[i], q[i], limits[i].minRad,
+                                          limits[i].maxRad));
     }
   }
 }
@@ -31,12 +31,14 @@ JointAngles upperBody(const YamlNode& section, const std::string& key) {
     const auto joint = lola::jointFromName(name);
     if (!joint) m.fail(fmt::format("unknown joint '{}'", name));
     if (lola::isLegJoint(*joint)) {
-      m.fail(fmt::format("{} is a leg joint: the stand's legs come from the stand numbers in nao_v6.yaml", name));
+      m.fail(fmt::format(
+          "{} is a leg joint: the stand's legs come from the stand numbers in nao_v6.yaml", name));
     }
   }
   JointAngles q{};
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-    if (!lola::isLegJoint(static_cast<Joint>(i))) q[i] = m.number(std::string(lola::kJointNames[i]));
+    if (!lola::isLegJoint(static_cast<Joint>(i)))
+      q[i] = m.number(std::string(lola::kJointNames[i]));
   }
   return q;
 }
@@ -91,9 +93,9 @@ MotionConfig loadMotionConfig(const std::filesystem::path& dir) {
   // The stiffness ramps must be possible within the safety filter's stiffness rate.
   const double maxStiffness = *std::max_element(c.stand.stiffness.begin(), c.stand.stiffness.end());
   if (maxStiffness / c.stand.stiffnessRampS > c.safety.stiffnessRatePerS + 1e-9) {
-    stand.child("stiffness_ramp_s").fail(fmt::format(
-        "ramping to {} in {} s is faster than safety.stiffness_rate_per_s = {}", maxStiffness,
-        c.stand.stiffnessRampS, c.safety.stiffnessRatePerS));
+    stand.child("stiffness_ramp_s")
+        .fail(fmt::format("ramping to {} in {} s is faster than safety.stiffness_rate_per_s = {}",
+                          maxStiffness, c.stand.stiffnessRampS, c.safety.stiffnessRatePerS));
   }
   return c;
 }

@@ -7,13 +7,20 @@ namespace naokick::motion {
 
 std::string_view stateName(State s) {
   switch (s) {
-    case State::Limp: return "limp";
-    case State::StandingUp: return "standing-up";
-    case State::Standing: return "standing";
-    case State::Playing: return "playing";
-    case State::SittingDown: return "sitting-down";
-    case State::Releasing: return "releasing";
-    case State::Done: return "done";
+    case State::Limp:
+      return "limp";
+    case State::StandingUp:
+      return "standing-up";
+    case State::Standing:
+      return "standing";
+    case State::Playing:
+      return "playing";
+    case State::SittingDown:
+      return "sitting-down";
+    case State::Releasing:
+      return "releasing";
+    case State::Done:
+      return "done";
   }
   return "?";
 }
@@ -48,9 +55,12 @@ void MotionModule::resync(const lola::SensorFrame& sensors) {
       startStandUp(sensors);
       break;
     case State::SittingDown:
-    case State::Releasing: startSitDown(); break;
+    case State::Releasing:
+      startSitDown();
+      break;
     case State::Limp:
-    case State::Done: break;
+    case State::Done:
+      break;
   }
   resyncPending_ = false;
 }
@@ -73,7 +83,8 @@ void MotionModule::startSitDown() {
   const SitConfig& s = config_.sit;
   const JointStiffness stiffFrom = stiffness_;
   JointStiffness stiffTo = config_.stand.stiffness;
-  for (std::size_t i = 0; i < lola::kJointCount; ++i) stiffTo[i] = std::max(stiffTo[i], stiffFrom[i]);
+  for (std::size_t i = 0; i < lola::kJointCount; ++i)
+    stiffTo[i] = std::max(stiffTo[i], stiffFrom[i]);
   motion_.start(position_, s.postureRad, s.durationS, stiffFrom, stiffTo,
                 config_.stand.stiffnessRampS, config_.limits, config_.safety.speedFraction);
   state_ = State::SittingDown;
@@ -90,7 +101,9 @@ void MotionModule::advance() {
       motion_.step(position_, stiffness_);
       if (motion_.done()) state_ = State::Standing;
       break;
-    case State::Standing: position_ = config_.stand.postureRad; break;
+    case State::Standing:
+      position_ = config_.stand.postureRad;
+      break;
     case State::Playing:
       position_ = (*playing_)[playIndex_++];
       if (playIndex_ == playing_->size()) {
@@ -113,7 +126,8 @@ void MotionModule::advance() {
       motion_.step(position_, stiffness_);
       break;
     case State::Limp:
-    case State::Done: break;
+    case State::Done:
+      break;
   }
 }
 
@@ -168,7 +182,8 @@ const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
       break;
     case State::SittingDown:
     case State::Releasing:
-    case State::Done: break;
+    case State::Done:
+      break;
   }
 
   if (state_ == State::Limp || state_ == State::Done) {

@@ -33,7 +33,8 @@ void SafetyFilter::reset(const lola::JointArray<float>& positionRad,
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     const float lo = minF_[i];
     const float hi = maxF_[i];
-    lastPosition_[i] = std::isfinite(positionRad[i]) ? std::clamp(positionRad[i], lo, hi) : lastPosition_[i];
+    lastPosition_[i] =
+        std::isfinite(positionRad[i]) ? std::clamp(positionRad[i], lo, hi) : lastPosition_[i];
     lastStiffness_[i] = std::isfinite(stiffness[i]) ? std::clamp(stiffness[i], 0.0F, 1.0F) : 0.0F;
   }
 }

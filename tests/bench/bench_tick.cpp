@@ -19,7 +19,8 @@ const motion::MotionConfig& config() {
 
 lola::SensorFrame sitting() {
   lola::SensorFrame f;
-  for (std::size_t i = 0; i < lola::kJointCount; ++i) f.position[i] = static_cast<float>(config().sit.postureRad[i]);
+  for (std::size_t i = 0; i < lola::kJointCount; ++i)
+    f.position[i] = static_cast<float>(config().sit.postureRad[i]);
   f.robotConfig[0].assign("P0000073A03S83I00011");
   f.robotConfig[1].assign("6.0.0");
   f.robotConfig[2].assign("P0000074A03S84F00006");

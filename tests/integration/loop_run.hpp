@@ -18,7 +18,8 @@ namespace naokick::test {
 namespace fs = std::filesystem;
 
 inline fs::path scratchDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("naokick-it-" + std::to_string(::getpid()) + "-" + name);
+  const fs::path d =
+      fs::temp_directory_path() / ("naokick-it-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -19,8 +19,9 @@ TEST(Reconnect, NaokickSurvivesALoLARestartWithoutAJump) {
   const fs::path sock = dir / "lola.sock";
 
   auto first = std::make_unique<ChildProcess>(
-      std::vector<std::string>{NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--frames", "100000",
-                               "--report", (dir / "fake1.json").string(), "--config", NAOKICK_CONFIG_DIR},
+      std::vector<std::string>{NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--frames",
+                               "100000", "--report", (dir / "fake1.json").string(), "--config",
+                               NAOKICK_CONFIG_DIR},
       (dir / "fake1.txt").string());
   ASSERT_TRUE(waitForSocket(sock, 5s));
   ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--stand", "--report",
@@ -31,15 +32,16 @@ TEST(Reconnect, NaokickSurvivesALoLARestartWithoutAJump) {
   ASSERT_TRUE(first->waitFor(5s).has_value());
   first.reset();
   std::this_thread::sleep_for(300ms);
-  ASSERT_TRUE(nao.running()) << "naokick must wait for LoLA to come back\n" << readText(dir / "nao.txt");
+  ASSERT_TRUE(nao.running()) << "naokick must wait for LoLA to come back\n"
+                             << readText(dir / "nao.txt");
 
   fs::remove(sock);  // the new LoLA makes a new socket
   const auto restart = std::chrono::steady_clock::now();
-  ChildProcess second({NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--press-chest-at", "600",
-                       "--exit-on-disconnect", "--frames", "6000", "--record",
-                       (dir / "fake2.framelog").string(), "--report", (dir / "fake2.json").string(),
-                       "--config", NAOKICK_CONFIG_DIR},
-                      (dir / "fake2.txt").string());
+  ChildProcess second(
+      {NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--press-chest-at", "600",
+       "--exit-on-disconnect", "--frames", "6000", "--record", (dir / "fake2.framelog").string(),
+       "--report", (dir / "fake2.json").string(), "--config", NAOKICK_CONFIG_DIR},
+      (dir / "fake2.txt").string());
   const auto naoExit = nao.waitFor(60s);
   ASSERT_TRUE(naoExit.has_value()) << readText(dir / "nao.txt");
   EXPECT_EQ(*naoExit, 0) << readText(dir / "nao.txt");
@@ -58,9 +60,11 @@ TEST(Reconnect, NaokickSurvivesALoLARestartWithoutAJump) {
       << "first reply " << rec.commandTimesNs.front() / 1e6 << " ms after the restart";
   // No jump: the first command after the restart starts where the (new) robot is.
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-    const double step = std::abs(rec.commands.front().position[i] - rec.sensors.front().position[i]);
+    const double step =
+        std::abs(rec.commands.front().position[i] - rec.sensors.front().position[i]);
     EXPECT_LE(step, cfg.limits[i].speedRadPerS * motion::kCycleS + 1e-5) << lola::kJointNames[i];
-    EXPECT_LE(rec.commands.front().stiffness[i], cfg.safety.stiffnessRatePerS * motion::kCycleS + 1e-6);
+    EXPECT_LE(rec.commands.front().stiffness[i],
+              cfg.safety.stiffnessRatePerS * motion::kCycleS + 1e-6);
   }
   for (std::size_t k = 1; k < rec.commands.size(); ++k) {
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {

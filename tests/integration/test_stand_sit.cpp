@@ -27,7 +27,8 @@ void expectSafeCommands(const std::vector<lola::ActuatorFrame>& cmds) {
   for (std::size_t k = 0; k < cmds.size(); ++k) {
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
       const float q = cmds[k].position[i];
-      ASSERT_TRUE(c.limits[i].contains(q)) << lola::kJointNames[i] << " = " << q << " at command " << k;
+      ASSERT_TRUE(c.limits[i].contains(q))
+          << lola::kJointNames[i] << " = " << q << " at command " << k;
       const float s = cmds[k].stiffness[i];
       ASSERT_LE(s, c.stand.stiffness[i] + 1e-6) << lola::kJointNames[i] << " at command " << k;
       if (k == 0) {
@@ -49,14 +50,14 @@ TEST(StandSit, NaokickStandsHoldsAndSitsAgainstFakelolaEcho) {
   const fs::path dir = scratchDir("stand-sit");
   const fs::path sock = dir / "lola.sock";
   // Stand at frame 100; sit at frame 1800, after ~20 s; ≥ 2000 frames in all.
-  ChildProcess fake({NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--press-chest-at", "100",
-                     "--press-chest-at", "1800", "--exit-on-disconnect", "--frames", "6000",
+  ChildProcess fake({NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--press-chest-at",
+                     "100", "--press-chest-at", "1800", "--exit-on-disconnect", "--frames", "6000",
                      "--record", (dir / "fake.framelog").string(), "--report",
                      (dir / "fake.json").string(), "--config", NAOKICK_CONFIG_DIR},
                     (dir / "fake.txt").string());
   ASSERT_TRUE(waitForSocket(sock, 5s)) << readText(dir / "fake.txt");
-  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--report", (dir / "nao.json").string(),
-                    "--config", NAOKICK_CONFIG_DIR},
+  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--report",
+                    (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
                    (dir / "nao.txt").string());
 
   const auto naoExit = nao.waitFor(90s);
@@ -84,13 +85,15 @@ TEST(StandSit, NaokickStandsHoldsAndSitsAgainstFakelolaEcho) {
 
   // Limp until the press at frame 100 (its answer is command 100).
   for (std::size_t k = 0; k < 100; ++k) {
-    for (float s : rec.commands[k].stiffness) ASSERT_EQ(s, 0.0F) << "stiff before the press, command " << k;
+    for (float s : rec.commands[k].stiffness)
+      ASSERT_EQ(s, 0.0F) << "stiff before the press, command " << k;
   }
   // Just before the sit press the robot stands: every leg joint within 1° of the posture.
   const lola::SensorFrame& standing = rec.sensors[1799];
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     if (!lola::isLegJoint(static_cast<lola::Joint>(i))) continue;
-    EXPECT_NEAR(standing.position[i], config().stand.postureRad[i], kOneDegree) << lola::kJointNames[i];
+    EXPECT_NEAR(standing.position[i], config().stand.postureRad[i], kOneDegree)
+        << lola::kJointNames[i];
   }
   // The last command naokick sent before exiting is limp.
   for (float s : rec.commands.back().stiffness) EXPECT_EQ(s, 0.0F);
@@ -98,7 +101,8 @@ TEST(StandSit, NaokickStandsHoldsAndSitsAgainstFakelolaEcho) {
   const lola::SensorFrame& last = rec.sensors.back();
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     if (!lola::isLegJoint(static_cast<lola::Joint>(i))) continue;
-    EXPECT_NEAR(last.position[i], config().sit.postureRad[i], 2 * kOneDegree) << lola::kJointNames[i];
+    EXPECT_NEAR(last.position[i], config().sit.postureRad[i], 2 * kOneDegree)
+        << lola::kJointNames[i];
   }
 }
 

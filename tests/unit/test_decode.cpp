@@ -44,7 +44,8 @@ TEST(DecodeSensor, ByteExactFixtureFrame) {
   expectFloats(f.fsr, json["FSR"]);
   expectFloats(f.touch, json["Touch"]);
   expectFloats(f.sonar, json["Sonar"]);
-  for (std::size_t i = 0; i < kJointCount; ++i) EXPECT_EQ(f.status[i], json["Status"][i].get<int>());
+  for (std::size_t i = 0; i < kJointCount; ++i)
+    EXPECT_EQ(f.status[i], json["Status"][i].get<int>());
   // Battery: Charge, Status, Current, Temperature — Status at index 1, as robots send it.
   EXPECT_FLOAT_EQ(f.battery.charge, 0.99F);
   EXPECT_FLOAT_EQ(f.battery.status, -32552.0F);
@@ -128,15 +129,18 @@ TEST_F(MalformedSensor, IntWhereFloat32BelongsNamesTheKey) {
 }
 
 TEST_F(MalformedSensor, Float64WhereFloat32Belongs) {
-  std::vector<char> f64 = {static_cast<char>(0xcb), 0x3f, static_cast<char>(0xf0), 0, 0, 0, 0, 0, 0};
-  const DecodeResult r = decode(patchFirstFloat(readBytes("lola-sensor-sitting.msgpack"), "Gyroscope", f64));
+  std::vector<char> f64 = {
+      static_cast<char>(0xcb), 0x3f, static_cast<char>(0xf0), 0, 0, 0, 0, 0, 0};
+  const DecodeResult r =
+      decode(patchFirstFloat(readBytes("lola-sensor-sitting.msgpack"), "Gyroscope", f64));
   EXPECT_EQ(r.fault, DecodeFault::WrongType);
   EXPECT_EQ(r.key.view(), "Gyroscope");
 }
 
 TEST_F(MalformedSensor, NaNIsRejected) {
   std::vector<char> nan = {static_cast<char>(0xca), 0x7f, static_cast<char>(0xc0), 0, 0};
-  const DecodeResult r = decode(patchFirstFloat(readBytes("lola-sensor-sitting.msgpack"), "Position", nan));
+  const DecodeResult r =
+      decode(patchFirstFloat(readBytes("lola-sensor-sitting.msgpack"), "Position", nan));
   EXPECT_EQ(r.fault, DecodeFault::NonFinite);
   EXPECT_EQ(r.key.view(), "Position");
 }
@@ -184,11 +188,13 @@ TEST_F(MalformedSensor, MissingKeyIsNamed) {
 }
 
 TEST_F(MalformedSensor, WrongLengthIsNamed) {
-  auto bytes = buildMap([](auto& p) {
-    packKey(p, "Angles");
-    p.pack_array(3);
-    for (int i = 0; i < 3; ++i) p.pack_float(0.5F);
-  }, 1);
+  auto bytes = buildMap(
+      [](auto& p) {
+        packKey(p, "Angles");
+        p.pack_array(3);
+        for (int i = 0; i < 3; ++i) p.pack_float(0.5F);
+      },
+      1);
   const DecodeResult r = decode(bytes);
   EXPECT_EQ(r.fault, DecodeFault::WrongLength);
   EXPECT_EQ(r.key.view(), "Angles");
@@ -196,29 +202,35 @@ TEST_F(MalformedSensor, WrongLengthIsNamed) {
 }
 
 TEST_F(MalformedSensor, DuplicateKeyAndScalarValueAndStatusRange) {
-  auto dup = buildMap([](auto& p) {
-    for (int k = 0; k < 2; ++k) {
-      packKey(p, "Angles");
-      p.pack_array(2);
-      p.pack_float(0.5F);
-      p.pack_float(0.5F);
-    }
-  }, 2);
+  auto dup = buildMap(
+      [](auto& p) {
+        for (int k = 0; k < 2; ++k) {
+          packKey(p, "Angles");
+          p.pack_array(2);
+          p.pack_float(0.5F);
+          p.pack_float(0.5F);
+        }
+      },
+      2);
   EXPECT_EQ(decode(dup).fault, DecodeFault::DuplicateKey);
 
-  auto scalar = buildMap([](auto& p) {
-    packKey(p, "Angles");
-    p.pack_float(0.5F);
-  }, 1);
+  auto scalar = buildMap(
+      [](auto& p) {
+        packKey(p, "Angles");
+        p.pack_float(0.5F);
+      },
+      1);
   const DecodeResult r = decode(scalar);
   EXPECT_EQ(r.fault, DecodeFault::WrongType);
   EXPECT_EQ(r.key.view(), "Angles");
 
-  auto status = buildMap([](auto& p) {
-    packKey(p, "Status");
-    p.pack_array(25);
-    for (int i = 0; i < 25; ++i) p.pack_uint8(i == 7 ? 9 : 0);
-  }, 1);
+  auto status = buildMap(
+      [](auto& p) {
+        packKey(p, "Status");
+        p.pack_array(25);
+        for (int i = 0; i < 25; ++i) p.pack_uint8(i == 7 ? 9 : 0);
+      },
+      1);
   const DecodeResult s = decode(status);
   EXPECT_EQ(s.fault, DecodeFault::OutOfRange);
   EXPECT_EQ(s.element, 7U);
@@ -262,7 +274,8 @@ TEST(DecodeActuator, FixtureFrameAndPartialMaps) {
   FrameBuffer partial;
   ActuatorFrame cmd;
   cmd.position[Joint::HeadYaw] = 0.25F;
-  ASSERT_TRUE(encodeActuator(cmd, partial, keyBit(ActuatorKey::Position) | keyBit(ActuatorKey::Stiffness)));
+  ASSERT_TRUE(
+      encodeActuator(cmd, partial, keyBit(ActuatorKey::Position) | keyBit(ActuatorKey::Stiffness)));
   ActuatorFrame back;
   const DecodeResult pr = decoder.decodeActuator(partial.bytes(), back);
   ASSERT_TRUE(pr.ok()) << pr.describe();
@@ -273,20 +286,24 @@ TEST(DecodeActuator, FixtureFrameAndPartialMaps) {
 TEST(DecodeActuator, UnknownKeyAndIntInsteadOfFloatAreFaults) {
   FrameDecoder decoder;
   ActuatorFrame f;
-  auto unknown = buildMap([](auto& p) {
-    packKey(p, "Positions");
-    p.pack_array(0);
-  }, 1);
+  auto unknown = buildMap(
+      [](auto& p) {
+        packKey(p, "Positions");
+        p.pack_array(0);
+      },
+      1);
   DecodeResult r = decoder.decodeActuator(unknown, f);
   EXPECT_EQ(r.fault, DecodeFault::UnknownKey);
   EXPECT_EQ(r.key.view(), "Positions");
 
   // What msgpack-c ≥ 4.1.2 does to 0.0F by default: an int on the wire.
-  auto ints = buildMap([](auto& p) {
-    packKey(p, "Stiffness");
-    p.pack_array(25);
-    for (int i = 0; i < 25; ++i) p.pack_float(0.0F);
-  }, 1);
+  auto ints = buildMap(
+      [](auto& p) {
+        packKey(p, "Stiffness");
+        p.pack_array(25);
+        for (int i = 0; i < 25; ++i) p.pack_float(0.0F);
+      },
+      1);
   r = decoder.decodeActuator(ints, f);
   EXPECT_EQ(r.fault, DecodeFault::WrongType);
   EXPECT_EQ(r.key.view(), "Stiffness");

@@ -91,7 +91,8 @@ TEST(RoundTrip, RandomSensorFramesSurviveExactly) {
     SensorFrame f;
     for (auto& v : f.position) v = any(rng);
     for (auto& v : f.temperature) v = std::round(any(rng));  // integral floats must stay floats
-    for (std::size_t i = 0; i < kJointCount; ++i) f.status[i] = static_cast<std::uint8_t>((n + i) % 4);
+    for (std::size_t i = 0; i < kJointCount; ++i)
+      f.status[i] = static_cast<std::uint8_t>((n + i) % 4);
     for (auto& v : f.accelerometer) v = any(rng);
     for (auto& v : f.fsr) v = any(rng);
     f.touch[0] = (n % 2) ? 1.0F : 0.0F;

@@ -62,15 +62,15 @@ TEST(EchoBody, SittingPoseIsClampedToTheJointLimits) {
 
 TEST(EchoBody, ReplyToFrameNShowsFirstInFrameNPlus3) {
   EchoBody body(uniformLimits(), JointArray<float>{});
-  body.step();                                      // frame 0 produced
+  body.step();                                          // frame 0 produced
   body.command(commandAll(1.0F, 1.0F), kPos | kStiff);  // the reply to frame 0
-  body.step();                                      // frame 1
+  body.step();                                          // frame 1
   EXPECT_EQ(body.position()[Joint::HeadYaw], 0.0F);
   EXPECT_EQ(body.stiffness()[Joint::HeadYaw], 0.0F);
-  body.step();                                      // frame 2
+  body.step();  // frame 2
   EXPECT_EQ(body.position()[Joint::HeadYaw], 0.0F);
   EXPECT_EQ(body.stiffness()[Joint::HeadYaw], 0.0F);
-  body.step();                                      // frame 3: the command is in force
+  body.step();  // frame 3: the command is in force
   EXPECT_EQ(body.stiffness()[Joint::HeadYaw], 1.0F);
   EXPECT_NEAR(body.position()[Joint::HeadYaw], 0.012F, 1e-6F);
   EXPECT_EQ(body.latestCommand().position[Joint::HeadYaw], 1.0F);
@@ -203,7 +203,8 @@ TEST(SittingPose, MatchesTheFixture) {
   EXPECT_FLOAT_EQ(battery.current, json["Battery"][2].get<float>());
   EXPECT_FLOAT_EQ(battery.temperature, json["Battery"][3].get<float>());
   const auto config = sittingRobotConfig();
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(config[i], json["RobotConfig"][i].get<std::string>());
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_EQ(config[i], json["RobotConfig"][i].get<std::string>());
 }
 
 lola::SensorFrame decodeSensor(std::span<const char> bytes) {

@@ -35,7 +35,8 @@ TEST(ReplaySource, SendsTheSensorRecordsRawThenStops) {
   EXPECT_EQ(asVector(source.nextFrame(1)), records[2].bytes);
   EXPECT_TRUE(source.nextFrame(2).empty());
   const auto json = test::readJson("lola-sensor-sitting.json");
-  EXPECT_FLOAT_EQ(source.measuredPosition()[lola::Joint::LKneePitch], json["Position"][10].get<float>());
+  EXPECT_FLOAT_EQ(source.measuredPosition()[lola::Joint::LKneePitch],
+                  json["Position"][10].get<float>());
 }
 
 TEST(ReplaySource, LoopsWhenAsked) {

@@ -40,7 +40,8 @@ ActuatorFrame validCommand(const config::JointLimits& limits) {
   return f;
 }
 
-std::vector<char> encode(const ActuatorFrame& f, lola::ActuatorKeyMask keys = lola::kAllActuatorKeys) {
+std::vector<char> encode(const ActuatorFrame& f,
+                         lola::ActuatorKeyMask keys = lola::kAllActuatorKeys) {
   lola::FrameBuffer buf;
   EXPECT_TRUE(encodeActuator(f, buf, keys));
   return {buf.bytes().begin(), buf.bytes().end()};
@@ -85,15 +86,18 @@ TEST_F(Classify, AValidFullCommand) {
 TEST_F(Classify, TheAllKeysFixtureIsOutOfLimits) {
   // Its Position is all 0.0, but the elbow rolls cannot reach 0 (LElbowRoll ≤ −0.0349,
   // RElbowRoll ≥ 0.0349): a robot would not get there.
-  EXPECT_EQ(judge(test::readBytes("lola-actuator-all-keys.msgpack"), limits), ReplyOutcome::OutOfLimits);
+  EXPECT_EQ(judge(test::readBytes("lola-actuator-all-keys.msgpack"), limits),
+            ReplyOutcome::OutOfLimits);
 }
 
 TEST_F(Classify, LimitsAreCheckedOnlyWhenPositionIsSent) {
   ActuatorFrame f = validCommand(limits);
   f.position[Joint::LKneePitch] = 3.0F;
   EXPECT_EQ(judge(encode(f), limits), ReplyOutcome::OutOfLimits);
-  EXPECT_EQ(judge(encode(f, static_cast<lola::ActuatorKeyMask>(lola::keyBit(ActuatorKey::Stiffness))), limits),
-            ReplyOutcome::Valid);
+  EXPECT_EQ(
+      judge(encode(f, static_cast<lola::ActuatorKeyMask>(lola::keyBit(ActuatorKey::Stiffness))),
+            limits),
+      ReplyOutcome::Valid);
   EXPECT_EQ(firstOutOfLimits(f.position, limits), Joint::LKneePitch);
 }
 
@@ -109,14 +113,16 @@ TEST_F(Classify, LimitsAreComparedInFloat32) {
 TEST_F(Classify, IntsAndDoublesAreWrongType) {
   EXPECT_EQ(judge(oneKey("Stiffness", 25, [](auto& p, std::size_t) { p.pack_int(1); }), limits),
             ReplyOutcome::WrongType);
-  EXPECT_EQ(judge(oneKey("Stiffness", 25, [](auto& p, std::size_t) { p.pack_double(0.5); }), limits),
-            ReplyOutcome::WrongType);
+  EXPECT_EQ(
+      judge(oneKey("Stiffness", 25, [](auto& p, std::size_t) { p.pack_double(0.5); }), limits),
+      ReplyOutcome::WrongType);
   EXPECT_EQ(judge(oneKey("Stiffness", 25, packHalf), limits), ReplyOutcome::Valid);
   // The msgpack-c trap from the facts: an integral float packed the ordinary way may go out as
   // an int, which LoLA does not take (whether it does depends on the msgpack-c version).
   const auto zero = oneKey("Stiffness", 25, [](auto& p, std::size_t) { p.pack_float(0.0F); });
   const ReplyOutcome zeroOutcome = judge(zero, limits);
-  EXPECT_EQ(zeroOutcome, zero[1 + 10 + 3] == '\xca' ? ReplyOutcome::Valid : ReplyOutcome::WrongType);
+  EXPECT_EQ(zeroOutcome,
+            zero[1 + 10 + 3] == '\xca' ? ReplyOutcome::Valid : ReplyOutcome::WrongType);
 }
 
 TEST_F(Classify, WrongLengthUnknownKeyNaN) {
@@ -139,7 +145,8 @@ TEST_F(Classify, EverythingElseIsMalformed) {
   for (int k = 0; k < 2; ++k) {
     p.pack(std::string("Chest"));
     p.pack_array(3);
-    for (int i = 0; i < 3; ++i) p.pack_float(0.5F);  // not 0.0: msgpack-c ≥ 4.1.2 packs that as an int
+    for (int i = 0; i < 3; ++i)
+      p.pack_float(0.5F);  // not 0.0: msgpack-c ≥ 4.1.2 packs that as an int
   }
   const std::string s = ss.str();
   EXPECT_EQ(judge({s.begin(), s.end()}, limits), ReplyOutcome::Malformed);
@@ -323,8 +330,8 @@ TEST(Report, JsonHasTheAgreedKeys) {
   for (const char* k : {"p50", "p99", "max", "mean"}) EXPECT_TRUE(j["latency_us"].contains(k)) << k;
   for (const char* k : {"p50", "p99", "max"}) EXPECT_TRUE(j["send_jitter_us"].contains(k)) << k;
   EXPECT_DOUBLE_EQ(j["latency_us"]["max"].get<double>(), 490.0);
-  for (const char* k : {"wrong_type", "wrong_length", "unknown_key", "nan", "out_of_limits", "malformed",
-                        "extra_replies"}) {
+  for (const char* k : {"wrong_type", "wrong_length", "unknown_key", "nan", "out_of_limits",
+                        "malformed", "extra_replies"}) {
     EXPECT_TRUE(j["invalid_replies"].contains(k)) << k;
   }
   EXPECT_EQ(j["invalid_replies"]["out_of_limits"], 1);

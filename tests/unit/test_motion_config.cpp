@@ -19,11 +19,13 @@ namespace fs = std::filesystem;
 class BrokenConfig : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() / ("naokick-config-" + std::to_string(::getpid()) + "-" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir = fs::temp_directory_path() /
+          ("naokick-config-" + std::to_string(::getpid()) + "-" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir);
     fs::create_directories(dir);
-    for (const char* f : {"joints.yaml", "motion.yaml", "nao_v6.yaml"}) fs::copy(fs::path(NAOKICK_CONFIG_DIR) / f, dir / f);
+    for (const char* f : {"joints.yaml", "motion.yaml", "nao_v6.yaml"})
+      fs::copy(fs::path(NAOKICK_CONFIG_DIR) / f, dir / f);
   }
   void TearDown() override { fs::remove_all(dir); }
   void replace(const std::string& file, const std::string& from, const std::string& to) {
@@ -54,8 +56,10 @@ TEST(MotionConfig, TheShippedConfigLoadsAndTheStandLegsComeFromTheIK) {
   EXPECT_DOUBLE_EQ(c.stand.postureRad[lola::Joint::LShoulderPitch], 1.50);  // from motion.yaml
   // The legs: bent knees (hips at 0.22 m), mirror-symmetric, soles flat.
   EXPECT_GT(c.stand.postureRad[lola::Joint::LKneePitch], 0.5);
-  EXPECT_NEAR(c.stand.postureRad[lola::Joint::LKneePitch], c.stand.postureRad[lola::Joint::RKneePitch], 1e-9);
-  EXPECT_NEAR(c.stand.postureRad[lola::Joint::LHipRoll], -c.stand.postureRad[lola::Joint::RHipRoll], 1e-9);
+  EXPECT_NEAR(c.stand.postureRad[lola::Joint::LKneePitch],
+              c.stand.postureRad[lola::Joint::RKneePitch], 1e-9);
+  EXPECT_NEAR(c.stand.postureRad[lola::Joint::LHipRoll], -c.stand.postureRad[lola::Joint::RHipRoll],
+              1e-9);
   // With these arms, the whole-body CoM stands over the centre of the feet (issue 3: ≤ 5 mm).
   const Eigen::Vector3d com = kinematics::comInRobotFrame(c.model, c.stand.postureRad);
   const Eigen::Vector2d feetCentre(c.model.sole.centreInSoleM(kinematics::Side::Left).x(), 0.0);
@@ -91,7 +95,8 @@ TEST_F(BrokenConfig, InvertedLimitsNotANumberAndMissingFile) {
   replace("joints.yaml", "HeadPitch:      {min_rad: -0.6720, max_rad: 0.5149",
           "HeadPitch:      {min_rad: 0.6720, max_rad: 0.5149");
   EXPECT_NE(error().find("joints.HeadPitch: min_rad 0.672 is not below max_rad 0.5149"),
-            std::string::npos) << error();
+            std::string::npos)
+      << error();
   SetUp();
   replace("motion.yaml", "duration_s: 3.0          #", "duration_s: soon #");
   EXPECT_NE(error().find("stand.duration_s: 'soon' is not a number"), std::string::npos) << error();

@@ -50,7 +50,8 @@ TEST(MotionModule, StaysLimpUntilAskedThenStandsAndSitsOnChestPresses) {
   body.press(false);
   ASSERT_GT(runUntil(m, body, State::Standing, 2000), 0);
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-    EXPECT_NEAR(body.frame.position[i], realConfig().stand.postureRad[i], 1e-4) << lola::kJointNames[i];
+    EXPECT_NEAR(body.frame.position[i], realConfig().stand.postureRad[i], 1e-4)
+        << lola::kJointNames[i];
   }
 
   body.press(true);
@@ -60,7 +61,8 @@ TEST(MotionModule, StaysLimpUntilAskedThenStandsAndSitsOnChestPresses) {
   ASSERT_GT(runUntil(m, body, State::Done, 2000), 0);
   for (float s : m.lastCommand().stiffness) EXPECT_EQ(s, 0.0F);
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-    EXPECT_NEAR(body.frame.position[i], realConfig().sit.postureRad[i], 1e-4) << lola::kJointNames[i];
+    EXPECT_NEAR(body.frame.position[i], realConfig().sit.postureRad[i], 1e-4)
+        << lola::kJointNames[i];
   }
 }
 
@@ -93,7 +95,8 @@ TEST(MotionModule, StandUpKeepsStiffnessUnderItsRampAndJointsUnderTheirSpeed) {
     const lola::ActuatorFrame cmd = m.tick(body.frame, {.stand = true, .stop = false});
     t += kCycleS;
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-      ASSERT_LE(cmd.stiffness[i], cfg.stand.stiffness[i] * std::min(1.0, t / cfg.stand.stiffnessRampS) + 1e-5)
+      ASSERT_LE(cmd.stiffness[i],
+                cfg.stand.stiffness[i] * std::min(1.0, t / cfg.stand.stiffnessRampS) + 1e-5)
           << lola::kJointNames[i] << " at t = " << t;
       ASSERT_LE(std::abs(cmd.position[i] - prev.position[i]),
                 cfg.limits[i].speedRadPerS * cfg.safety.speedFraction * kCycleS + 1e-5);
@@ -146,7 +149,8 @@ std::unique_ptr<JointTrajectory> kneeDip(const MotionConfig& cfg, std::size_t ti
   auto t = std::make_unique<JointTrajectory>();
   for (std::size_t k = 0; k < ticks; ++k) {
     JointAngles q = cfg.stand.postureRad;
-    const double s = std::sin(3.14159265358979 * static_cast<double>(k) / static_cast<double>(ticks - 1));
+    const double s =
+        std::sin(3.14159265358979 * static_cast<double>(k) / static_cast<double>(ticks - 1));
     q[lola::Joint::LKneePitch] += 0.2 * s * s;
     t->push(q);
   }
@@ -167,7 +171,8 @@ TEST(MotionModule, PlaysATrajectoryOnceFromStandingAndReturnsToStanding) {
   int n = 0;
   for (; n < 400 && m.state() == State::Playing; ++n) {
     const auto& cmd = m.tick(body.frame, req);
-    deepest = std::max(deepest, cmd.position[Joint::LKneePitch] - cfg.stand.postureRad[Joint::LKneePitch]);
+    deepest = std::max(deepest,
+                       cmd.position[Joint::LKneePitch] - cfg.stand.postureRad[Joint::LKneePitch]);
     body.follow(cmd);
   }
   EXPECT_EQ(m.state(), State::Standing);

@@ -7,8 +7,8 @@
 
 #include <atomic>
 #include <cmath>
-#include <memory>
 #include <cstdlib>
+#include <memory>
 #include <new>
 
 #include "motion_fixture.hpp"

@@ -29,7 +29,8 @@ TEST_F(SafetyFilterTest, ClampsToLimitsAndNeverStepsFasterThanTheJoint) {
     filter.apply(cmd);
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
       // Exactly inside, also after the double → float rounding of the limit.
-      ASSERT_TRUE(cfg.limits[i].contains(cmd.position[i])) << lola::kJointNames[i] << " = " << cmd.position[i];
+      ASSERT_TRUE(cfg.limits[i].contains(cmd.position[i]))
+          << lola::kJointNames[i] << " = " << cmd.position[i];
       const double step = std::abs(cmd.position[i] - prev[i]);
       ASSERT_LE(step, cfg.limits[i].speedRadPerS * cfg.safety.speedFraction * kCycleS + 1e-6);
       ASSERT_GE(cmd.stiffness[i], 0.0F);

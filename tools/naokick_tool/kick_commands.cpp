@@ -36,17 +36,19 @@ nlohmann::json rows(const kick::CubicCoefficients& c) {
 
 int runPlanKick(const KickOptions& o) {
   const auto motion = std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(o.configDir));
-  const kick::KickConfig config = kick::loadKickConfig(std::filesystem::path(o.configDir) / "kick.yaml");
+  const kick::KickConfig config =
+      kick::loadKickConfig(std::filesystem::path(o.configDir) / "kick.yaml");
   const std::vector<double> b = parseNumberList(o.ball, 2, "--ball (x,y in m, {R})");
   kick::KickRequest request;
   request.ballInRobotM = Eigen::Vector3d(b[0], b[1], config.ballRadiusM);
   if (!o.goal.empty()) {
-    const std::vector<double> g = parseNumberList(o.goal, 4, "--goal (x1,y1,x2,y2 of the posts in m)");
+    const std::vector<double> g =
+        parseNumberList(o.goal, 4, "--goal (x1,y1,x2,y2 of the posts in m)");
     kick::GoalPostsInRobot goal;
     goal.postAM = Eigen::Vector2d(g[0], g[1]);
     goal.postBM = Eigen::Vector2d(g[2], g[3]);
-    request.targetInRobotM =
-        kick::goalTarget(goal, kick::kickingLeg(request.ballInRobotM), config.goalTargetInsetFraction);
+    request.targetInRobotM = kick::goalTarget(goal, kick::kickingLeg(request.ballInRobotM),
+                                              config.goalTargetInsetFraction);
   } else {
     const std::vector<double> t = parseNumberList(o.target, 2, "--target (x,y in m, {R})");
     request.targetInRobotM = Eigen::Vector3d(t[0], t[1], config.ballRadiusM);
@@ -106,16 +108,18 @@ int runPlanKick(const KickOptions& o) {
     for (int i = 0; i <= n; ++i) {
       const double t = seg.durationS() * i / n;
       const Eigen::Vector3d p = kick::positionAt(seg, t);
-      csv << fmt::format("{:.5f},{},{:.6f},{:.6f},{:.6f}\n", t, t <= seg.toContactS ? "q1" : "q2", p.x(), p.y(),
-                         p.z());
+      csv << fmt::format("{:.5f},{},{:.6f},{:.6f},{:.6f}\n", t, t <= seg.toContactS ? "q1" : "q2",
+                         p.x(), p.y(), p.z());
     }
   }
 
   if (!o.plot.empty()) {
-    writePathPlot(seg, o.plot,
-                  fmt::format("Contact point path: ball ({:.2f}, {:.2f}) -> target ({:.2f}, {:.2f}), theta {:.2f} deg",
-                              request.ballInRobotM.x(), request.ballInRobotM.y(), request.targetInRobotM.x(),
-                              request.targetInRobotM.y(), j["theta_deg"].get<double>()));
+    writePathPlot(
+        seg, o.plot,
+        fmt::format("Contact point path: ball ({:.2f}, {:.2f}) -> target ({:.2f}, {:.2f}), theta "
+                    "{:.2f} deg",
+                    request.ballInRobotM.x(), request.ballInRobotM.y(), request.targetInRobotM.x(),
+                    request.targetInRobotM.y(), j["theta_deg"].get<double>()));
   }
   if (o.json) {
     std::cout << j.dump() << "\n";
@@ -125,13 +129,15 @@ int runPlanKick(const KickOptions& o) {
         "  ball contact p_Bc {} ; foot contact (sole frame) {}\n"
         "  p0 {}  pk {}  pf {}  t_k {:.3f} s  t_f {:.3f} s  contact speed {:.2f} m/s\n"
         "  {}: {}\n"
-        "  smallest margins: CoM {:.1f} mm, soles {:.1f} mm, ground {:.1f} mm, joint {:.3f} rad ({}), "
+        "  smallest margins: CoM {:.1f} mm, soles {:.1f} mm, ground {:.1f} mm, joint {:.3f} rad "
+        "({}), "
         "speed {:.0f} % ({})\n",
-        j["ball"].dump(), request.targetInRobotM.x(), request.targetInRobotM.y(), j["theta_deg"].get<double>(),
-        j["leg"].get<std::string>(), j["ball_contact"].dump(), j["foot_contact_in_sole"].dump(), j["p0"].dump(),
-        j["pk"].dump(), j["pf"].dump(), seg.toContactS, seg.afterContactS, g.contactSpeedMps,
-        r.ok() ? "executable" : "refused", r.ok() ? "every pose checked" : r.message, d.minComMarginM * 1e3,
-        d.minSoleGapM * 1e3, d.minGroundClearanceM * 1e3, d.minJointSlackRad, lola::name(d.tightestJoint),
+        j["ball"].dump(), request.targetInRobotM.x(), request.targetInRobotM.y(),
+        j["theta_deg"].get<double>(), j["leg"].get<std::string>(), j["ball_contact"].dump(),
+        j["foot_contact_in_sole"].dump(), j["p0"].dump(), j["pk"].dump(), j["pf"].dump(),
+        seg.toContactS, seg.afterContactS, g.contactSpeedMps, r.ok() ? "executable" : "refused",
+        r.ok() ? "every pose checked" : r.message, d.minComMarginM * 1e3, d.minSoleGapM * 1e3,
+        d.minGroundClearanceM * 1e3, d.minJointSlackRad, lola::name(d.tightestJoint),
         d.maxSpeedRatio * 100.0, lola::name(d.fastestJoint));
   }
   return 0;
@@ -141,17 +147,20 @@ int runPlanKick(const KickOptions& o) {
 
 void addKickCommands(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<KickOptions>();
-  CLI::App* cmd = app.add_subcommand("plan-kick", "plan the paper's kick (KMGS) for a ball and a target in {R}");
+  CLI::App* cmd = app.add_subcommand("plan-kick",
+                                     "plan the paper's kick (KMGS) for a ball and a target in {R}");
   cmd->add_option("--ball", o->ball, "ball centre x,y in {R}, m")->required();
   auto* target = cmd->add_option("--target", o->target, "target x,y in {R}, m");
-  auto* goal = cmd->add_option("--goal", o->goal, "goal posts x1,y1,x2,y2 in {R}, m (instead of --target)");
+  auto* goal =
+      cmd->add_option("--goal", o->goal, "goal posts x1,y1,x2,y2 in {R}, m (instead of --target)");
   target->excludes(goal);
   cmd->add_option("--csv", o->csv, "write the contact point's path (q1, q2) as CSV");
   cmd->add_option("--plot", o->plot, "draw the contact point's path (the paper's Fig. 9) as PNG");
   cmd->add_flag("--json", o->json, "machine-readable output");
   cmd->add_option("--config", o->configDir, "config folder")->capture_default_str();
   cmd->callback([o, &run, target, goal] {
-    if (target->count() == 0 && goal->count() == 0) throw CLI::ValidationError("plan-kick", "give --target or --goal");
+    if (target->count() == 0 && goal->count() == 0)
+      throw CLI::ValidationError("plan-kick", "give --target or --goal");
     run = [o] { return runPlanKick(*o); };
   });
 }

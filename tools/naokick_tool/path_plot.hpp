@@ -9,6 +9,7 @@
 namespace naokick::tool {
 
 /// Writes the plot; throws UsageError when the file cannot be written. Not real-time safe.
-void writePathPlot(const kick::CubicSegments& segments, const std::string& pngPath, const std::string& title);
+void writePathPlot(const kick::CubicSegments& segments, const std::string& pngPath,
+                   const std::string& title);
 
 }  // namespace naokick::tool

@@ -19,7 +19,7 @@ class YamlNode {
 
   YamlNode child(const std::string& key) const;  // throws if missing
   bool has(const std::string& key) const;
-  double number(const std::string& key) const;   // throws if missing or not a number
+  double number(const std::string& key) const;  // throws if missing or not a number
   /// A number that must satisfy lo ≤ v ≤ hi.
   double number(const std::string& key, double lo, double hi) const;
   /// A map that names all 25 joints; throws on a missing or unknown joint name.

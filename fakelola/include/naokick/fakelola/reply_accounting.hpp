@@ -16,9 +16,9 @@ namespace naokick::fakelola {
 
 struct ReplyCounts {
   std::uint64_t framesSent = 0;
-  std::uint64_t repliesValid = 0;   // first replies to a frame that were valid
+  std::uint64_t repliesValid = 0;  // first replies to a frame that were valid
   std::uint64_t missedCycles = 0;
-  std::uint64_t extraReplies = 0;   // replies beyond the first in one cycle (or before any frame)
+  std::uint64_t extraReplies = 0;  // replies beyond the first in one cycle (or before any frame)
   std::array<std::uint64_t, kReplyOutcomeCount> byOutcome{};  // every reply, first or extra
 
   std::uint64_t invalid(ReplyOutcome o) const { return byOutcome[static_cast<std::size_t>(o)]; }
@@ -53,8 +53,8 @@ class ReplyAccounting {
   std::vector<double> latenciesUs_;
   std::vector<double> jitterUs_;
   Clock::time_point sentAt_{};
-  bool open_ = false;       // a frame has been sent and its cycle is not over
-  bool answered_ = false;   // the open frame has had its first reply
+  bool open_ = false;      // a frame has been sent and its cycle is not over
+  bool answered_ = false;  // the open frame has had its first reply
 };
 
 }  // namespace naokick::fakelola

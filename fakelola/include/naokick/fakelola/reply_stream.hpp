@@ -17,9 +17,9 @@ namespace naokick::fakelola {
 
 struct Reply {
   ReplyOutcome outcome = ReplyOutcome::Malformed;
-  std::uint16_t keyMask = 0;       // the keys present; meaningful when outcome is Valid
-  std::span<const char> bytes;     // the frame as received; valid until the next writable()
-  lola::DecodeResult decode;       // for messages
+  std::uint16_t keyMask = 0;    // the keys present; meaningful when outcome is Valid
+  std::span<const char> bytes;  // the frame as received; valid until the next writable()
+  lola::DecodeResult decode;    // for messages
 };
 
 class ReplyStream {

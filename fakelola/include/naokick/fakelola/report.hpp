@@ -18,7 +18,8 @@ struct Report {
   Summary latencyUs;
   Summary sendJitterUs;
   std::uint64_t clientsConnected = 0;
-  std::uint64_t sendsSkipped = 0;      // deadlines with the previous frame still unsent (client not reading)
+  std::uint64_t sendsSkipped =
+      0;  // deadlines with the previous frame still unsent (client not reading)
   std::uint64_t deadlinesSkipped = 0;  // deadlines passed over because fakelola itself ran late
   std::uint64_t recordDropped = 0;     // frames the --record log had no room for
   lola::JointArray<float> finalMeasuredPosition;

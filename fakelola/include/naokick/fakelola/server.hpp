@@ -15,10 +15,10 @@ namespace naokick::fakelola {
 
 struct ServerOptions {
   std::string socketPath = "/tmp/robocup";
-  std::uint64_t maxFrames = 0;       // stop after this many frames; 0: no limit
-  bool exitOnDisconnect = false;     // stop when the connected client goes away
-  std::string recordPath;            // frame log of everything sent and received; empty: none
-  std::string mode = "echo";         // for the report
+  std::uint64_t maxFrames = 0;    // stop after this many frames; 0: no limit
+  bool exitOnDisconnect = false;  // stop when the connected client goes away
+  std::string recordPath;         // frame log of everything sent and received; empty: none
+  std::string mode = "echo";      // for the report
 };
 
 class Server {

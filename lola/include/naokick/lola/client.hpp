@@ -15,9 +15,9 @@
 namespace naokick::lola {
 
 struct ClientOptions {
-  std::chrono::milliseconds pollTimeout{100};   // receive() returns Timeout after this long
-  std::chrono::milliseconds backoffMin{10};     // first reconnect wait
-  std::chrono::milliseconds backoffMax{200};    // back-off doubles up to this
+  std::chrono::milliseconds pollTimeout{100};  // receive() returns Timeout after this long
+  std::chrono::milliseconds backoffMin{10};    // first reconnect wait
+  std::chrono::milliseconds backoffMax{200};   // back-off doubles up to this
 };
 
 enum class ReceiveStatus : std::uint8_t {

@@ -26,7 +26,8 @@ enum class DecodeFault : std::uint8_t {
   UnknownKey,     // a key this frame type does not have (actuator frames only)
   DuplicateKey,   // a key seen twice
   MissingKey,     // a required key is absent
-  WrongType,      // e.g. an int or a float64 where a float32 belongs, or a scalar where an array belongs
+  WrongType,      // e.g. an int or a float64 where a float32 belongs, or a scalar where an array
+                  // belongs
   WrongLength,    // an array of the wrong length
   NonFinite,      // NaN or ±inf in a float field
   OutOfRange,     // an int outside its range (Status is 0–3)
@@ -37,11 +38,11 @@ std::string_view faultName(DecodeFault f);
 
 struct DecodeResult {
   DecodeFault fault = DecodeFault::None;
-  std::size_t consumed = 0;  // bytes the frame took (0 for Incomplete, Malformed, TooLarge)
-  FixedString key;           // the key at fault, if any
-  std::uint32_t element = 0;  // the array index at fault, where there is one
+  std::size_t consumed = 0;       // bytes the frame took (0 for Incomplete, Malformed, TooLarge)
+  FixedString key;                // the key at fault, if any
+  std::uint32_t element = 0;      // the array index at fault, where there is one
   std::uint32_t skippedKeys = 0;  // unknown keys ignored in a sensor frame
-  std::uint16_t keyMask = 0;  // which of the frame type's keys were present (bit per key)
+  std::uint16_t keyMask = 0;      // which of the frame type's keys were present (bit per key)
 
   bool ok() const { return fault == DecodeFault::None; }
   /// The frame's end is known: its bytes can be dropped and the next frame looked at.
@@ -71,6 +72,8 @@ class FrameDecoder {
 };
 
 /// The bit of `keyMask` for an actuator key.
-constexpr std::uint16_t keyBit(ActuatorKey k) { return static_cast<std::uint16_t>(1U << static_cast<unsigned>(k)); }
+constexpr std::uint16_t keyBit(ActuatorKey k) {
+  return static_cast<std::uint16_t>(1U << static_cast<unsigned>(k));
+}
 
 }  // namespace naokick::lola

@@ -13,11 +13,11 @@
 namespace naokick::lola {
 
 struct ReaderStats {
-  std::uint64_t frames = 0;        // complete, valid frames handed out
-  std::uint64_t dropped = 0;       // valid frames skipped because a newer one was queued
-  std::uint64_t invalid = 0;       // framed but faulty (wrong type, missing key, …)
-  std::uint64_t resyncs = 0;       // buffer thrown away after bytes that are not msgpack
-  DecodeResult lastFault;          // the most recent fault, for the report
+  std::uint64_t frames = 0;   // complete, valid frames handed out
+  std::uint64_t dropped = 0;  // valid frames skipped because a newer one was queued
+  std::uint64_t invalid = 0;  // framed but faulty (wrong type, missing key, …)
+  std::uint64_t resyncs = 0;  // buffer thrown away after bytes that are not msgpack
+  DecodeResult lastFault;     // the most recent fault, for the report
 };
 
 /// What a look at the buffer found.

@@ -19,7 +19,9 @@ struct FixedString {
   std::string_view view() const { return {chars.data(), length}; }
   /// Copies at most kCapacity characters; returns false when s had to be cut.
   bool assign(std::string_view s);
-  friend bool operator==(const FixedString& a, const FixedString& b) { return a.view() == b.view(); }
+  friend bool operator==(const FixedString& a, const FixedString& b) {
+    return a.view() == b.view();
+  }
 };
 
 /// Index names for the Touch array (14 entries, LoLA order).
@@ -53,18 +55,18 @@ struct Battery {
 };
 
 struct SensorFrame {
-  JointArray<float> position;     // rad
-  JointArray<float> stiffness;    // 0–1
-  JointArray<float> temperature;  // °C
-  JointArray<float> current;      // A
-  JointArray<std::uint8_t> status;  // 0 normal … 3 critical; LoLA sends these as ints
+  JointArray<float> position;            // rad
+  JointArray<float> stiffness;           // 0–1
+  JointArray<float> temperature;         // °C
+  JointArray<float> current;             // A
+  JointArray<std::uint8_t> status;       // 0 normal … 3 critical; LoLA sends these as ints
   std::array<float, 3> accelerometer{};  // m/s²; upright and still z ≈ −9.81
   std::array<float, 3> gyroscope{};      // rad/s
   std::array<float, 2> angles{};         // torso angle x, y (rad)
   Battery battery;
-  std::array<float, 8> fsr{};  // kg: LFoot FL, FR, RL, RR, then RFoot FL, FR, RL, RR
-  std::array<float, kTouchCount> touch{};  // 0.0 / 1.0
-  std::array<float, 2> sonar{};            // m: left, right
+  std::array<float, 8> fsr{};                // kg: LFoot FL, FR, RL, RR, then RFoot FL, FR, RL, RR
+  std::array<float, kTouchCount> touch{};    // 0.0 / 1.0
+  std::array<float, 2> sonar{};              // m: left, right
   std::array<FixedString, 4> robotConfig{};  // BodyId, BodyVersion, HeadId, HeadVersion
 
   bool touched(Touch t) const { return touch[static_cast<std::size_t>(t)] > 0.5F; }
@@ -72,8 +74,8 @@ struct SensorFrame {
 };
 
 struct ActuatorFrame {
-  JointArray<float> position;   // rad
-  JointArray<float> stiffness;  // 0–1
+  JointArray<float> position;    // rad
+  JointArray<float> stiffness;   // 0–1
   std::array<float, 3> chest{};  // R, G, B
   std::array<float, 3> lFoot{};
   std::array<float, 3> rFoot{};

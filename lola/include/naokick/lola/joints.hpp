@@ -41,11 +41,11 @@ enum class Joint : std::size_t {
 inline constexpr std::size_t kJointCount = static_cast<std::size_t>(Joint::Count);
 
 inline constexpr std::array<std::string_view, kJointCount> kJointNames = {
-    "HeadYaw",        "HeadPitch",     "LShoulderPitch", "LShoulderRoll", "LElbowYaw",
-    "LElbowRoll",     "LWristYaw",     "LHipYawPitch",   "LHipRoll",      "LHipPitch",
-    "LKneePitch",     "LAnklePitch",   "LAnkleRoll",     "RHipRoll",      "RHipPitch",
-    "RKneePitch",     "RAnklePitch",   "RAnkleRoll",     "RShoulderPitch", "RShoulderRoll",
-    "RElbowYaw",      "RElbowRoll",    "RWristYaw",      "LHand",         "RHand"};
+    "HeadYaw",    "HeadPitch",   "LShoulderPitch", "LShoulderRoll",  "LElbowYaw",
+    "LElbowRoll", "LWristYaw",   "LHipYawPitch",   "LHipRoll",       "LHipPitch",
+    "LKneePitch", "LAnklePitch", "LAnkleRoll",     "RHipRoll",       "RHipPitch",
+    "RKneePitch", "RAnklePitch", "RAnkleRoll",     "RShoulderPitch", "RShoulderRoll",
+    "RElbowYaw",  "RElbowRoll",  "RWristYaw",      "LHand",          "RHand"};
 
 constexpr std::size_t index(Joint j) { return static_cast<std::size_t>(j); }
 constexpr std::string_view name(Joint j) { return kJointNames[index(j)]; }

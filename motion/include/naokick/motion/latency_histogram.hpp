@@ -20,7 +20,9 @@ class LatencyHistogram {
   }
   std::uint64_t count() const { return total_; }
   std::uint64_t max() const { return max_; }
-  double mean() const { return total_ ? static_cast<double>(sum_) / static_cast<double>(total_) : 0.0; }
+  double mean() const {
+    return total_ ? static_cast<double>(sum_) / static_cast<double>(total_) : 0.0;
+  }
   /// The smallest value v such that at least fraction q of the samples are ≤ v.
   std::uint64_t percentile(double q) const;
 

@@ -21,7 +21,15 @@
 
 namespace naokick::motion {
 
-enum class State : std::uint8_t { Limp, StandingUp, Standing, Playing, SittingDown, Releasing, Done };
+enum class State : std::uint8_t {
+  Limp,
+  StandingUp,
+  Standing,
+  Playing,
+  SittingDown,
+  Releasing,
+  Done
+};
 std::string_view stateName(State s);
 
 /// What the outside world asks of this tick (chest presses are read from the frame itself).

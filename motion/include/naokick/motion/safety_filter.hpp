@@ -11,9 +11,9 @@
 namespace naokick::motion {
 
 struct SafetyCounters {
-  std::uint64_t clamped = 0;        // joint values pulled back inside their limits (by > 1e-6 rad)
-  std::uint64_t rateLimited = 0;    // joint steps cut to the joint's speed
-  std::uint64_t nonFinite = 0;      // NaN/inf replaced by the last safe value
+  std::uint64_t clamped = 0;      // joint values pulled back inside their limits (by > 1e-6 rad)
+  std::uint64_t rateLimited = 0;  // joint steps cut to the joint's speed
+  std::uint64_t nonFinite = 0;    // NaN/inf replaced by the last safe value
   std::uint64_t stiffnessLimited = 0;
 };
 
