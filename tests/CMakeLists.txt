@@ -29,9 +29,9 @@ if(NOT NAOKICK_SANITIZE)  # ASan brings its own operator new
 endif()
 
 # The real executables against each other over a real socket. Timing-sensitive: run serially.
-foreach(name stand_sit reconnect)
+foreach(name stand_sit reconnect kick)
   add_executable(integration_${name} integration/test_${name}.cpp)
-  target_link_libraries(integration_${name} PRIVATE naokick::motion GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(integration_${name} PRIVATE naokick::motion naokick::kick GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(integration_${name} PRIVATE
     NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
     NAOKICK_BINARY="$<TARGET_FILE:naokick>"
@@ -90,7 +90,24 @@ add_executable(kick_unit_tests
   unit/test_kick_segments.cpp
   unit/test_kick_config.cpp
   unit/test_kick_plan.cpp
+  unit/test_kick_whole_body_clearance.cpp
 )
 target_link_libraries(kick_unit_tests PRIVATE naokick::kick GTest::gtest_main)
 target_compile_definitions(kick_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(kick_unit_tests)
+
+# The whole-body kick planned (each plan ~0.5 s): Table II, refusals, the paper's experiments.
+add_executable(kick_plan_tests
+  unit/test_kick_whole_body.cpp
+  unit/test_kick_experiments.cpp
+)
+target_link_libraries(kick_plan_tests PRIVATE naokick::kick fmt::fmt GTest::gtest_main)
+target_compile_definitions(kick_plan_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(kick_plan_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300 LABELS kick-plan)
+
+if(NAOKICK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_kick bench/bench_kick.cpp)
+  target_link_libraries(bench_kick PRIVATE naokick::kick naokick::motion benchmark::benchmark)
+  target_compile_definitions(bench_kick PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+endif()

@@ -1,10 +1,13 @@
-// The online choice of what the paper leaves free (kick-feasibility.md): a coordinate search
-// over the kick's shape that maximises its smallest margin, then a check at every tick.
+// The online choice of what the paper leaves free (kick-feasibility.md): a bounded pattern search
+// (coordinate steps that shrink when no step helps) from a few starting shapes, maximising the
+// kick's smallest normalised margin, then a check of the best shapes at every tick. A refused
+// kick is searched for a step of the robot that would let it fit.
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
-#include <functional>
+#include <cmath>
 #include <vector>
 
 #include "naokick/kick/whole_body_kick.hpp"
@@ -12,30 +15,45 @@
 namespace naokick::kick {
 namespace {
 
-/// One free parameter and the values the search tries for it.
+/// One free parameter: where it lives in the shape, its bounds and the search's first step.
 struct Axis {
-  std::function<double&(KickShape&)> field;
-  std::vector<double> values;
+  double& (*field)(KickShape&);
+  double lo;
+  double hi;
+  double step;
 };
 
-std::vector<Axis> searchAxes() {
-  return {
-      {[](KickShape& s) -> double& { return s.comInwardM; }, {0.0, 0.01, 0.02, 0.03}},
-      {[](KickShape& s) -> double& { return s.torsoLeanRad; }, {0.0, 0.05, 0.1, 0.15, 0.2}},
-      {[](KickShape& s) -> double& { return s.swingRollRad; }, {-0.2, -0.1, 0.0, 0.1, 0.2, 0.3}},
-      {[](KickShape& s) -> double& { return s.comForwardM; }, {-0.02, -0.01, 0.0, 0.01, 0.02}},
-      {[](KickShape& s) -> double& { return s.hipDropM; }, {0.0, 0.01, 0.02}},
-      {[](KickShape& s) -> double& { return s.swingPitchRad; }, {-0.1, 0.0, 0.1}},
-      {[](KickShape& s) -> double& { return s.startOffsetAlongKUpM.y(); }, {0.0, 0.01, 0.02, 0.03, 0.04}},
-      {[](KickShape& s) -> double& { return s.startOffsetAlongKUpM.x(); }, {-0.03, -0.04, -0.05, -0.06}},
-      {[](KickShape& s) -> double& { return s.endOffsetAlongKUpM.x(); }, {0.02, 0.03, 0.04}},
-      {[](KickShape& s) -> double& { return s.endOffsetAlongKUpM.y(); }, {0.005, 0.01, 0.02}},
-      {[](KickShape& s) -> double& { return s.torsoPitchRad; }, {0.0, 0.05, 0.1}},
-  };
-}
+// Bounds from kick-feasibility.md and the model: the CoM anywhere inside the support sole with
+// ≥ 10 mm to spare (the outline is 0.162 × 0.086 m, its centre 5 mm outward of the ankle: inward
+// 0.033 m leaves 10 mm to the inner edge); torso lean and pitch, hip height (a negative drop
+// raises the hips), the swing sole's roll and pitch in the air inside the ankle's range, and the
+// via points p_Rc,0 and p_Rc,f in the vertical plane of K.
+constexpr std::array<Axis, 11> kAxes{{
+    {[](KickShape& s) -> double& { return s.comInwardM; }, -0.010, 0.033, 0.012},
+    {[](KickShape& s) -> double& { return s.torsoLeanRad; }, -0.10, 0.35, 0.08},
+    {[](KickShape& s) -> double& { return s.swingRollRad; }, -0.30, 0.40, 0.10},
+    {[](KickShape& s) -> double& { return s.comForwardM; }, -0.040, 0.050, 0.015},
+    {[](KickShape& s) -> double& { return s.hipDropM; }, -0.030, 0.040, 0.010},
+    {[](KickShape& s) -> double& { return s.swingPitchRad; }, -0.25, 0.25, 0.08},
+    {[](KickShape& s) -> double& { return s.startOffsetAlongKUpM.x(); }, -0.070, -0.030, 0.010},
+    {[](KickShape& s) -> double& { return s.startOffsetAlongKUpM.y(); }, 0.000, 0.050, 0.010},
+    {[](KickShape& s) -> double& { return s.endOffsetAlongKUpM.x(); }, 0.020, 0.050, 0.010},
+    {[](KickShape& s) -> double& { return s.endOffsetAlongKUpM.y(); }, 0.000, 0.030, 0.008},
+    {[](KickShape& s) -> double& { return s.torsoPitchRad; }, -0.10, 0.25, 0.06},
+}};
 
-constexpr std::size_t kSearchStride = 3;  // every third tick while ranking shapes
-constexpr int kRounds = 2;
+constexpr std::size_t kSearchStride = 3;   // every third tick computed while ranking shapes
+constexpr int kEvaluationsPerStart = 160;  // ~1 ms each at stride 3 (RelWithDebInfo)
+/// When the best shape fails at every tick (the search's stride hides a peak), it is polished
+/// at stride 1 with small steps (~3 ms an evaluation).
+constexpr int kPolishEvaluations = 40;
+constexpr double kPolishStepScale = 0.25;
+/// Evaluations for re-searching the shape at a suggested step far from here.
+constexpr int kEvaluationsAtStep = 80;
+constexpr double kMinStepFraction = 1.0 / 16.0;  // stop when every step has halved 4 times
+/// An improvement must beat this (m) to count: keeps mirrored requests on mirrored paths when
+/// their scores differ only by rounding.
+constexpr double kImprovementM = 1e-6;
 
 KickRequest shifted(const KickRequest& r, const Eigen::Vector2d& stepM) {
   KickRequest out = r;
@@ -44,45 +62,191 @@ KickRequest shifted(const KickRequest& r, const Eigen::Vector2d& stepM) {
   return out;
 }
 
-}  // namespace
+/// The search may not buy margin by kicking softer: the contact speed |q1′(t_k)| stays at least
+/// what the config's via points give (less this), 5 cm of score per m/s short of it.
+constexpr double kContactSpeedSlackMps = 0.005;
+constexpr double kContactSpeedScoreMPerMps = 0.05;
 
-KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& config, const KickRequest& request) {
-  KickShape best = defaultShape(config);
-  double bestScore = evaluateKick(motion, config, request, best, kSearchStride).kick.diagnostics.score;
-  const std::vector<Axis> axes = searchAxes();
-  for (int round = 0; round < kRounds; ++round) {
-    for (const Axis& axis : axes) {
-      KickShape trial = best;
-      for (double v : axis.values) {
-        axis.field(trial) = v;
-        const double score = evaluateKick(motion, config, request, trial, kSearchStride).kick.diagnostics.score;
-        if (score > bestScore) {
-          bestScore = score;
-          best = trial;
+struct Searcher {
+  const motion::MotionConfig& motion;
+  const KickConfig& config;
+  const KickRequest& request;
+  double nominalContactSpeedMps = 0.0;
+  std::size_t stride = kSearchStride;
+  int evaluations = 0;
+
+  /// The kick's score, and short of the nominal contact speed, how far short.
+  double score(const KickShape& s) {
+    ++evaluations;
+    const KickPlanResult r = evaluateKick(motion, config, request, s, stride);
+    return std::min(r.kick.diagnostics.score, speedTerm(r));
+  }
+  double speedTerm(const KickPlanResult& r) const {
+    if (r.reason == KickRefusal::Geometry) return r.kick.diagnostics.score;
+    const double shortMps =
+        nominalContactSpeedMps - kContactSpeedSlackMps - r.kick.geometry.contactSpeedMps;
+    return shortMps > 0.0 ? -kContactSpeedScoreMPerMps * shortMps : 1.0;
+  }
+
+  /// Pattern search from `start`: try ± the step on each axis, keep the first that improves
+  /// (and keep going that way while it does), halve an axis's step when neither helps.
+  std::pair<KickShape, double> climb(KickShape x, int budget, double firstStepScale = 1.0) {
+    for (const Axis& a : kAxes) a.field(x) = std::clamp(a.field(x), a.lo, a.hi);
+    double fx = score(x);
+    std::array<double, kAxes.size()> step{};
+    for (std::size_t i = 0; i < kAxes.size(); ++i) step[i] = kAxes[i].step * firstStepScale;
+    const int stop = evaluations + budget;
+    while (evaluations < stop) {
+      bool any = false;
+      bool improved = false;
+      for (std::size_t i = 0; i < kAxes.size() && evaluations < stop; ++i) {
+        const Axis& a = kAxes[i];
+        if (step[i] < a.step * kMinStepFraction) continue;
+        any = true;
+        bool moved = false;
+        for (const double dir : {+1.0, -1.0}) {
+          for (;;) {
+            KickShape trial = x;
+            double& v = a.field(trial);
+            const double next = std::clamp(v + dir * step[i], a.lo, a.hi);
+            if (std::abs(next - v) < 1e-12 || evaluations >= stop) break;
+            v = next;
+            const double f = score(trial);
+            if (f <= fx + kImprovementM) break;
+            x = trial;
+            fx = f;
+            moved = true;
+          }
+          if (moved) break;
+        }
+        if (moved) {
+          improved = true;
+        } else {
+          step[i] *= 0.5;
         }
       }
+      if (!any) break;
+      (void)improved;
+    }
+    return {x, fx};
+  }
+};
+
+/// The starting shapes: the config's (CoM over the sole centre, upright, flat foot) and one
+/// leaning over the support leg with the CoM inward and the swing foot rolled (what angled
+/// kicks need, kick-feasibility.md).
+std::array<KickShape, 2> starts(const KickConfig& config) {
+  std::array<KickShape, 2> out{defaultShape(config), defaultShape(config)};
+  out[1].comInwardM = 0.02;
+  out[1].torsoLeanRad = 0.12;
+  out[1].swingRollRad = 0.15;
+  out[1].hipDropM = 0.01;
+  out[1].startOffsetAlongKUpM.y() = 0.03;
+  return out;
+}
+
+}  // namespace
+
+KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& config,
+                        const KickRequest& request) {
+  // The shape is searched for the right-leg twin of the request (y → −y when the left leg kicks):
+  // the shape is side-relative, so both legs get the same search and a mirrored request the
+  // same shape; it is then verified (and if need be polished) on the request itself, with the
+  // real, slightly asymmetric model.
+  KickRequest twin = request;
+  if (request.ballInRobotM.y() > 0.0) {
+    twin.ballInRobotM.y() = -twin.ballInRobotM.y();
+    twin.targetInRobotM.y() = -twin.targetInRobotM.y();
+  }
+  Searcher search{motion, config, twin};
+  search.nominalContactSpeedMps =
+      evaluateKick(motion, config, request, defaultShape(config), kSearchStride)
+          .kick.geometry.contactSpeedMps;
+  std::vector<std::pair<KickShape, double>> found;
+  for (const KickShape& start : starts(config)) {
+    found.push_back(search.climb(start, kEvaluationsPerStart));
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second + kImprovementM; });
+
+  // Verify at every tick, best first; the first one that passes is the kick.
+  KickPlanResult result = evaluateKick(motion, config, request, found.front().first, 1);
+  for (std::size_t i = 1; i < found.size() && !result.ok() && found[i].second >= 0.0; ++i) {
+    KickPlanResult other = evaluateKick(motion, config, request, found[i].first, 1);
+    if (other.ok() || other.kick.diagnostics.score > result.kick.diagnostics.score) {
+      result = std::move(other);
     }
   }
-  KickPlanResult result = evaluateKick(motion, config, request, best, 1);
+  if (!result.ok() && result.reason != KickRefusal::Geometry) {
+    // Polish the best shape at every tick, on the request itself: the search's stride can hide
+    // a short peak.
+    Searcher polish{motion, config, request, search.nominalContactSpeedMps, 1};
+    const auto [polished, score] = polish.climb(result.kick.shape, kPolishEvaluations, kPolishStepScale);
+    if (score >= 0.0) result = evaluateKick(motion, config, request, polished, 1);
+  }
   if (result.ok() || result.reason == KickRefusal::Geometry) return result;
 
-  // Refused: where would the robot have to stand? Try steps of 2 cm up to 6 cm, nearest first.
-  std::vector<Eigen::Vector2d> steps;
+  // Refused: where would the robot have to stand? Steps of 2 cm up to 6 cm around here, nearest
+  // first, then around the spot that puts the ball where the Table II kick has it, (0.15, ∓0.05)
+  // from {R}. The steps are ordered in the kicking side's frame so mirrored requests find
+  // mirrored steps. Each step is tried with the shapes found here and the two starts.
+  const double side = request.ballInRobotM.y() < 0.0 ? 1.0 : -1.0;  // +1: right leg kicks
+  std::vector<Eigen::Vector2d> local;
   for (int ix = -3; ix <= 3; ++ix) {
-    for (int iy = -3; iy <= 3; ++iy) {
-      if (ix != 0 || iy != 0) steps.emplace_back(0.02 * ix, 0.02 * iy);
+    for (int iy = -3; iy <= 3; ++iy) local.emplace_back(0.02 * ix, 0.02 * iy);
+  }
+  std::stable_sort(local.begin(), local.end(),
+                   [](const auto& a, const auto& b) { return a.norm() < b.norm() - 1e-12; });
+  const Eigen::Vector2d nominal(0.15, -0.05 * side);
+  const Eigen::Vector2d toNominal = request.ballInRobotM.head<2>() - nominal;
+  std::vector<Eigen::Vector2d> steps;
+  for (const Eigen::Vector2d& l : local) {
+    if (l.norm() > 0.0) steps.emplace_back(l.x(), side * l.y());
+  }
+  if (toNominal.norm() > 0.07) {
+    for (const Eigen::Vector2d& l : local) {
+      steps.emplace_back(toNominal.x() + l.x(), toNominal.y() + side * l.y());
     }
   }
-  std::sort(steps.begin(), steps.end(), [](const auto& a, const auto& b) { return a.norm() < b.norm(); });
+  std::vector<KickShape> shapes;
+  for (const auto& [shape, score] : found) shapes.push_back(shape);
+  for (const KickShape& s : starts(config)) shapes.push_back(s);
+  const auto fitsAt = [&](const Eigen::Vector2d& step) {
+    const KickRequest there = shifted(request, step);
+    for (const KickShape& shape : shapes) {
+      if (evaluateKick(motion, config, there, shape, kSearchStride).kick.diagnostics.score >= 0.0) {
+        return true;
+      }
+    }
+    return false;
+  };
   for (const Eigen::Vector2d& step : steps) {
-    if (evaluateKick(motion, config, shifted(request, step), best, kSearchStride).kick.diagnostics.score >= 0.0) {
+    if (fitsAt(step)) {
       result.suggestedOffsetM = step;
       result.offsetFound = true;
-      result.message += fmt::format("; stepping by ({:+.2f}, {:+.2f}) m would let it fit", step.x(), step.y());
       break;
     }
   }
-  if (!result.offsetFound) result.message += "; no step within 6 cm makes it fit";
+  if (!result.offsetFound && toNominal.norm() > 0.07) {
+    // Far from here the shapes found here mean little: search the shape again at the step that
+    // puts the ball on the Table II spot, and take it if it fits at every tick.
+    const KickRequest there = shifted(request, toNominal);
+    Searcher again{motion, config, there, search.nominalContactSpeedMps};
+    for (const KickShape& start : starts(config)) {
+      const auto [shape, score] = again.climb(start, kEvaluationsAtStep);
+      if (score >= 0.0 && evaluateKick(motion, config, there, shape, 1).ok()) {
+        result.suggestedOffsetM = toNominal;
+        result.offsetFound = true;
+        break;
+      }
+    }
+  }
+  if (result.offsetFound) {
+    result.message += fmt::format("; stepping by ({:+.2f}, {:+.2f}) m would let it fit",
+                                  result.suggestedOffsetM.x(), result.suggestedOffsetM.y());
+  } else {
+    result.message += "; no step tried (within 6 cm here or of the Table II ball spot) makes it fit";
+  }
   return result;
 }
 

@@ -73,8 +73,13 @@ constexpr double kCycleS = motion::kCycleS;
 /// Requirements the issue sets on an executed kick.
 constexpr double kContactToleranceM = 0.002;
 constexpr double kNormalToleranceRad = 0.5 * 3.14159265358979 / 180.0;
-/// The swing sole may graze the ground by this much at the ends of its swing (numerics).
-constexpr double kGroundToleranceM = 1e-4;
+/// The swing sole may not go below the ground at any judged tick (the touch-down tick itself is
+/// not judged). An earlier 0.1 mm allowance is gone: the search rode it in mid-kick.
+constexpr double kGroundToleranceM = 0.0;
+/// The score's scales, to put every margin in metres: 5 cm per radian of joint slack, 2 cm per
+/// 100 % of the allowed joint speed. A tick's unreachable pose scores −(its miss).
+constexpr double kJointScoreMPerRad = 0.05;
+constexpr double kSpeedScoreM = 0.02;
 
 std::size_t ticksFor(double seconds) {
   return static_cast<std::size_t>(std::max(1.0, std::round(seconds / kCycleS)));
@@ -132,7 +137,9 @@ Pose legsFor(const KickFrame& f, const Isometry3d& torso, const Isometry3d& swin
   p.swingYawErrorRad = legs.otherLeg.soleYawErrorRad;
   if (!p.reachable) {
     const kin::LegIkResult& bad = legs.supportLeg.reachable() ? legs.otherLeg : legs.supportLeg;
-    p.missM = std::max(bad.positionErrorM, 1e-4) + bad.limitExcessRad * 0.05;
+    // How far the nearest pose misses: metres, plus 5 cm per radian past a limit (the same
+    // scale the joint slack is scored with, so the score is continuous across the limit).
+    p.missM = std::max(bad.positionErrorM + bad.limitExcessRad * kJointScoreMPerRad, 1e-6);
     if (explain) {
       p.why = kin::describe(bad, legs.supportLeg.reachable() ? f.swing : f.support);
     }
@@ -144,21 +151,39 @@ Pose legsFor(const KickFrame& f, const Isometry3d& torso, const Isometry3d& swin
 Pose balancedPose(const KickFrame& f, const Isometry3d& swingSole, Eigen::Vector2d& torsoXY,
                   bool explain) {
   Pose p;
+  // Newton-like steps on each axis: the CoM moves by `gain` per metre of torso shift (the swing
+  // leg moves with the torso, the support leg does not), measured from the last step.
+  Eigen::Vector2d gain(1.0, 1.0);
+  Eigen::Vector2d prevErr = Eigen::Vector2d::Zero();
+  Eigen::Vector2d prevXY = torsoXY;
   for (int it = 0; it < 40; ++it) {
     Isometry3d torso = Isometry3d::Identity();
     torso.linear() = f.torsoRotation;
     torso.translation() = Vector3d(torsoXY.x(), torsoXY.y(), f.torsoHeightM);
-    p = legsFor(f, torso, swingSole, explain);
+    p = legsFor(f, torso, swingSole, explain && it > 0);
     const Vector3d com = torso * kin::comInTorso(f.motion.model, p.q);
     const Eigen::Vector2d err = com.head<2>() - f.comTarget.head<2>();
-    if (err.norm() < 1e-7) break;
-    torsoXY -= err;  // the torso carries most of the mass: a contraction
+    if (err.norm() < 1e-9) break;
+    if (it > 0) {
+      for (int k = 0; k < 2; ++k) {
+        const double dx = torsoXY[k] - prevXY[k];
+        if (std::abs(dx) > 1e-12) gain[k] = std::clamp((err[k] - prevErr[k]) / dx, 0.3, 1.5);
+      }
+    }
+    prevErr = err;
+    prevXY = torsoXY;
+    torsoXY -= err.cwiseQuotient(gain);
+  }
+  if (explain && !p.reachable && p.why.empty()) {
+    p = legsFor(f, p.torso, swingSole, true);
   }
   return p;
 }
 
 /// The state of a trajectory being built and judged.
 struct Builder {
+  Builder(const KickFrame& frame, std::size_t everyNth, bool keepPoses, KickPlanResult& result)
+      : f(frame), stride(everyNth), keep(keepPoses), out(result) {}
   const KickFrame& f;
   std::size_t stride;
   bool keep;  // build the trajectory and the path (the verifying pass), not just the figures
@@ -166,8 +191,24 @@ struct Builder {
   std::size_t tick = 0;
   JointAngles last;
   bool haveLast = false;
+  std::size_t sinceLast = 1;  // ticks since the last computed pose (> 1 only while searching)
+  /// Unreachable poses do not stop the build: the nearest pose is used and the worst miss kept,
+  /// so that an unreachable shape still gets a graded score.
+  double worstMissM = 0.0;
+  std::string worstWhy;
+  double reachScoreM = std::numeric_limits<double>::max();
 
   bool failed() const { return out.reason != KickRefusal::None; }
+  bool unreachable() const { return worstMissM > 0.0; }
+
+  /// While searching (stride > 1) only every stride-th tick of a phase and its last one are
+  /// computed, except in the kick phase (fastest joints, lowest sole), and t_k always; the
+  /// others are skipped and the speed judged over the gap.
+  bool wants(std::size_t i, std::size_t n) const { return stride == 1 || i % stride == 0 || i == n; }
+  void skip() {
+    ++tick;
+    ++sinceLast;
+  }
 
   void refuse(KickRefusal r, std::string text, double missM) {
     if (failed()) return;
@@ -180,28 +221,27 @@ struct Builder {
   void add(const Pose& p, Phase phase, bool singleSupport, bool midSwing) {
     if (failed()) return;
     KickDiagnostics& d = out.kick.diagnostics;
-    const bool judged = tick % stride == 0 || !midSwing;
-    if (judged && !p.reachable) {
-      refuse(KickRefusal::Unreachable,
-             fmt::format("{} at t = {:.3f} s: {}", phaseName(phase),
-                         static_cast<double>(tick) * kCycleS,
-                         p.why.empty() ? "a leg cannot reach its sole" : p.why),
-             p.missM);
-      return;
-    }
-    const kin::RobotModel& m = f.motion.model;
-    if (judged) {
-      for (std::size_t i = lola::index(lola::Joint::LHipYawPitch);
-           i <= lola::index(lola::Joint::RAnkleRoll); ++i) {
-        const auto& l = f.motion.limits[i];
-        const double slack = std::min(p.q[i] - l.minRad, l.maxRad - p.q[i]);
-        if (slack < d.minJointSlackRad) {
-          d.minJointSlackRad = slack;
-          d.tightestJoint = static_cast<lola::Joint>(i);
-        }
+    if (!p.reachable) {
+      reachScoreM = std::min(reachScoreM, -p.missM);
+      if (p.missM > worstMissM) {
+        worstMissM = p.missM;
+        worstWhy = fmt::format("{} at t = {:.3f} s: {}", phaseName(phase),
+                               static_cast<double>(tick) * kCycleS,
+                               p.why.empty() ? "a leg cannot reach its sole" : p.why);
       }
     }
-    if (judged && singleSupport) {
+    const kin::RobotModel& m = f.motion.model;
+    for (std::size_t i = lola::index(lola::Joint::LHipYawPitch);
+         i <= lola::index(lola::Joint::RAnkleRoll); ++i) {
+      const auto& l = f.motion.limits[i];
+      const double slack = std::min(p.q[i] - l.minRad, l.maxRad - p.q[i]);
+      if (slack < d.minJointSlackRad) {
+        d.minJointSlackRad = slack;
+        d.tightestJoint = static_cast<lola::Joint>(i);
+      }
+      if (p.reachable) reachScoreM = std::min(reachScoreM, kJointScoreMPerRad * slack);
+    }
+    if (singleSupport) {
       const Vector3d com = p.torso * kin::comInTorso(m, p.q);
       const Vector3d inSole = f.supportSole.inverse(Eigen::Isometry) * com;
       d.minComMarginM =
@@ -211,14 +251,17 @@ struct Builder {
       d.minSoleGapM =
           std::min(d.minSoleGapM, soleGapM(m.sole, f.support, f.supportSole, f.swing, swingActual));
       if (midSwing) {
-        d.minGroundClearanceM =
-            std::min(d.minGroundClearanceM, soleHeightAboveGroundM(m.sole, f.swing, swingActual));
+        const double h = soleHeightAboveGroundM(m.sole, f.swing, swingActual);
+        if (h < d.minGroundClearanceM) {
+          d.minGroundClearanceM = h;
+          d.lowestSwingTick = tick;
+        }
       }
     }
     if (haveLast) {
       for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-        const double allowed =
-            f.motion.safety.speedFraction * f.motion.limits[i].speedRadPerS * kCycleS;
+        const double allowed = f.motion.safety.speedFraction * f.motion.limits[i].speedRadPerS *
+                               kCycleS * static_cast<double>(sinceLast);
         const double ratio = std::abs(p.q[i] - last[i]) / allowed;
         if (ratio > d.maxSpeedRatio) {
           d.maxSpeedRatio = ratio;
@@ -228,6 +271,7 @@ struct Builder {
     }
     last = p.q;
     haveLast = true;
+    sinceLast = 1;
     if (keep) {
       if (!out.kick.trajectory->push(p.q)) {
         refuse(KickRefusal::TooLong,
@@ -259,7 +303,7 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
     out.kick.trajectory->clear();
     out.kick.contactPointPathInRobot.clear();
   }
-  Builder b{f, stride, keep, out, 0, {}, false};
+  Builder b(f, stride, keep, out);
   const KickGeometryPlan& g = out.kick.geometry;
   const bool explain = stride == 1;
 
@@ -291,6 +335,10 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
 
   // Incline: torso from the stand to the settled single-support pose, both feet down.
   for (std::size_t i = 1; i <= nIncline && !b.failed(); ++i) {
+    if (!b.wants(i, nIncline)) {
+      b.skip();
+      continue;
+    }
     const double s = motion::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
     b.add(legsFor(f, blend(f.torsoAtStand, settled.torso, s, s), f.swingSoleAtStand, explain),
           Phase::Incline, i == nIncline, false);
@@ -298,6 +346,10 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
   // Traction: the swing sole from the ground to p_Rc,0 (lifting first, turning later).
   d.phaseStart[static_cast<std::size_t>(Phase::Traction)] = b.tick;
   for (std::size_t i = 1; i <= nTraction && !b.failed(); ++i) {
+    if (!b.wants(i, nTraction)) {
+      b.skip();
+      continue;
+    }
     const double s = static_cast<double>(i) / static_cast<double>(nTraction);
     Isometry3d sole = blend(f.swingSoleAtStand, swingStart, motion::minimumJerk(s),
                             motion::minimumJerk(std::clamp((s - 0.25) / 0.75, 0.0, 1.0)));
@@ -336,6 +388,10 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
   // Wrap-up: the swing sole back down to its stand place.
   d.phaseStart[static_cast<std::size_t>(Phase::WrapUp)] = b.tick;
   for (std::size_t i = 1; i <= nWrap && !b.failed(); ++i) {
+    if (!b.wants(i, nWrap)) {
+      b.skip();
+      continue;
+    }
     const double s = static_cast<double>(i) / static_cast<double>(nWrap);
     Isometry3d sole = blend(swingEnd, f.swingSoleAtStand, motion::minimumJerk(s),
                             motion::minimumJerk(std::clamp(s / 0.75, 0.0, 1.0)));
@@ -347,6 +403,10 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
   Isometry3d settledTorso = settled.torso;
   settledTorso.translation().head<2>() = torsoXY;  // where wrap-up left it (≈ settledXY)
   for (std::size_t i = 1; i <= nIncline && !b.failed(); ++i) {
+    if (!b.wants(i, nIncline)) {
+      b.skip();
+      continue;
+    }
     const double s = motion::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
     Pose p = i == nIncline ? stand
                            : legsFor(f, blend(settledTorso, f.torsoAtStand, s, s),
@@ -357,17 +417,27 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
   d.contactSpeedMps = g.contactSpeedMps;
   if (b.failed()) return;
 
-  // Judge the figures against the requirements; the score is the smallest normalised margin.
+  // Judge the figures against the requirements. The score is the smallest normalised margin of
+  // what is worth maximising (CoM margin, sole gap, speed headroom, joint slack or, for an
+  // unreachable pose, minus its miss); the requirements that only have to be met (ground,
+  // contact) count only when they fail.
   const double comSlack = d.minComMarginM - c.comMarginM;
   const double gapSlack = d.minSoleGapM - c.footClearanceM;
   const double groundSlack = d.minGroundClearanceM + kGroundToleranceM;
-  const double speedSlack = 0.02 * (1.0 - d.maxSpeedRatio);  // 2 cm per 100 % of the speed
-  const double jointSlack = 0.05 * d.minJointSlackRad;       // 5 cm per rad
+  const double speedSlack = kSpeedScoreM * (1.0 - d.maxSpeedRatio);
+  // The contact counts 0.25 mm per mm of miss and 0.05 m per rad of normal error (0.9 mm per
+  // degree): steep enough that the search trades the swing sole's roll against its pitch to keep
+  // the contour's normal horizontal (a roll alone tilts it out of the plane).
   const double contactSlack =
-      0.25 * std::min(kContactToleranceM - d.contactErrorM,
-                      0.01 * (kNormalToleranceRad - d.contactNormalErrorRad));
-  d.score = std::min({comSlack, gapSlack, groundSlack, speedSlack, jointSlack, contactSlack});
-  if (comSlack < 0.0) {
+      std::min(0.25 * (kContactToleranceM - d.contactErrorM),
+               kJointScoreMPerRad * (kNormalToleranceRad - d.contactNormalErrorRad));
+  d.worstMissM = b.worstMissM;
+  d.score = std::min({comSlack, gapSlack, speedSlack, b.reachScoreM, groundSlack < 0.0 ? groundSlack : 1.0,
+                      contactSlack < 0.0 ? contactSlack : 1.0});
+  if (b.unreachable()) {
+    out.reason = KickRefusal::Unreachable;
+    out.message = b.worstWhy;
+  } else if (comSlack < 0.0) {
     out.reason = KickRefusal::ComMargin;
     out.message =
         fmt::format("the CoM comes {:.1f} mm from the support sole's edge (needs {:.1f} mm)",

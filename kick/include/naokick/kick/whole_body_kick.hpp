@@ -59,6 +59,7 @@ struct KickDiagnostics {
   double minComMarginM = 0.0;        // single support: CoM ground point to the support sole edge
   double minSoleGapM = 0.0;          // the two outlines seen from above
   double minGroundClearanceM = 0.0;  // swing sole's lowest corner above the ground, mid-swing
+  std::size_t lowestSwingTick = 0;   // … at this trajectory index
   double minJointSlackRad = 0.0;     // leg joints to their limits
   lola::Joint tightestJoint = lola::Joint::LHipYawPitch;
   double maxSpeedRatio = 0.0;  // |Δq| / (speed_fraction · speed · 12 ms), ≤ 1 to pass
@@ -70,6 +71,9 @@ struct KickDiagnostics {
   std::size_t contactTick = 0;              // trajectory index at t_k
   std::array<std::size_t, 5> phaseStart{};  // trajectory index where each Phase begins
   std::size_t ticks = 0;
+  /// Unreachable poses: how far the worst one misses (m, plus 5 cm per rad past a limit); 0 when
+  /// every pose is reachable.
+  double worstMissM = 0.0;
   double score = 0.0;  // the smallest margin, normalised (m); ≥ 0 passes
 };
 
@@ -99,10 +103,11 @@ struct [[nodiscard]] KickPlanResult {
                                           const KickConfig& config, const KickRequest& request,
                                           const KickShape& shape, std::size_t stride = 1);
 
-/// The kick planned online: searches the shape (coordinate descent over the free parameters,
-/// maximising the smallest margin), then verifies the best one at every tick. A refused kick
-/// says why, and where the robot would have to step for it to fit. Not real-time safe
-/// (tens to hundreds of milliseconds).
+/// The kick planned online: searches the shape (a bounded pattern search from two starts over
+/// the free parameters, maximising the smallest margin, on the right-leg twin of the request so
+/// that mirrored requests get the same shape), then verifies the best one at every tick on the
+/// request itself. A refused kick says why, and where the robot would have to step for it to
+/// fit. Not real-time safe (≈ 0.3 s in a release build, 0.3–0.7 s RelWithDebInfo; docs/kick.md).
 [[nodiscard]] KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& config,
                                       const KickRequest& request);
 

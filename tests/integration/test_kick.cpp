@@ -1,0 +1,149 @@
+// The paper's Table II kick, executed: naokick plans it, stands on the chest press, plays it
+// through the loop against fakelola --echo and sits down (--once). The recording of what
+// crossed the socket is then checked with the model: FK of the *commanded* joints.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "loop_run.hpp"
+#include "naokick/kick/whole_body_kick.hpp"
+#include "naokick/kick/sole_clearance.hpp"
+#include "naokick/motion/kinematics/center_of_mass.hpp"
+#include "naokick/motion/kinematics/support_polygon.hpp"
+
+namespace naokick::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace kin = motion::kinematics;
+constexpr double kDeg = 3.14159265358979 / 180.0;
+
+motion::JointAngles toDouble(const lola::JointArray<float>& f) {
+  motion::JointAngles q;
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) q[i] = f[i];
+  return q;
+}
+
+double maxDifference(const lola::JointArray<float>& a, const motion::JointAngles& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+
+TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
+  const auto cfg = std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(NAOKICK_CONFIG_DIR));
+  const kick::KickConfig kickCfg = kick::loadKickConfig(fs::path(NAOKICK_CONFIG_DIR) / "kick.yaml");
+  kick::KickRequest request;
+  request.ballInRobotM = Eigen::Vector3d(0.15, -0.05, kickCfg.ballRadiusM);
+  request.targetInRobotM = Eigen::Vector3d(2.0, 0.6, kickCfg.ballRadiusM);
+  const kick::KickPlanResult plan = kick::planKick(*cfg, kickCfg, request);
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  const motion::JointTrajectory& traj = *plan.kick.trajectory;
+  const kick::KickDiagnostics& diag = plan.kick.diagnostics;
+
+  const fs::path dir = scratchDir("kick");
+  const fs::path sock = dir / "lola.sock";
+  ChildProcess fake({NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--press-chest-at", "50",
+                     "--exit-on-disconnect", "--frames", "6000", "--record", (dir / "fake.framelog").string(),
+                     "--report", (dir / "fake.json").string(), "--config", NAOKICK_CONFIG_DIR},
+                    (dir / "fake.txt").string());
+  ASSERT_TRUE(waitForSocket(sock, 5s));
+  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--kick-ball", "0.15,-0.05", "--kick-target", "2,0.6",
+                    "--once", "--report", (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
+                   (dir / "nao.txt").string());
+  const auto naoExit = nao.waitFor(90s);
+  ASSERT_TRUE(naoExit.has_value()) << readText(dir / "nao.txt");
+  EXPECT_EQ(*naoExit, 0) << readText(dir / "nao.txt");
+  ASSERT_TRUE(fake.waitFor(10s).has_value());
+
+  const auto rep = readJsonFile(dir / "fake.json");
+  const auto nrep = readJsonFile(dir / "nao.json");
+  std::cout << "fakelola: missed " << rep["missed_cycles"] << ", latency " << rep["latency_us"].dump()
+            << "\nnaokick kick: " << nrep["kick"].dump() << "\n";
+  EXPECT_LE(rep["missed_cycles"].get<int>(), 2) << "0 expected; CI machines are shared";
+  for (const auto& [reason, n] : rep["invalid_replies"].items()) EXPECT_EQ(n.get<int>(), 0) << reason;
+  EXPECT_EQ(nrep["kicks_played"].get<int>(), 1);
+  EXPECT_EQ(nrep["safety"]["rate_limited"].get<int>(), 0) << "the plan never needed the speed filter";
+  EXPECT_EQ(nrep["safety"]["clamped"].get<int>(), 0);
+
+  const Recording rec = readRecording(dir / "fake.framelog");
+  // Find the kick in the command stream: the one command that is the plan's contact pose.
+  std::size_t contact = rec.commands.size();
+  for (std::size_t k = 0; k < rec.commands.size(); ++k) {
+    if (maxDifference(rec.commands[k].position, traj[diag.contactTick]) < 1e-5) {
+      contact = k;
+      break;
+    }
+  }
+  ASSERT_LT(contact, rec.commands.size()) << "the contact pose was never commanded";
+  ASSERT_GE(contact, diag.contactTick);
+  const std::size_t start = contact - diag.contactTick;
+  ASSERT_LE(start + traj.size(), rec.commands.size());
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    ASSERT_LT(maxDifference(rec.commands[start + i].position, traj[i]), 1e-5) << "command " << i << " of the kick";
+  }
+
+  // The world: {R} of the stand, in which the support sole stays put.
+  const kin::RobotModel& m = cfg->model;
+  const kin::Side swing = kin::Side::Right;
+  const kin::Side support = kin::Side::Left;
+  const Eigen::Isometry3d torsoAtStand = kin::robotFrameInTorso(m, cfg->stand.postureRad).inverse(Eigen::Isometry);
+  const Eigen::Isometry3d supportSole =
+      torsoAtStand * kin::soleInTorso(m, support, kin::legAngles(cfg->stand.postureRad, support));
+  auto torsoInWorld = [&](const motion::JointAngles& q) {
+    return supportSole * kin::soleInTorso(m, support, kin::legAngles(q, support)).inverse(Eigen::Isometry);
+  };
+
+  // At t_k, FK of the commanded joints puts the contour's contact point on p_Bc, facing K.
+  {
+    const motion::JointAngles q = toDouble(rec.commands[contact].position);
+    const Eigen::Isometry3d swingSole = torsoInWorld(q) * kin::soleInTorso(m, swing, kin::legAngles(q, swing));
+    const kick::FootContact fc = kick::solveFootContact(kickCfg.contour, swing, swingSole.linear(),
+                                                        plan.kick.geometry.kickDirectionInRobot,
+                                                        kickCfg.contactHeightAboveSoleM);
+    ASSERT_TRUE(fc.ok()) << fc.message;
+    const double errorM = (swingSole * fc.contactInSoleM - plan.kick.geometry.ballContactInRobotM).norm();
+    std::cout << "contact: " << errorM * 1e3 << " mm from p_Bc, normal " << fc.normalToKickRad / kDeg
+              << " deg off K\n";
+    EXPECT_LT(errorM, 0.002);
+    EXPECT_LT(fc.normalToKickRad, 0.5 * kDeg);
+  }
+  // Single support (traction to the end of wrap-up): CoM ≥ 10 mm inside the support sole,
+  // the soles ≥ 10 mm apart.
+  const std::size_t ssBegin = start + diag.phaseStart[static_cast<std::size_t>(kick::Phase::Traction)];
+  const std::size_t ssEnd = start + diag.phaseStart[static_cast<std::size_t>(kick::Phase::Return)];
+  double minCom = 1.0;
+  double minGap = 1.0;
+  for (std::size_t k = ssBegin; k < ssEnd; ++k) {
+    const motion::JointAngles q = toDouble(rec.commands[k].position);
+    const Eigen::Vector3d com = kin::comInSole(m, q, support);
+    minCom = std::min(minCom, kin::soleEdgeMarginM(m.sole, support, com.head<2>()));
+    const Eigen::Isometry3d swingSole = torsoInWorld(q) * kin::soleInTorso(m, swing, kin::legAngles(q, swing));
+    minGap = std::min(minGap, kick::soleGapM(m.sole, support, supportSole, swing, swingSole));
+  }
+  std::cout << "single support: smallest CoM margin " << minCom * 1e3 << " mm, soles " << minGap * 1e3
+            << " mm apart\n";
+  EXPECT_GE(minCom, kickCfg.comMarginM - 1e-6);
+  EXPECT_GE(minGap, kickCfg.footClearanceM - 1e-6);
+  // No commanded joint faster than it can move, over the whole run.
+  for (std::size_t k = 1; k < rec.commands.size(); ++k) {
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      ASSERT_LE(std::abs(rec.commands[k].position[i] - rec.commands[k - 1].position[i]),
+                cfg->limits[i].speedRadPerS * motion::kCycleS + 1e-5)
+          << lola::kJointNames[i] << " at command " << k;
+    }
+  }
+  // The robot ends the kick standing: the last kick command is the stand, and the body
+  // (3 frames of latency later) is back on it within 1°.
+  const std::size_t end = start + traj.size() - 1;
+  EXPECT_LT(maxDifference(rec.commands[end].position, cfg->stand.postureRad), 1e-5);
+  ASSERT_LT(end + 4, rec.sensors.size());
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    if (!lola::isLegJoint(static_cast<lola::Joint>(i))) continue;
+    EXPECT_NEAR(rec.sensors[end + 4].position[i], cfg->stand.postureRad[i], kDeg) << lola::kJointNames[i];
+  }
+}
+
+}  // namespace
+}  // namespace naokick::test

@@ -1,0 +1,172 @@
+// The whole-body kick of Table II, checked from its joint trajectory alone (FK of the commanded
+// joints, not the planner's own figures), and the refusals.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "naokick/kick/sole_clearance.hpp"
+#include "naokick/kick/whole_body_kick.hpp"
+#include "naokick/motion/kinematics/center_of_mass.hpp"
+#include "naokick/motion/kinematics/forward_kinematics.hpp"
+#include "naokick/motion/kinematics/support_polygon.hpp"
+
+namespace naokick::kick {
+namespace {
+
+namespace kin = motion::kinematics;
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+const motion::MotionConfig& motionConfig() {
+  static const motion::MotionConfig c = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
+  return c;
+}
+const KickConfig& kickConfig() {
+  static const KickConfig c =
+      loadKickConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "kick.yaml");
+  return c;
+}
+KickRequest request(double bx, double by, double tx, double ty) {
+  const double r = kickConfig().ballRadiusM;
+  return {Vector3d(bx, by, r), Vector3d(tx, ty, r)};
+}
+const KickPlanResult& tableII() {
+  static const KickPlanResult r = planKick(motionConfig(), kickConfig(), request(0.15, -0.05, 2.0, 0.6));
+  return r;
+}
+
+TEST(WholeBodyKick, TableIIIsExecutedWithItsRequirementsMet) {
+  const KickPlanResult& r = tableII();
+  ASSERT_TRUE(r.ok()) << refusalName(r.reason) << ": " << r.message;
+  const KickDiagnostics& d = r.kick.diagnostics;
+  EXPECT_EQ(r.kick.supportLeg, Side::Left);
+  EXPECT_GE(d.minComMarginM, kickConfig().comMarginM);
+  EXPECT_GE(d.minSoleGapM, kickConfig().footClearanceM);
+  EXPECT_LE(d.contactErrorM, 0.002);
+  EXPECT_LE(d.contactNormalErrorRad, 0.5 * std::numbers::pi / 180.0);
+  EXPECT_LE(d.maxSpeedRatio, 1.0);
+  EXPECT_GE(d.score, 0.0);
+  // The search keeps the kick as strong as the config's via points make it.
+  KickShape nominal = defaultShape(kickConfig());
+  const KickPlanResult flat =
+      evaluateKick(motionConfig(), kickConfig(), request(0.15, -0.05, 2.0, 0.6), nominal, 3);
+  EXPECT_GE(r.kick.geometry.contactSpeedMps, flat.kick.geometry.contactSpeedMps - 0.0051);
+}
+
+TEST(WholeBodyKick, TableIITrajectoryStartsAndEndsOnTheStandAndStaysInsideLimitsAndSpeeds) {
+  const KickPlanResult& r = tableII();
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_NE(r.kick.trajectory, nullptr);
+  const motion::JointTrajectory& t = *r.kick.trajectory;
+  const motion::MotionConfig& mc = motionConfig();
+  ASSERT_EQ(t.size(), r.kick.diagnostics.ticks);
+  ASSERT_GT(t.size(), 100U);
+  for (std::size_t j = 0; j < lola::kJointCount; ++j) {
+    EXPECT_NEAR(t.front()[j], mc.stand.postureRad[j], 1e-9) << lola::name(static_cast<lola::Joint>(j));
+    EXPECT_NEAR(t.back()[j], mc.stand.postureRad[j], 1e-9) << lola::name(static_cast<lola::Joint>(j));
+  }
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    for (std::size_t j = 0; j < lola::kJointCount; ++j) {
+      const auto& l = mc.limits[j];
+      ASSERT_GE(t[i][j], l.minRad) << "tick " << i << " " << lola::name(static_cast<lola::Joint>(j));
+      ASSERT_LE(t[i][j], l.maxRad) << "tick " << i << " " << lola::name(static_cast<lola::Joint>(j));
+      if (i > 0) {
+        const double allowed = mc.safety.speedFraction * l.speedRadPerS * motion::kCycleS;
+        ASSERT_LE(std::abs(t[i][j] - t[i - 1][j]), allowed * (1.0 + 1e-12))
+            << "tick " << i << " " << lola::name(static_cast<lola::Joint>(j));
+      }
+    }
+  }
+}
+
+/// The balance, clearance and contact requirements again, but from the joints alone: the
+/// support sole is on the ground, so everything is measured in its frame.
+TEST(WholeBodyKick, TableIIMeetsItsRequirementsByForwardKinematicsOfTheJoints) {
+  const KickPlanResult& r = tableII();
+  ASSERT_TRUE(r.ok()) << r.message;
+  const motion::JointTrajectory& t = *r.kick.trajectory;
+  const kin::RobotModel& m = motionConfig().model;
+  const Side support = r.kick.supportLeg;
+  const Side swing = kin::otherSide(support);
+  const KickDiagnostics& d = r.kick.diagnostics;
+  const auto traction = d.phaseStart[static_cast<std::size_t>(Phase::Traction)];
+  const auto ret = d.phaseStart[static_cast<std::size_t>(Phase::Return)];
+  ASSERT_LT(traction, d.contactTick);
+  ASSERT_LT(d.contactTick, ret);
+  const motion::JointAngles& stand = motionConfig().stand.postureRad;
+  const Isometry3d supportInRobot = kin::robotFrameInTorso(m, stand).inverse(Eigen::Isometry) *
+                                    kin::soleInTorso(m, support, kin::legAngles(stand, support));
+  double minCom = 1.0, minGap = 1.0, minGround = 1.0;
+  for (std::size_t i = traction - 1; i < ret; ++i) {  // the last incline tick is single support
+    const Isometry3d torsoInSupport =
+        kin::soleInTorso(m, support, kin::legAngles(t[i], support)).inverse(Eigen::Isometry);
+    const Vector3d com = torsoInSupport * kin::comInTorso(m, t[i]);
+    minCom = std::min(minCom, kin::soleEdgeMarginM(m.sole, support, com.head<2>()));
+    const Isometry3d swingInSupport = torsoInSupport * kin::soleInTorso(m, swing, kin::legAngles(t[i], swing));
+    minGap = std::min(minGap, soleGapM(m.sole, support, Isometry3d::Identity(), swing, swingInSupport));
+    if (i >= traction && i + 1 < ret) {
+      minGround = std::min(minGround, soleHeightAboveGroundM(m.sole, swing, swingInSupport));
+    }
+  }
+  EXPECT_GE(minCom, kickConfig().comMarginM);
+  EXPECT_NEAR(minCom, d.minComMarginM, 1e-6);
+  EXPECT_GE(minGap, kickConfig().footClearanceM);
+  EXPECT_GE(minGround, 0.0);
+  // At t_k the contour's contact point meets p_Bc.
+  const std::size_t k = d.contactTick;
+  const Isometry3d swingInRobot =
+      supportInRobot * kin::soleInTorso(m, support, kin::legAngles(t[k], support)).inverse(Eigen::Isometry) *
+      kin::soleInTorso(m, swing, kin::legAngles(t[k], swing));
+  const Vector3d contact = swingInRobot * r.kick.geometry.footContact.contactInSoleM;
+  EXPECT_LE((contact - r.kick.geometry.ballContactInRobotM).norm(), 0.002);
+  EXPECT_LE((r.kick.contactPointPathInRobot.at(k) - contact).norm(), 1e-9);
+}
+
+TEST(WholeBodyKick, ABallFarAwayIsRefusedAsUnreachableWithAStepSuggested) {
+  // Table II moved 0.4 m forward: the ball out of reach, θ the same (19.4°).
+  const KickRequest far = request(0.55, -0.05, 2.4, 0.6);
+  const KickPlanResult r = planKick(motionConfig(), kickConfig(), far);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.reason, KickRefusal::Unreachable) << r.message;
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_EQ(r.kick.trajectory, nullptr);
+  ASSERT_TRUE(r.offsetFound) << r.message;
+  EXPECT_GT(r.suggestedOffsetM.x(), 0.3);  // forward, most of the way to the ball
+  // The suggestion does fit.
+  KickRequest there = far;
+  there.ballInRobotM.head<2>() -= r.suggestedOffsetM;
+  there.targetInRobotM.head<2>() -= r.suggestedOffsetM;
+  EXPECT_TRUE(planKick(motionConfig(), kickConfig(), there).ok());
+}
+
+TEST(WholeBodyKick, ATargetAtTheBallIsRefusedAsGeometry) {
+  const KickPlanResult r = planKick(motionConfig(), kickConfig(), request(0.15, -0.05, 0.15, -0.05));
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.reason, KickRefusal::Geometry);
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_FALSE(r.offsetFound);
+  EXPECT_EQ(r.kick.trajectory, nullptr);
+}
+
+TEST(WholeBodyKick, AnUnreachableShapeScoresByHowFarItMisses) {
+  // Hips raised far past the stretched legs: every single-support pose misses, and more so the
+  // higher they are; the score says so (a graded score lets the search climb out).
+  KickShape a = defaultShape(kickConfig());
+  a.hipDropM = -0.03;
+  KickShape b = a;
+  b.hipDropM = -0.05;
+  const KickRequest q = request(0.15, -0.05, 2.0, 0.6);
+  const KickPlanResult ra = evaluateKick(motionConfig(), kickConfig(), q, a, 3);
+  const KickPlanResult rb = evaluateKick(motionConfig(), kickConfig(), q, b, 3);
+  ASSERT_EQ(ra.reason, KickRefusal::Unreachable) << ra.message;
+  ASSERT_EQ(rb.reason, KickRefusal::Unreachable) << rb.message;
+  EXPECT_GT(ra.kick.diagnostics.worstMissM, 0.0);
+  EXPECT_GT(rb.kick.diagnostics.worstMissM, ra.kick.diagnostics.worstMissM);
+  EXPECT_LT(rb.kick.diagnostics.score, ra.kick.diagnostics.score);
+  EXPECT_LE(ra.kick.diagnostics.score, -ra.kick.diagnostics.worstMissM);
+}
+
+}  // namespace
+}  // namespace naokick::kick
