@@ -26,7 +26,7 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
 # The YAML files are data; the binaries find them at <bin>/../config, so copy them beside the build.
 file(GLOB NAOKICK_CONFIG_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/config/*.yaml)
@@ -36,6 +36,8 @@ add_subdirectory(lola)
 add_subdirectory(config)
 add_subdirectory(motion)
 add_subdirectory(kick)
+add_subdirectory(vision)
+add_subdirectory(vision/dms)
 add_subdirectory(fakelola)
 add_subdirectory(tools)
 

@@ -21,7 +21,7 @@ target_compile_definitions(motion_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE
 gtest_discover_tests(motion_unit_tests)
 
 # Its own executable: it replaces the global operator new to count allocations.
-add_executable(no_allocation_tests unit/test_no_allocation.cpp)
+add_executable(no_allocation_tests unit/test_no_allocation.cpp unit/allocation_counter.cpp)
 target_link_libraries(no_allocation_tests PRIVATE naokick::motion GTest::gtest_main)
 target_compile_definitions(no_allocation_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 if(NOT NAOKICK_SANITIZE)  # ASan brings its own operator new
@@ -111,3 +111,30 @@ if(NAOKICK_BUILD_BENCHMARKS)
   target_link_libraries(bench_kick PRIVATE naokick::kick naokick::motion benchmark::benchmark)
   target_compile_definitions(bench_kick PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 endif()
+
+# The DMS network (paper §II-B): MLP forward pass and gradient check, training, weight files.
+add_executable(dms_unit_tests
+  unit/test_dms_mlp.cpp
+  unit/test_dms_training.cpp
+  unit/test_dms_io.cpp
+)
+target_link_libraries(dms_unit_tests PRIVATE naokick::dms GTest::gtest_main)
+gtest_discover_tests(dms_unit_tests)
+
+# Its own executable: it replaces the global operator new to count allocations in Mlp::infer.
+add_executable(dms_no_allocation_tests unit/test_dms_no_allocation.cpp unit/allocation_counter.cpp)
+target_link_libraries(dms_no_allocation_tests PRIVATE naokick::dms GTest::gtest_main)
+if(NOT NAOKICK_SANITIZE)  # ASan brings its own operator new
+  gtest_discover_tests(dms_no_allocation_tests)
+endif()
+
+# Issue 5 (first part): camera model, projection, synthetic renderer, red-ball detector.
+add_executable(vision_unit_tests
+  unit/test_vision_camera.cpp
+  unit/test_vision_projection.cpp
+  unit/test_vision_ball.cpp
+  unit/test_vision_goal_posts.cpp
+)
+target_link_libraries(vision_unit_tests PRIVATE naokick::vision GTest::gtest_main)
+target_compile_definitions(vision_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(vision_unit_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)

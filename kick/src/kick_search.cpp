@@ -166,8 +166,9 @@ KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& co
   for (const KickShape& start : starts(config)) {
     found.push_back(search.climb(start, kEvaluationsPerStart));
   }
-  std::stable_sort(found.begin(), found.end(),
-                   [](const auto& a, const auto& b) { return a.second > b.second + kImprovementM; });
+  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+    return a.second > b.second + kImprovementM;
+  });
 
   // Verify at every tick, best first; the first one that passes is the kick.
   KickPlanResult result = evaluateKick(motion, config, request, found.front().first, 1);
@@ -181,7 +182,8 @@ KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& co
     // Polish the best shape at every tick, on the request itself: the search's stride can hide
     // a short peak.
     Searcher polish{motion, config, request, search.nominalContactSpeedMps, 1};
-    const auto [polished, score] = polish.climb(result.kick.shape, kPolishEvaluations, kPolishStepScale);
+    const auto [polished, score] =
+        polish.climb(result.kick.shape, kPolishEvaluations, kPolishStepScale);
     if (score >= 0.0) result = evaluateKick(motion, config, request, polished, 1);
   }
   if (result.ok() || result.reason == KickRefusal::Geometry) return result;
@@ -245,7 +247,8 @@ KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& co
     result.message += fmt::format("; stepping by ({:+.2f}, {:+.2f}) m would let it fit",
                                   result.suggestedOffsetM.x(), result.suggestedOffsetM.y());
   } else {
-    result.message += "; no step tried (within 6 cm here or of the Table II ball spot) makes it fit";
+    result.message +=
+        "; no step tried (within 6 cm here or of the Table II ball spot) makes it fit";
   }
   return result;
 }

@@ -23,6 +23,21 @@ std::string_view reasonName(PlanReason r) {
   return "?";
 }
 
+KickRequest kickToward(const KickConfig& config, const Eigen::Vector2d& ballXYM,
+                       const Eigen::Vector2d& targetXYM) {
+  KickRequest r;
+  r.ballInRobotM = Eigen::Vector3d(ballXYM.x(), ballXYM.y(), config.ballRadiusM);
+  r.targetInRobotM = Eigen::Vector3d(targetXYM.x(), targetXYM.y(), config.ballRadiusM);
+  return r;
+}
+
+KickRequest kickAtGoal(const KickConfig& config, const Eigen::Vector2d& ballXYM,
+                       const GoalPostsInRobot& goal) {
+  KickRequest r = kickToward(config, ballXYM, ballXYM);
+  r.targetInRobotM = goalTarget(goal, kickingLeg(r.ballInRobotM), config.goalTargetInsetFraction);
+  return r;
+}
+
 KickFreeParameters defaultFreeParameters(const KickConfig& config, double standFeetApartM) {
   KickFreeParameters f;
   f.startOffsetAlongKUpM = config.startOffsetAlongKUpM;

@@ -204,7 +204,9 @@ struct Builder {
   /// While searching (stride > 1) only every stride-th tick of a phase and its last one are
   /// computed, except in the kick phase (fastest joints, lowest sole), and t_k always; the
   /// others are skipped and the speed judged over the gap.
-  bool wants(std::size_t i, std::size_t n) const { return stride == 1 || i % stride == 0 || i == n; }
+  bool wants(std::size_t i, std::size_t n) const {
+    return stride == 1 || i % stride == 0 || i == n;
+  }
   void skip() {
     ++tick;
     ++sinceLast;
@@ -432,8 +434,9 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
       std::min(0.25 * (kContactToleranceM - d.contactErrorM),
                kJointScoreMPerRad * (kNormalToleranceRad - d.contactNormalErrorRad));
   d.worstMissM = b.worstMissM;
-  d.score = std::min({comSlack, gapSlack, speedSlack, b.reachScoreM, groundSlack < 0.0 ? groundSlack : 1.0,
-                      contactSlack < 0.0 ? contactSlack : 1.0});
+  d.score =
+      std::min({comSlack, gapSlack, speedSlack, b.reachScoreM,
+                groundSlack < 0.0 ? groundSlack : 1.0, contactSlack < 0.0 ? contactSlack : 1.0});
   if (b.unreachable()) {
     out.reason = KickRefusal::Unreachable;
     out.message = b.worstWhy;

@@ -47,17 +47,12 @@ PlannedKick planRequestedKick(const KickArguments& args, const motion::MotionCon
       kick::loadKickConfig(std::filesystem::path(configDir) / "kick.yaml");
   const std::vector<double> b = numbers(args.ball, 2, "--kick-ball");
   kick::KickRequest request;
-  request.ballInRobotM = Eigen::Vector3d(b[0], b[1], config.ballRadiusM);
   if (!args.goal.empty()) {
     const std::vector<double> g = numbers(args.goal, 4, "--kick-goal");
-    kick::GoalPostsInRobot goal;
-    goal.postAM = Eigen::Vector2d(g[0], g[1]);
-    goal.postBM = Eigen::Vector2d(g[2], g[3]);
-    request.targetInRobotM = kick::goalTarget(goal, kick::kickingLeg(request.ballInRobotM),
-                                              config.goalTargetInsetFraction);
+    request = kick::kickAtGoal(config, {b[0], b[1]}, {{g[0], g[1]}, {g[2], g[3]}});
   } else {
     const std::vector<double> t = numbers(args.target, 2, "--kick-target");
-    request.targetInRobotM = Eigen::Vector3d(t[0], t[1], config.ballRadiusM);
+    request = kick::kickToward(config, {b[0], b[1]}, {t[0], t[1]});
   }
 
   kick::KickPlanResult plan = kick::planKick(motion, config, request);

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "loop_run.hpp"
-#include "naokick/kick/whole_body_kick.hpp"
 #include "naokick/kick/sole_clearance.hpp"
+#include "naokick/kick/whole_body_kick.hpp"
 #include "naokick/motion/kinematics/center_of_mass.hpp"
 #include "naokick/motion/kinematics/support_polygon.hpp"
 
@@ -32,7 +32,8 @@ double maxDifference(const lola::JointArray<float>& a, const motion::JointAngles
 }
 
 TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
-  const auto cfg = std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(NAOKICK_CONFIG_DIR));
+  const auto cfg =
+      std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(NAOKICK_CONFIG_DIR));
   const kick::KickConfig kickCfg = kick::loadKickConfig(fs::path(NAOKICK_CONFIG_DIR) / "kick.yaml");
   kick::KickRequest request;
   request.ballInRobotM = Eigen::Vector3d(0.15, -0.05, kickCfg.ballRadiusM);
@@ -44,14 +45,16 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
 
   const fs::path dir = scratchDir("kick");
   const fs::path sock = dir / "lola.sock";
-  ChildProcess fake({NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--press-chest-at", "50",
-                     "--exit-on-disconnect", "--frames", "6000", "--record", (dir / "fake.framelog").string(),
-                     "--report", (dir / "fake.json").string(), "--config", NAOKICK_CONFIG_DIR},
-                    (dir / "fake.txt").string());
+  ChildProcess fake(
+      {NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--press-chest-at", "50",
+       "--exit-on-disconnect", "--frames", "6000", "--record", (dir / "fake.framelog").string(),
+       "--report", (dir / "fake.json").string(), "--config", NAOKICK_CONFIG_DIR},
+      (dir / "fake.txt").string());
   ASSERT_TRUE(waitForSocket(sock, 5s));
-  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--kick-ball", "0.15,-0.05", "--kick-target", "2,0.6",
-                    "--once", "--report", (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
-                   (dir / "nao.txt").string());
+  ChildProcess nao(
+      {NAOKICK_BINARY, "--lola", sock.string(), "--kick-ball", "0.15,-0.05", "--kick-target",
+       "2,0.6", "--once", "--report", (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
+      (dir / "nao.txt").string());
   const auto naoExit = nao.waitFor(90s);
   ASSERT_TRUE(naoExit.has_value()) << readText(dir / "nao.txt");
   EXPECT_EQ(*naoExit, 0) << readText(dir / "nao.txt");
@@ -59,12 +62,14 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
 
   const auto rep = readJsonFile(dir / "fake.json");
   const auto nrep = readJsonFile(dir / "nao.json");
-  std::cout << "fakelola: missed " << rep["missed_cycles"] << ", latency " << rep["latency_us"].dump()
-            << "\nnaokick kick: " << nrep["kick"].dump() << "\n";
+  std::cout << "fakelola: missed " << rep["missed_cycles"] << ", latency "
+            << rep["latency_us"].dump() << "\nnaokick kick: " << nrep["kick"].dump() << "\n";
   EXPECT_LE(rep["missed_cycles"].get<int>(), 2) << "0 expected; CI machines are shared";
-  for (const auto& [reason, n] : rep["invalid_replies"].items()) EXPECT_EQ(n.get<int>(), 0) << reason;
+  for (const auto& [reason, n] : rep["invalid_replies"].items())
+    EXPECT_EQ(n.get<int>(), 0) << reason;
   EXPECT_EQ(nrep["kicks_played"].get<int>(), 1);
-  EXPECT_EQ(nrep["safety"]["rate_limited"].get<int>(), 0) << "the plan never needed the speed filter";
+  EXPECT_EQ(nrep["safety"]["rate_limited"].get<int>(), 0)
+      << "the plan never needed the speed filter";
   EXPECT_EQ(nrep["safety"]["clamped"].get<int>(), 0);
 
   const Recording rec = readRecording(dir / "fake.framelog");
@@ -81,37 +86,43 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   const std::size_t start = contact - diag.contactTick;
   ASSERT_LE(start + traj.size(), rec.commands.size());
   for (std::size_t i = 0; i < traj.size(); ++i) {
-    ASSERT_LT(maxDifference(rec.commands[start + i].position, traj[i]), 1e-5) << "command " << i << " of the kick";
+    ASSERT_LT(maxDifference(rec.commands[start + i].position, traj[i]), 1e-5)
+        << "command " << i << " of the kick";
   }
 
   // The world: {R} of the stand, in which the support sole stays put.
   const kin::RobotModel& m = cfg->model;
   const kin::Side swing = kin::Side::Right;
   const kin::Side support = kin::Side::Left;
-  const Eigen::Isometry3d torsoAtStand = kin::robotFrameInTorso(m, cfg->stand.postureRad).inverse(Eigen::Isometry);
+  const Eigen::Isometry3d torsoAtStand =
+      kin::robotFrameInTorso(m, cfg->stand.postureRad).inverse(Eigen::Isometry);
   const Eigen::Isometry3d supportSole =
       torsoAtStand * kin::soleInTorso(m, support, kin::legAngles(cfg->stand.postureRad, support));
   auto torsoInWorld = [&](const motion::JointAngles& q) {
-    return supportSole * kin::soleInTorso(m, support, kin::legAngles(q, support)).inverse(Eigen::Isometry);
+    return supportSole *
+           kin::soleInTorso(m, support, kin::legAngles(q, support)).inverse(Eigen::Isometry);
   };
 
   // At t_k, FK of the commanded joints puts the contour's contact point on p_Bc, facing K.
   {
     const motion::JointAngles q = toDouble(rec.commands[contact].position);
-    const Eigen::Isometry3d swingSole = torsoInWorld(q) * kin::soleInTorso(m, swing, kin::legAngles(q, swing));
+    const Eigen::Isometry3d swingSole =
+        torsoInWorld(q) * kin::soleInTorso(m, swing, kin::legAngles(q, swing));
     const kick::FootContact fc = kick::solveFootContact(kickCfg.contour, swing, swingSole.linear(),
                                                         plan.kick.geometry.kickDirectionInRobot,
                                                         kickCfg.contactHeightAboveSoleM);
     ASSERT_TRUE(fc.ok()) << fc.message;
-    const double errorM = (swingSole * fc.contactInSoleM - plan.kick.geometry.ballContactInRobotM).norm();
-    std::cout << "contact: " << errorM * 1e3 << " mm from p_Bc, normal " << fc.normalToKickRad / kDeg
-              << " deg off K\n";
+    const double errorM =
+        (swingSole * fc.contactInSoleM - plan.kick.geometry.ballContactInRobotM).norm();
+    std::cout << "contact: " << errorM * 1e3 << " mm from p_Bc, normal "
+              << fc.normalToKickRad / kDeg << " deg off K\n";
     EXPECT_LT(errorM, 0.002);
     EXPECT_LT(fc.normalToKickRad, 0.5 * kDeg);
   }
   // Single support (traction to the end of wrap-up): CoM ≥ 10 mm inside the support sole,
   // the soles ≥ 10 mm apart.
-  const std::size_t ssBegin = start + diag.phaseStart[static_cast<std::size_t>(kick::Phase::Traction)];
+  const std::size_t ssBegin =
+      start + diag.phaseStart[static_cast<std::size_t>(kick::Phase::Traction)];
   const std::size_t ssEnd = start + diag.phaseStart[static_cast<std::size_t>(kick::Phase::Return)];
   double minCom = 1.0;
   double minGap = 1.0;
@@ -119,11 +130,12 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
     const motion::JointAngles q = toDouble(rec.commands[k].position);
     const Eigen::Vector3d com = kin::comInSole(m, q, support);
     minCom = std::min(minCom, kin::soleEdgeMarginM(m.sole, support, com.head<2>()));
-    const Eigen::Isometry3d swingSole = torsoInWorld(q) * kin::soleInTorso(m, swing, kin::legAngles(q, swing));
+    const Eigen::Isometry3d swingSole =
+        torsoInWorld(q) * kin::soleInTorso(m, swing, kin::legAngles(q, swing));
     minGap = std::min(minGap, kick::soleGapM(m.sole, support, supportSole, swing, swingSole));
   }
-  std::cout << "single support: smallest CoM margin " << minCom * 1e3 << " mm, soles " << minGap * 1e3
-            << " mm apart\n";
+  std::cout << "single support: smallest CoM margin " << minCom * 1e3 << " mm, soles "
+            << minGap * 1e3 << " mm apart\n";
   EXPECT_GE(minCom, kickCfg.comMarginM - 1e-6);
   EXPECT_GE(minGap, kickCfg.footClearanceM - 1e-6);
   // No commanded joint faster than it can move, over the whole run.
@@ -141,7 +153,8 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   ASSERT_LT(end + 4, rec.sensors.size());
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     if (!lola::isLegJoint(static_cast<lola::Joint>(i))) continue;
-    EXPECT_NEAR(rec.sensors[end + 4].position[i], cfg->stand.postureRad[i], kDeg) << lola::kJointNames[i];
+    EXPECT_NEAR(rec.sensors[end + 4].position[i], cfg->stand.postureRad[i], kDeg)
+        << lola::kJointNames[i];
   }
 }
 

@@ -81,7 +81,8 @@ std::vector<Case> paperCases() {
 KickPlanResult plan(const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
                     const motion::MotionConfig& motion = motionConfig()) {
   const double r = kickConfig().ballRadiusM;
-  const KickRequest q{Eigen::Vector3d(ball.x(), ball.y(), r), Eigen::Vector3d(target.x(), target.y(), r)};
+  const KickRequest q{Eigen::Vector3d(ball.x(), ball.y(), r),
+                      Eigen::Vector3d(target.x(), target.y(), r)};
   return planKick(motion, kickConfig(), q);
 }
 
@@ -124,7 +125,9 @@ TEST(KickExperiments, EveryPaperCaseAndItsMirrorIsExecutedOrRefusedWithItsReason
     const auto t1 = std::chrono::steady_clock::now();
     const KickPlanResult left = plan(c.ball.cwiseProduct(flip), c.target.cwiseProduct(flip));
     const auto t2 = std::chrono::steady_clock::now();
-    const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    const auto ms = [](auto a, auto b) {
+      return std::chrono::duration<double, std::milli>(b - a).count();
+    };
     table.push_back(row(c.name, right, ms(t0, t1)));
     table.push_back(row(c.name + " mirrored", left, ms(t1, t2)));
     EXPECT_EQ(right.kick.geometry.kickingLeg, Side::Right);

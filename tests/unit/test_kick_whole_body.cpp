@@ -33,7 +33,8 @@ KickRequest request(double bx, double by, double tx, double ty) {
   return {Vector3d(bx, by, r), Vector3d(tx, ty, r)};
 }
 const KickPlanResult& tableII() {
-  static const KickPlanResult r = planKick(motionConfig(), kickConfig(), request(0.15, -0.05, 2.0, 0.6));
+  static const KickPlanResult r =
+      planKick(motionConfig(), kickConfig(), request(0.15, -0.05, 2.0, 0.6));
   return r;
 }
 
@@ -64,14 +65,18 @@ TEST(WholeBodyKick, TableIITrajectoryStartsAndEndsOnTheStandAndStaysInsideLimits
   ASSERT_EQ(t.size(), r.kick.diagnostics.ticks);
   ASSERT_GT(t.size(), 100U);
   for (std::size_t j = 0; j < lola::kJointCount; ++j) {
-    EXPECT_NEAR(t.front()[j], mc.stand.postureRad[j], 1e-9) << lola::name(static_cast<lola::Joint>(j));
-    EXPECT_NEAR(t.back()[j], mc.stand.postureRad[j], 1e-9) << lola::name(static_cast<lola::Joint>(j));
+    EXPECT_NEAR(t.front()[j], mc.stand.postureRad[j], 1e-9)
+        << lola::name(static_cast<lola::Joint>(j));
+    EXPECT_NEAR(t.back()[j], mc.stand.postureRad[j], 1e-9)
+        << lola::name(static_cast<lola::Joint>(j));
   }
   for (std::size_t i = 0; i < t.size(); ++i) {
     for (std::size_t j = 0; j < lola::kJointCount; ++j) {
       const auto& l = mc.limits[j];
-      ASSERT_GE(t[i][j], l.minRad) << "tick " << i << " " << lola::name(static_cast<lola::Joint>(j));
-      ASSERT_LE(t[i][j], l.maxRad) << "tick " << i << " " << lola::name(static_cast<lola::Joint>(j));
+      ASSERT_GE(t[i][j], l.minRad)
+          << "tick " << i << " " << lola::name(static_cast<lola::Joint>(j));
+      ASSERT_LE(t[i][j], l.maxRad)
+          << "tick " << i << " " << lola::name(static_cast<lola::Joint>(j));
       if (i > 0) {
         const double allowed = mc.safety.speedFraction * l.speedRadPerS * motion::kCycleS;
         ASSERT_LE(std::abs(t[i][j] - t[i - 1][j]), allowed * (1.0 + 1e-12))
@@ -104,8 +109,10 @@ TEST(WholeBodyKick, TableIIMeetsItsRequirementsByForwardKinematicsOfTheJoints) {
         kin::soleInTorso(m, support, kin::legAngles(t[i], support)).inverse(Eigen::Isometry);
     const Vector3d com = torsoInSupport * kin::comInTorso(m, t[i]);
     minCom = std::min(minCom, kin::soleEdgeMarginM(m.sole, support, com.head<2>()));
-    const Isometry3d swingInSupport = torsoInSupport * kin::soleInTorso(m, swing, kin::legAngles(t[i], swing));
-    minGap = std::min(minGap, soleGapM(m.sole, support, Isometry3d::Identity(), swing, swingInSupport));
+    const Isometry3d swingInSupport =
+        torsoInSupport * kin::soleInTorso(m, swing, kin::legAngles(t[i], swing));
+    minGap =
+        std::min(minGap, soleGapM(m.sole, support, Isometry3d::Identity(), swing, swingInSupport));
     if (i >= traction && i + 1 < ret) {
       minGround = std::min(minGround, soleHeightAboveGroundM(m.sole, swing, swingInSupport));
     }
@@ -117,7 +124,8 @@ TEST(WholeBodyKick, TableIIMeetsItsRequirementsByForwardKinematicsOfTheJoints) {
   // At t_k the contour's contact point meets p_Bc.
   const std::size_t k = d.contactTick;
   const Isometry3d swingInRobot =
-      supportInRobot * kin::soleInTorso(m, support, kin::legAngles(t[k], support)).inverse(Eigen::Isometry) *
+      supportInRobot *
+      kin::soleInTorso(m, support, kin::legAngles(t[k], support)).inverse(Eigen::Isometry) *
       kin::soleInTorso(m, swing, kin::legAngles(t[k], swing));
   const Vector3d contact = swingInRobot * r.kick.geometry.footContact.contactInSoleM;
   EXPECT_LE((contact - r.kick.geometry.ballContactInRobotM).norm(), 0.002);
@@ -142,7 +150,8 @@ TEST(WholeBodyKick, ABallFarAwayIsRefusedAsUnreachableWithAStepSuggested) {
 }
 
 TEST(WholeBodyKick, ATargetAtTheBallIsRefusedAsGeometry) {
-  const KickPlanResult r = planKick(motionConfig(), kickConfig(), request(0.15, -0.05, 0.15, -0.05));
+  const KickPlanResult r =
+      planKick(motionConfig(), kickConfig(), request(0.15, -0.05, 0.15, -0.05));
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.reason, KickRefusal::Geometry);
   EXPECT_FALSE(r.message.empty());

@@ -47,7 +47,8 @@ TEST(SoleClearance, GapOfTwoSideBySideSolesIsTheDistanceBetweenTheirInnerEdges) 
   EXPECT_NEAR(soleGapM(sole(), Side::Left, at(0, 0.05), Side::Right, at(dx, -0.05)),
               std::hypot(0.03, 0.024), 1e-12);
   // Height does not matter (seen from above).
-  EXPECT_NEAR(soleGapM(sole(), Side::Left, at(0, 0.05), Side::Right, at(0, -0.05, 0.04)), 0.024, 1e-12);
+  EXPECT_NEAR(soleGapM(sole(), Side::Left, at(0, 0.05), Side::Right, at(0, -0.05, 0.04)), 0.024,
+              1e-12);
 }
 
 TEST(SoleClearance, TouchingOrOverlappingSolesHaveNoGap) {
@@ -65,11 +66,13 @@ TEST(SoleClearance, HeightAboveTheGroundIsTheLowestCorner) {
   Isometry3d rolled = at(0.0, 0.0, 0.02);
   rolled.linear() = kin::rotX(0.1);
   // For the right foot, +y is the inner edge (0.038): rotX(+0.1) lowers the −y (outer, 0.048).
-  EXPECT_NEAR(soleHeightAboveGroundM(sole(), Side::Right, rolled), 0.02 - 0.048 * std::sin(0.1), 1e-12);
+  EXPECT_NEAR(soleHeightAboveGroundM(sole(), Side::Right, rolled), 0.02 - 0.048 * std::sin(0.1),
+              1e-12);
   // Pitched toe down: the front edge drops by 0.110 · sin.
   Isometry3d pitched = at(0.0, 0.0, 0.02);
   pitched.linear() = kin::rotY(0.1);
-  EXPECT_NEAR(soleHeightAboveGroundM(sole(), Side::Left, pitched), 0.02 - 0.110 * std::sin(0.1), 1e-12);
+  EXPECT_NEAR(soleHeightAboveGroundM(sole(), Side::Left, pitched), 0.02 - 0.110 * std::sin(0.1),
+              1e-12);
   // Below the ground: negative.
   EXPECT_NEAR(soleHeightAboveGroundM(sole(), Side::Left, at(0, 0, -0.003)), -0.003, 1e-15);
 }

@@ -1,48 +1,31 @@
-// (GCC warns that free() meets operator new here; this file replaces both, so it is right.)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 // Proves the real-time path allocates nothing: global operator new is counted while a whole
 // stand-up and sit-down runs through decode → tick → encode, frame by frame.
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <memory>
-#include <new>
+#include <optional>
 
+#include "allocation_counter.hpp"
 #include "motion_fixture.hpp"
 #include "naokick/lola/decode.hpp"
 #include "naokick/lola/encode.hpp"
 #include "naokick/lola/frame_reader.hpp"
 #include "naokick/motion/motion_module.hpp"
 
-namespace {
-std::atomic<bool> gCounting{false};
-std::atomic<std::uint64_t> gAllocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (gCounting.load(std::memory_order_relaxed)) gAllocations.fetch_add(1);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
 namespace naokick {
 namespace {
 
 TEST(NoAllocation, TheCounterSeesAllocations) {
-  gAllocations = 0;
-  gCounting = true;
-  auto* p = new int(3);
-  gCounting = false;
-  delete p;
-  EXPECT_EQ(gAllocations.load(), 1U) << "the counting operator new is in effect";
+  std::uint64_t seen = 0;
+  {
+    const test::CountAllocations counting;
+    auto* p = new int(3);
+    seen = counting.count();
+    delete p;
+  }
+  EXPECT_EQ(seen, 1U) << "the counting operator new is in effect";
 }
 
 TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
@@ -65,8 +48,8 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
   }
   const motion::Requests requests{.stand = false, .stop = false, .play = dip.get()};
 
-  gAllocations = 0;
-  gCounting = true;
+  std::optional<test::CountAllocations> counting;  // stops counting on any early return
+  counting.emplace();
   int frames = 0;
   for (; frames < 3000 && !module.finished(); ++frames) {
     body.touch[0] = (frames == 10 || frames == 1200) ? 1.0F : 0.0F;
@@ -90,11 +73,12 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
       if (echoed.stiffness[i] > 0.0F) body.position[i] = echoed.position[i];
     }
   }
-  gCounting = false;
+  const std::uint64_t allocations = counting->count();
+  counting.reset();
   EXPECT_TRUE(module.finished()) << "stood up and sat down within " << frames << " frames";
   EXPECT_EQ(module.playsCompleted(), 1U) << "the trajectory was played in between";
   EXPECT_GT(frames, 500);
-  EXPECT_EQ(gAllocations.load(), 0U);
+  EXPECT_EQ(allocations, 0U);
 }
 
 }  // namespace

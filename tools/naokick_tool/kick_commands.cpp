@@ -40,18 +40,13 @@ int runPlanKick(const KickOptions& o) {
       kick::loadKickConfig(std::filesystem::path(o.configDir) / "kick.yaml");
   const std::vector<double> b = parseNumberList(o.ball, 2, "--ball (x,y in m, {R})");
   kick::KickRequest request;
-  request.ballInRobotM = Eigen::Vector3d(b[0], b[1], config.ballRadiusM);
   if (!o.goal.empty()) {
     const std::vector<double> g =
         parseNumberList(o.goal, 4, "--goal (x1,y1,x2,y2 of the posts in m)");
-    kick::GoalPostsInRobot goal;
-    goal.postAM = Eigen::Vector2d(g[0], g[1]);
-    goal.postBM = Eigen::Vector2d(g[2], g[3]);
-    request.targetInRobotM = kick::goalTarget(goal, kick::kickingLeg(request.ballInRobotM),
-                                              config.goalTargetInsetFraction);
+    request = kick::kickAtGoal(config, {b[0], b[1]}, {{g[0], g[1]}, {g[2], g[3]}});
   } else {
     const std::vector<double> t = parseNumberList(o.target, 2, "--target (x,y in m, {R})");
-    request.targetInRobotM = Eigen::Vector3d(t[0], t[1], config.ballRadiusM);
+    request = kick::kickToward(config, {b[0], b[1]}, {t[0], t[1]});
   }
 
   const kick::KickPlanResult r = kick::planKick(*motion, config, request);

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "naokick/kick/kick_config.hpp"
+#include "naokick/kick/kick_geometry.hpp"
 
 namespace naokick::kick {
 
@@ -13,6 +14,13 @@ struct KickRequest {
   Eigen::Vector3d ballInRobotM = Eigen::Vector3d::Zero();    // p_Bo (z = r_B on the ground)
   Eigen::Vector3d targetInRobotM = Eigen::Vector3d::Zero();  // p_T (z unused)
 };
+
+/// A kick of the ball lying at `ballXYM` toward `targetXYM` (both on the ground, in {R}).
+KickRequest kickToward(const KickConfig& config, const Eigen::Vector2d& ballXYM,
+                       const Eigen::Vector2d& targetXYM);
+/// A kick toward the goal: the target on it by the paper's rule (goalTarget).
+KickRequest kickAtGoal(const KickConfig& config, const Eigen::Vector2d& ballXYM,
+                       const GoalPostsInRobot& goal);
 
 struct KickFreeParameters {
   /// p_Rc,0 = p_Bc + start.x·K + start.y·ẑ and p_Rc,f = p_Bc + end.x·K + end.y·ẑ: both in the
