@@ -118,7 +118,7 @@ add_executable(dms_unit_tests
   unit/test_dms_training.cpp
   unit/test_dms_io.cpp
 )
-target_link_libraries(dms_unit_tests PRIVATE naokick::dms GTest::gtest_main)
+target_link_libraries(dms_unit_tests PRIVATE naokick::dms GTest::gtest_main fmt::fmt)
 gtest_discover_tests(dms_unit_tests)
 
 # Its own executable: it replaces the global operator new to count allocations in Mlp::infer.

@@ -1,14 +1,15 @@
 // The DMS MLP: shapes, forward pass (eqs. (1)-(2)), normalisation, and backpropagation checked
 // against central finite differences.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "test_dms_data.hpp"
 #include "naokick/dms/mlp.hpp"
 #include "naokick/dms/training.hpp"
+#include "test_dms_data.hpp"
 
 namespace naokick::dms {
 namespace {
@@ -49,7 +50,7 @@ TEST(DmsMlp, HeInitialisationIsDeterministicAndScaled) {
 TEST(DmsMlp, ForwardPassIsReluHiddenLinearOutput) {
   Mlp net({2, 3, 2});
   net.weights(0) << 1.0, 0.0,  //
-      0.0, 1.0,                 //
+      0.0, 1.0,                //
       -1.0, -1.0;
   net.bias(0) << 0.0, -0.5, 0.0;
   net.weights(1) << 1.0, 2.0, 3.0,  //
@@ -137,13 +138,13 @@ void gradientCheck(const std::vector<int>& sizes, unsigned seed) {
       x = v;
       return lossAndGradient(net, in, out, nullptr);
     };
-    const double numeric = (-lossAt(x0 + 2 * h) + 8 * lossAt(x0 + h) - 8 * lossAt(x0 - h) +
-                            lossAt(x0 - 2 * h)) /
-                           (12.0 * h);
+    const double numeric =
+        (-lossAt(x0 + 2 * h) + 8 * lossAt(x0 + h) - 8 * lossAt(x0 - h) + lossAt(x0 - 2 * h)) /
+        (12.0 * h);
     x = x0;
     // relative, with a floor so that exactly-zero gradients (dead units) compare absolutely
-    const double rel = std::abs(analytic - numeric) /
-                       std::max({std::abs(analytic), std::abs(numeric), 1e-4});
+    const double rel =
+        std::abs(analytic - numeric) / std::max({std::abs(analytic), std::abs(numeric), 1e-4});
     worst = std::max(worst, rel);
     ++checked;
     EXPECT_LT(rel, 1e-6) << what << ": backprop " << analytic << " vs numeric " << numeric;
@@ -152,10 +153,9 @@ void gradientCheck(const std::vector<int>& sizes, unsigned seed) {
     for (int r = 0; r < net.weights(l).rows(); ++r) {
       for (int c = 0; c < net.weights(l).cols(); ++c) {
         check(net.weights(l)(r, c), g.dW[static_cast<std::size_t>(l)](r, c),
-              "W" + std::to_string(l) + "(" + std::to_string(r) + "," + std::to_string(c) + ")");
+              fmt::format("W{}({},{})", l, r, c));
       }
-      check(net.bias(l)[r], g.db[static_cast<std::size_t>(l)][r],
-            "b" + std::to_string(l) + "(" + std::to_string(r) + ")");
+      check(net.bias(l)[r], g.db[static_cast<std::size_t>(l)][r], fmt::format("b{}({})", l, r));
     }
   }
   EXPECT_EQ(checked, net.parameterCount());
