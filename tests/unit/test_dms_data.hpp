@@ -3,7 +3,6 @@
 // camera's pixel → ground relation (a radial distortion plus a perspective-like stretch).
 
 #include <Eigen/Core>
-
 #include <cmath>
 #include <random>
 
@@ -14,8 +13,8 @@ inline Eigen::Vector2d groundOf(double u, double v) {
   const double a = (u - 320.0) / 320.0;
   const double b = (v - 240.0) / 240.0;
   const double r2 = a * a + b * b;
-  const double k = 1.0 + 0.15 * r2;                      // mild radial distortion
-  const double x = 0.9 - 0.45 * b * k + 0.05 * b * b;     // nearer at the bottom of the image
+  const double k = 1.0 + 0.15 * r2;                    // mild radial distortion
+  const double x = 0.9 - 0.45 * b * k + 0.05 * b * b;  // nearer at the bottom of the image
   const double y = -0.5 * a * k * (1.0 + 0.3 * (1.0 - b) / 2.0);
   return {x, y};
 }

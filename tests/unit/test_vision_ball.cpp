@@ -51,7 +51,8 @@ TEST(VisionRenderer, YuyvRoundTripThroughOpenCv) {
   for (int c = 0; c < 8; ++c)
     for (int r = 0; r < 4; ++r)
       for (int ch = 0; ch < 3; ++ch)
-        EXPECT_NEAR(back.at<cv::Vec3b>(r, c)[ch], pairs.at<cv::Vec3b>(r, c)[ch], 3) << c << "," << ch;
+        EXPECT_NEAR(back.at<cv::Vec3b>(r, c)[ch], pairs.at<cv::Vec3b>(r, c)[ch], 3)
+            << c << "," << ch;
 }
 
 TEST(VisionRenderer, GoalTruthAndRenderTime) {
@@ -59,7 +60,8 @@ TEST(VisionRenderer, GoalTruthAndRenderTime) {
   // The top camera, looking at the goal from the penalty mark.
   nv::CameraView top = f.view;
   top.calibration = f.cc.top;
-  top.cameraInRobot = nv::cameraInRobot(f.mc.model, f.mc.stand.postureRad, nv::Camera::Top, 0.0, 0.0);
+  top.cameraInRobot =
+      nv::cameraInRobot(f.mc.model, f.mc.stand.postureRad, nv::Camera::Top, 0.0, 0.0);
   const nv::SceneRenderer renderer(top);
   const nv::Scene scene = nv::splScene(2.5, 0.0, 0.0, Eigen::Vector2d(0.3, 0.0));
   const auto t0 = std::chrono::steady_clock::now();
@@ -83,10 +85,12 @@ TEST(VisionRenderer, GoalTruthAndRenderTime) {
     ASSERT_GE(p.v, 2);
     ASSERT_LT(p.v, 478);
     // The render is white just above the base pixel (the post) and ...
-    const cv::Vec3b above = frame.bgr.at<cv::Vec3b>(static_cast<int>(p.v) - 8, static_cast<int>(std::lround(p.u)));
+    const cv::Vec3b above =
+        frame.bgr.at<cv::Vec3b>(static_cast<int>(p.v) - 8, static_cast<int>(std::lround(p.u)));
     EXPECT_GT(std::min({above[0], above[1], above[2]}), 150);
   }
-  EXPECT_TRUE(frame.truth.postBasePx[0]->u < frame.truth.postBasePx[1]->u);  // left post on the left
+  EXPECT_TRUE(frame.truth.postBasePx[0]->u <
+              frame.truth.postBasePx[1]->u);  // left post on the left
 }
 
 TEST(VisionBallDetector, FindsTheBallWhereTheProjectionSays) {
@@ -104,8 +108,10 @@ TEST(VisionBallDetector, FindsTheBallWhereTheProjectionSays) {
     if (!renderer.truth(scene).ballFullyVisible) continue;
     ++placements;
     const auto t0 = std::chrono::steady_clock::now();
-    const nv::RenderedFrame frame = renderer.render(scene, {2.0, static_cast<std::uint64_t>(placements)});
-    renderMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const nv::RenderedFrame frame =
+        renderer.render(scene, {2.0, static_cast<std::uint64_t>(placements)});
+    renderMs +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_TRUE(frame.truth.ballCentrePx);
     const nv::BallDetection det = detector.detect(frame.yuyv);
     if (!det.found) continue;
@@ -116,9 +122,10 @@ TEST(VisionBallDetector, FindsTheBallWhereTheProjectionSays) {
     maxErr = std::max(maxErr, err);
     if (err <= 1.0) ++hits;
   }
-  std::printf("ball detector: %d/%d found, %d within 1 px; centre error mean %.3f px, max %.3f px; "
-              "render %.1f ms/frame\n",
-              found, placements, hits, found ? sumErr / found : 0.0, maxErr, renderMs / placements);
+  std::printf(
+      "ball detector: %d/%d found, %d within 1 px; centre error mean %.3f px, max %.3f px; "
+      "render %.1f ms/frame\n",
+      found, placements, hits, found ? sumErr / found : 0.0, maxErr, renderMs / placements);
   EXPECT_GE(hits, 198);  // ≥ 99 %
 }
 
@@ -130,7 +137,8 @@ TEST(VisionBallDetector, NoBallIsAnAnswer) {
   std::uniform_real_distribution<double> fx(-4.0, 4.0), fy(-2.8, 2.8), heading(-3.1, 3.1);
   for (int i = 0; i < 50; ++i) {
     const nv::Scene scene = nv::splScene(fx(rng), fy(rng), heading(rng), std::nullopt);
-    const nv::RenderedFrame frame = renderer.render(scene, {3.0, static_cast<std::uint64_t>(i + 1000)});
+    const nv::RenderedFrame frame =
+        renderer.render(scene, {3.0, static_cast<std::uint64_t>(i + 1000)});
     EXPECT_FALSE(frame.truth.ballCentrePx);
     EXPECT_FALSE(detector.detect(frame.yuyv).found) << i;
   }

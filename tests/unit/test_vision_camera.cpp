@@ -1,13 +1,13 @@
 // The camera model: intrinsics from the FoV, camera.yaml errors, the camera frame conversion and
 // the camera pose in {R} through the kinematic chain.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string>
-#include <unistd.h>
 
 #include "naokick/config/config_error.hpp"
 #include "naokick/motion/motion_config.hpp"
@@ -32,7 +32,8 @@ std::string loadError(const std::string& from, const std::string& to) {
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   text.replace(pos, from.size(), to);
-  const fs::path file = fs::temp_directory_path() / ("naokick_camera_" + std::to_string(::getpid()) + ".yaml");
+  const fs::path file =
+      fs::temp_directory_path() / ("naokick_camera_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(file) << text;
   try {
     nv::loadCameraConfig(file);
@@ -73,7 +74,8 @@ TEST(VisionCamera, ConfigErrorsNameFileAndKey) {
   EXPECT_NE(e.find("saturation_min"), std::string::npos) << e;
   e = loadError("bottom:", "bottm:");
   EXPECT_NE(e.find("bottom"), std::string::npos) << e;
-  EXPECT_THROW(nv::loadCameraConfig(kConfigDir / "no_such_camera.yaml"), naokick::config::ConfigError);
+  EXPECT_THROW(nv::loadCameraConfig(kConfigDir / "no_such_camera.yaml"),
+               naokick::config::ConfigError);
 }
 
 TEST(VisionCamera, CameraFrameToOpenCvFrame) {

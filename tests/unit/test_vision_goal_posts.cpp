@@ -16,8 +16,7 @@ TEST(VisionGoalPosts, BasesNearTheTruth) {
   const naokick::motion::MotionConfig mc = naokick::motion::loadMotionConfig(dir);
   nv::CameraView view;
   view.calibration = nv::loadCameraConfig(dir / "camera.yaml").top;
-  view.cameraInRobot =
-      nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Top, 0.0, 0.0);
+  view.cameraInRobot = nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Top, 0.0, 0.0);
   const nv::SceneRenderer renderer(view);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> fx(1.5, 2.7), fy(-0.5, 0.5), heading(-0.15, 0.15);
@@ -25,7 +24,8 @@ TEST(VisionGoalPosts, BasesNearTheTruth) {
   double maxDu = 0.0, maxDv = 0.0;
   for (int i = 0; i < 20; ++i) {
     const nv::Scene scene = nv::splScene(fx(rng), fy(rng), heading(rng), std::nullopt);
-    const nv::RenderedFrame frame = renderer.render(scene, {2.0, static_cast<std::uint64_t>(i + 1)});
+    const nv::RenderedFrame frame =
+        renderer.render(scene, {2.0, static_cast<std::uint64_t>(i + 1)});
     bool visible = true;
     for (const auto& p : frame.truth.postBasePx)
       visible = visible && p && p->u > 30 && p->u < 610 && p->v > 10 && p->v < 470;
@@ -54,8 +54,7 @@ TEST(VisionGoalPosts, NoGoalNoPosts) {
   const naokick::motion::MotionConfig mc = naokick::motion::loadMotionConfig(dir);
   nv::CameraView view;
   view.calibration = nv::loadCameraConfig(dir / "camera.yaml").top;
-  view.cameraInRobot =
-      nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Top, 0.0, 0.0);
+  view.cameraInRobot = nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Top, 0.0, 0.0);
   const nv::SceneRenderer renderer(view);
   for (int i = 0; i < 5; ++i) {
     nv::Scene scene = nv::splScene(2.0 - i * 0.3, 0.2 * i, 0.1 * i, Eigen::Vector2d(1.0, 0.0));

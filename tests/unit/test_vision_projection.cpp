@@ -108,7 +108,10 @@ TEST(VisionProjection, PinholeErrorGrowsTowardTheCorners) {
   const double centre = pinholeError({319.5, 239.5});
   EXPECT_LT(centre, 1e-9);
   const double midEdge = pinholeError({639.0, 239.5});
-  std::printf("pinhole ground error at z = 0: centre %.2e m, mid right edge %.4f m, corner (0,479) %.4f m, (0,0) %.4f m\n", centre, midEdge, pinholeError({0, 479}), pinholeError({0, 0}));
+  std::printf(
+      "pinhole ground error at z = 0: centre %.2e m, mid right edge %.4f m, corner (0,479) %.4f m, "
+      "(0,0) %.4f m\n",
+      centre, midEdge, pinholeError({0, 479}), pinholeError({0, 0}));
   for (const nv::Pixel corner :
        {nv::Pixel{0, 0}, nv::Pixel{639, 0}, nv::Pixel{0, 479}, nv::Pixel{639, 479}}) {
     const double e = pinholeError(corner);

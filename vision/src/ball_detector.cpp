@@ -69,7 +69,8 @@ BallDetection BallDetector::detect(const cv::Mat& yuyv) const {
   std::vector<cv::Point2d> pts;
   pts.reserve(contour.size());
   for (const cv::Point& p : contour)
-    if (p.x > 0 && p.y > 0 && p.x < mask.cols - 1 && p.y < mask.rows - 1) pts.emplace_back(p.x, p.y);
+    if (p.x > 0 && p.y > 0 && p.x < mask.cols - 1 && p.y < mask.rows - 1)
+      pts.emplace_back(p.x, p.y);
   const cv::Moments m = cv::moments(mask(box), true);
   det.centre = {box.x + m.m10 / m.m00, box.y + m.m01 / m.m00};
   if (pts.size() >= 8) {
@@ -78,9 +79,9 @@ BallDetection BallDetector::detect(const cv::Mat& yuyv) const {
     const cv::Matx33d camera(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
     const cv::Matx<double, 1, 5> coeffs(d.k1, d.k2, d.p1, d.p2, d.k3);
     std::vector<cv::Point2d> undist;
-    cv::undistortPoints(pts, undist, camera, coeffs, cv::noArray(), cv::noArray(),
-                        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50,
-                                         1e-10));
+    cv::undistortPoints(
+        pts, undist, camera, coeffs, cv::noArray(), cv::noArray(),
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-10));
     Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
     Eigen::Vector3d atb = Eigen::Vector3d::Zero();
     for (const cv::Point2d& q : undist) {

@@ -65,9 +65,9 @@ Eigen::Vector2d undistortPixel(const CameraCalibration& cal, const Pixel& px) {
   cv::Vec2d dst;
   cv::Mat srcMat(1, 1, CV_64FC2, src.val);
   cv::Mat dstMat(1, 1, CV_64FC2, dst.val);
-  cv::undistortPoints(srcMat, dstMat, camera, coeffs, cv::noArray(), cv::noArray(),
-                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100,
-                                       1e-12));
+  cv::undistortPoints(
+      srcMat, dstMat, camera, coeffs, cv::noArray(), cv::noArray(),
+      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
   return {dst[0], dst[1]};
 }
 

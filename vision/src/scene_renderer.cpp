@@ -179,9 +179,9 @@ SceneRenderer::SceneRenderer(const CameraView& view) : view_(view) {
   std::vector<cv::Point2d> undist;
   const cv::Matx33d camera(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   const cv::Matx<double, 1, 5> coeffs(d.k1, d.k2, d.p1, d.p2, d.k3);
-  cv::undistortPoints(grid, undist, camera, coeffs, cv::noArray(), cv::noArray(),
-                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100,
-                                       1e-12));
+  cv::undistortPoints(
+      grid, undist, camera, coeffs, cv::noArray(), cv::noArray(),
+      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
   raysCv_.resize(undist.size());
   for (std::size_t i = 0; i < undist.size(); ++i)
     raysCv_[i] = Eigen::Vector3d(undist[i].x, undist[i].y, 1.0).normalized();
@@ -219,8 +219,7 @@ GroundTruth SceneRenderer::truth(const Scene& scene) const {
   constexpr int kSamples = 90;
   for (int i = 0; i < kSamples && inside; ++i) {
     const double phi = 2.0 * std::numbers::pi * i / kSamples;
-    const Eigen::Vector3d ray =
-        cosA * axis + sinA * (std::cos(phi) * e1 + std::sin(phi) * e2);
+    const Eigen::Vector3d ray = cosA * axis + sinA * (std::cos(phi) * e1 + std::sin(phi) * e2);
     const std::optional<Pixel> p = projectToPixel(view_, o + ray);
     inside = p && p->u >= 1.0 && p->u <= k.width - 2.0 && p->v >= 1.0 && p->v <= k.height - 2.0;
   }
@@ -280,9 +279,11 @@ RenderedFrame SceneRenderer::render(const Scene& scene, const RenderOptions& opt
           }
         }
         if (onLine) {
-          col = scale(kWhite, 0.97 + 0.03 * hash01(std::llround(p.x() * 100), std::llround(p.y() * 100)));
+          col = scale(kWhite,
+                      0.97 + 0.03 * hash01(std::llround(p.x() * 100), std::llround(p.y() * 100)));
         } else {
-          const double stripe = (static_cast<std::int64_t>(std::floor(p.x() / 0.5)) & 1) ? 1.06 : 0.94;
+          const double stripe =
+              (static_cast<std::int64_t>(std::floor(p.x() / 0.5)) & 1) ? 1.06 : 0.94;
           const double grain =
               0.85 + 0.3 * hash01(static_cast<std::int64_t>(std::floor(p.x() * 80.0)),
                                   static_cast<std::int64_t>(std::floor(p.y() * 80.0)));
@@ -306,8 +307,9 @@ RenderedFrame SceneRenderer::render(const Scene& scene, const RenderOptions& opt
           col = scale(kRed, 0.45 + 0.55 * std::max(0.0, n.dot(kLight)));
         }
       }
-      out[u] = cv::Vec3b(cv::saturate_cast<std::uint8_t>(col.b), cv::saturate_cast<std::uint8_t>(col.g),
-                         cv::saturate_cast<std::uint8_t>(col.r));
+      out[u] =
+          cv::Vec3b(cv::saturate_cast<std::uint8_t>(col.b), cv::saturate_cast<std::uint8_t>(col.g),
+                    cv::saturate_cast<std::uint8_t>(col.r));
     }
   }
   frame.yuyv = bgrToYuyv(frame.bgr, options.noiseSigma, options.seed);

@@ -9,9 +9,7 @@
 namespace naokick::dms {
 
 namespace {
-Normalisation identity(int n) {
-  return Normalisation{Vec::Zero(n), Vec::Ones(n)};
-}
+Normalisation identity(int n) { return Normalisation{Vec::Zero(n), Vec::Ones(n)}; }
 
 void checkNormalisation(const Normalisation& nm, int n, const char* which) {
   if (nm.mean.size() != n || nm.std.size() != n) {
@@ -51,7 +49,8 @@ int Mlp::parameterCount() const {
 void Mlp::initHe(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   for (int l = 0; l < layerCount(); ++l) {
-    std::normal_distribution<double> dist(0.0, std::sqrt(2.0 / sizes_[static_cast<std::size_t>(l)]));
+    std::normal_distribution<double> dist(0.0,
+                                          std::sqrt(2.0 / sizes_[static_cast<std::size_t>(l)]));
     Mat& w = weights(l);
     for (int c = 0; c < w.cols(); ++c) {
       for (int r = 0; r < w.rows(); ++r) w(r, c) = dist(rng);

@@ -91,7 +91,8 @@ class Reader {
       fail(key, fmt::format("has {} rows, expected {}×{}", n.size(), rows, cols));
     }
     Mat m(rows, cols);
-    for (int r = 0; r < rows; ++r) m.row(r) = vector(n[r], fmt::format("{}[{}]", key, r), cols).transpose();
+    for (int r = 0; r < rows; ++r)
+      m.row(r) = vector(n[r], fmt::format("{}[{}]", key, r), cols).transpose();
     return m;
   }
 
@@ -172,9 +173,11 @@ Mlp loadMlp(const std::filesystem::path& file) {
       if (s < 1 || s > kMaxWidth) rd.fail(key, fmt::format("{} is outside [1, {}]", s, kMaxWidth));
       sizes.push_back(s);
     }
-    const std::string hidden = rd.text(rd.child(root, "", "hidden_activation"), "hidden_activation");
+    const std::string hidden =
+        rd.text(rd.child(root, "", "hidden_activation"), "hidden_activation");
     if (hidden != "relu") rd.fail("hidden_activation", fmt::format("'{}' is not relu", hidden));
-    const std::string output = rd.text(rd.child(root, "", "output_activation"), "output_activation");
+    const std::string output =
+        rd.text(rd.child(root, "", "output_activation"), "output_activation");
     if (output != "linear") rd.fail("output_activation", fmt::format("'{}' is not linear", output));
 
     Mlp net(sizes);
@@ -186,8 +189,8 @@ Mlp loadMlp(const std::filesystem::path& file) {
     const YAML::Node layers = rd.child(root, "", "layers");
     if (!layers.IsSequence()) rd.fail("layers", "is not a list");
     if (static_cast<int>(layers.size()) != net.layerCount()) {
-      rd.fail("layers", fmt::format("has {} layers, sizes ask for {}", layers.size(),
-                                    net.layerCount()));
+      rd.fail("layers",
+              fmt::format("has {} layers, sizes ask for {}", layers.size(), net.layerCount()));
     }
     for (int l = 0; l < net.layerCount(); ++l) {
       const std::string key = fmt::format("layers[{}]", l);

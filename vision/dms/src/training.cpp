@@ -61,19 +61,18 @@ MatrixXd normalisedColumns(const MatrixXd& m, const Normalisation& nm) {
 void checkShapes(const Mlp& net, const MatrixXd& inputs, const MatrixXd& targets) {
   if (inputs.rows() == 0) throw std::invalid_argument("the training set is empty");
   if (inputs.rows() != targets.rows()) {
-    throw std::invalid_argument(fmt::format("{} inputs but {} targets", inputs.rows(),
-                                            targets.rows()));
+    throw std::invalid_argument(
+        fmt::format("{} inputs but {} targets", inputs.rows(), targets.rows()));
   }
   if (inputs.cols() != net.inputSize() || targets.cols() != net.outputSize()) {
-    throw std::invalid_argument(fmt::format(
-        "inputs are n×{} and targets n×{}, the network wants n×{} and n×{}", inputs.cols(),
-        targets.cols(), net.inputSize(), net.outputSize()));
+    throw std::invalid_argument(
+        fmt::format("inputs are n×{} and targets n×{}, the network wants n×{} and n×{}",
+                    inputs.cols(), targets.cols(), net.inputSize(), net.outputSize()));
   }
 }
 
 /// Forward pass over the batch (columns = samples), the normalised MSE, and backpropagation.
-double lossGrad(const Params& p, const MatrixXd& X, const MatrixXd& Y, Gradient* g,
-                Workspace& ws) {
+double lossGrad(const Params& p, const MatrixXd& X, const MatrixXd& Y, Gradient* g, Workspace& ws) {
   const std::size_t L = p.W.size();
   const double n = static_cast<double>(X.cols());
   const double m = static_cast<double>(Y.rows());
@@ -121,9 +120,7 @@ bool optimizerFromName(const std::string& name, Optimizer& out) {
   return false;
 }
 
-const char* optimizerName(Optimizer o) {
-  return o == Optimizer::Adam ? "adam" : "gd";
-}
+const char* optimizerName(Optimizer o) { return o == Optimizer::Adam ? "adam" : "gd"; }
 
 TrainOptions readTrainOptions(const config::YamlNode& node) {
   TrainOptions o;
@@ -182,8 +179,8 @@ double mse(const Mlp& net, const MatrixXd& inputs, const MatrixXd& targets) {
 TrainResult train(Mlp& net, const MatrixXd& inputs, const MatrixXd& targets,
                   const TrainOptions& o) {
   checkShapes(net, inputs, targets);
-  if (o.iterations < 0 || o.recordEvery < 1 || o.progressEvery < 1 ||
-      !(o.learningRate > 0.0) || !std::isfinite(o.learningRate)) {
+  if (o.iterations < 0 || o.recordEvery < 1 || o.progressEvery < 1 || !(o.learningRate > 0.0) ||
+      !std::isfinite(o.learningRate)) {
     throw std::invalid_argument(
         "train: iterations ≥ 0, record/progress every ≥ 1 and a positive learning rate needed");
   }

@@ -40,7 +40,7 @@ struct CameraCalibration {
 
 /// Colour thresholds and shape checks of the red-ball detector (OpenCV HSV: H in [0, 180)).
 struct BallDetectorParams {
-  int hueLowMax = 10;     // red: H ≤ hueLowMax or H ≥ hueHighMin
+  int hueLowMax = 10;  // red: H ≤ hueLowMax or H ≥ hueHighMin
   int hueHighMin = 170;
   int saturationMin = 90;
   int valueMin = 40;

@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "naokick/vision/camera_model.hpp"
@@ -23,7 +23,7 @@ struct LineSegment {
 };
 
 struct Goal {
-  Eigen::Vector2d leftPostR;   // post axes on the ground in {R}, m
+  Eigen::Vector2d leftPostR;  // post axes on the ground in {R}, m
   Eigen::Vector2d rightPostR;
   double postRadiusM = 0.05;
   double heightM = 0.8;  // crossbar axis height
@@ -55,7 +55,7 @@ struct GroundTruth {
   /// The ball's whole silhouette is inside the image, unoccluded.
   bool ballFullyVisible = false;
   bool hasGoal = false;
-  std::array<Eigen::Vector3d, 2> postBaseR{};  // [left, right]: post axis at z = 0
+  std::array<Eigen::Vector3d, 2> postBaseR{};        // [left, right]: post axis at z = 0
   std::array<std::optional<Pixel>, 2> postBasePx{};  // projected through the distorted camera
 };
 

@@ -5,7 +5,6 @@
 // weights. Inference uses fixed-capacity Eigen types only, so it never allocates.
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <vector>
 

@@ -4,7 +4,6 @@
 // Training runs offline (allocates freely); only Mlp::infer is real-time safe.
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -23,10 +22,10 @@ const char* optimizerName(Optimizer o);
 
 struct TrainOptions {
   Optimizer optimizer = Optimizer::GradientDescent;
-  double learningRate = 0.01;  // η in eq. (4) (or Adam's step size)
-  int iterations = 100000;     // the paper's 100 000
-  std::uint64_t seed = 1;      // He initialisation seed
-  bool initialise = true;      // He-initialise first (false: continue from the current weights)
+  double learningRate = 0.01;    // η in eq. (4) (or Adam's step size)
+  int iterations = 100000;       // the paper's 100 000
+  std::uint64_t seed = 1;        // He initialisation seed
+  bool initialise = true;        // He-initialise first (false: continue from the current weights)
   bool fitNormalisation = true;  // compute the normalisation from the training set first
   double adamBeta1 = 0.9;
   double adamBeta2 = 0.999;
