@@ -26,11 +26,15 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
 
 # The YAML files are data; the binaries find them at <bin>/../config, so copy them beside the build.
-file(GLOB NAOKICK_CONFIG_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/config/*.yaml)
-file(COPY ${NAOKICK_CONFIG_FILES} DESTINATION ${CMAKE_BINARY_DIR}/config)
+# configure_file re-copies a file whenever it changes (the DMS weights in config/dms/ included).
+file(GLOB_RECURSE NAOKICK_CONFIG_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/config
+     ${CMAKE_SOURCE_DIR}/config/*.yaml)
+foreach(file ${NAOKICK_CONFIG_FILES})
+  configure_file(config/${file} ${CMAKE_BINARY_DIR}/config/${file} COPYONLY)
+endforeach()
 
 add_subdirectory(lola)
 add_subdirectory(config)

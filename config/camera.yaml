@@ -44,3 +44,36 @@ ball_detector:
   min_area_px: 20
   min_fill_ratio: 0.6     # blob pixels / minimum enclosing circle (blobs off the border only)
   min_circularity: 0.6    # 4πA/P²
+
+# Capture: the V4L2 device the vision thread reads (vision/src/v4l2_source.cpp) and when the
+# camera supervisor calls it stalled or frozen and reopens it (vision/src/camera_supervisor.cpp).
+# See docs/camera-sources.md.
+capture:
+  # Recent NAO v6 system images give the two cameras stable udev symlinks, /dev/video-top and
+  # /dev/video-bottom; older images (and the NAO v5) have /dev/video0 (top) and /dev/video1
+  # (bottom). The bottom camera sees the ball at kicking distance. NOT checked on a robot here:
+  # see which names your image has with `ls -l /dev/video*`.
+  device: /dev/video-bottom
+  width: 640    # only 640×480 YUYV: the vision pipeline's frame
+  height: 480
+  fps: 30
+  read_timeout_s: 1          # a stalled camera fails read() after this (whole seconds, ≥ 1)
+  stall_timeout_s: 1.0       # no new frame for this long: stalled, reopen
+  frozen_frames: 30          # this many byte-identical frames in a row: frozen, reopen
+  reopen_backoff_initial_s: 0.1  # the wait before a reopen doubles after each fault up to
+  reopen_backoff_max_s: 2.0      # this, and starts over once frames are healthy again
+  # Camera controls, each set only if present, in the driver's own units (see
+  # `v4l2-ctl -d <device> --list-ctrls`); a control the device refuses is logged when it opens.
+  controls:
+    auto_focus: false
+    # auto_exposure: 0             # V4L2 exposure_auto menu: 0 auto, 1 manual (OV5640);
+    #                              # UVC webcams use 3 for auto, 1 for manual
+    # exposure: 100
+    # gain: 32
+    # auto_white_balance: true
+    # white_balance_temperature: 4500
+    # brightness: 0
+    # contrast: 32
+    # saturation: 64
+    # hue: 0
+    # sharpness: 0

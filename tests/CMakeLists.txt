@@ -15,6 +15,7 @@ add_executable(motion_unit_tests
   unit/test_safety_filter.cpp
   unit/test_motion_module.cpp
   unit/test_motion_config.cpp
+  unit/test_number_list.cpp
 )
 target_link_libraries(motion_unit_tests PRIVATE naokick::motion GTest::gtest_main)
 target_compile_definitions(motion_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
@@ -29,9 +30,9 @@ if(NOT NAOKICK_SANITIZE)  # ASan brings its own operator new
 endif()
 
 # The real executables against each other over a real socket. Timing-sensitive: run serially.
-foreach(name stand_sit reconnect kick)
+foreach(name stand_sit reconnect kick auto)
   add_executable(integration_${name} integration/test_${name}.cpp)
-  target_link_libraries(integration_${name} PRIVATE naokick::motion naokick::kick GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(integration_${name} PRIVATE naokick::motion naokick::kick naokick::vision GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(integration_${name} PRIVATE
     NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
     NAOKICK_BINARY="$<TARGET_FILE:naokick>"
@@ -110,6 +111,9 @@ if(NAOKICK_BUILD_BENCHMARKS)
   add_executable(bench_kick bench/bench_kick.cpp)
   target_link_libraries(bench_kick PRIVATE naokick::kick naokick::motion benchmark::benchmark)
   target_compile_definitions(bench_kick PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+  add_executable(bench_dms bench/bench_dms.cpp)
+  target_link_libraries(bench_dms PRIVATE naokick::vision benchmark::benchmark fmt::fmt)
+  target_compile_definitions(bench_dms PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 endif()
 
 # The DMS network (paper §II-B): MLP forward pass and gradient check, training, weight files.
@@ -123,7 +127,8 @@ gtest_discover_tests(dms_unit_tests)
 
 # Its own executable: it replaces the global operator new to count allocations in Mlp::infer.
 add_executable(dms_no_allocation_tests unit/test_dms_no_allocation.cpp unit/allocation_counter.cpp)
-target_link_libraries(dms_no_allocation_tests PRIVATE naokick::dms GTest::gtest_main)
+target_link_libraries(dms_no_allocation_tests PRIVATE naokick::dms naokick::vision GTest::gtest_main)
+target_compile_definitions(dms_no_allocation_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 if(NOT NAOKICK_SANITIZE)  # ASan brings its own operator new
   gtest_discover_tests(dms_no_allocation_tests)
 endif()
@@ -134,7 +139,24 @@ add_executable(vision_unit_tests
   unit/test_vision_projection.cpp
   unit/test_vision_ball.cpp
   unit/test_vision_goal_posts.cpp
+  unit/test_vision_dms.cpp
 )
 target_link_libraries(vision_unit_tests PRIVATE naokick::vision GTest::gtest_main)
 target_compile_definitions(vision_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(vision_unit_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+
+# The calibrated-pinhole baseline: rendered checkerboards, their corners, cv::calibrateCamera.
+add_executable(vision_calibration_tests unit/test_vision_calibration.cpp)
+target_link_libraries(vision_calibration_tests PRIVATE naokick::vision GTest::gtest_main)
+target_compile_definitions(vision_calibration_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(vision_calibration_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+
+# Camera sources: V4L2 device checks, image folders, frame health, the supervisor's reopen
+# back-off, capture settings, and the lock-free latest-value mailbox.
+add_executable(vision_sources_tests
+  unit/test_vision_sources.cpp
+  unit/test_vision_mailbox.cpp
+)
+target_link_libraries(vision_sources_tests PRIVATE naokick::vision GTest::gtest_main Threads::Threads)
+target_compile_definitions(vision_sources_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(vision_sources_tests DISCOVERY_TIMEOUT 30)

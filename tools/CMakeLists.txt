@@ -5,5 +5,8 @@ add_executable(naokick-tool
   naokick_tool/kinematics_commands.cpp
   naokick_tool/kick_commands.cpp
   naokick_tool/path_plot.cpp
+  naokick_tool/dms_commands.cpp
+  naokick_tool/dms_plots.cpp
+  naokick_tool/render_command.cpp
 )
-target_link_libraries(naokick-tool PRIVATE naokick::motion naokick::kick CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt ${OpenCV_LIBS})
+target_link_libraries(naokick-tool PRIVATE naokick::motion naokick::kick naokick::vision CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt ${OpenCV_LIBS})

@@ -109,6 +109,9 @@ struct Server::Impl {
     writing = false;
     stream.clear();
     spdlog::info("client {} connected", clients);
+    error_code ec;
+    socket.non_blocking(true, ec);  // for readAvailable(); the asynchronous writes do not care
+    if (ec) return clientGone(ec);
     startRead();
     deadline = Clock::now();  // the first frame goes out at once, then every 12 ms from here
     onDeadline(generation);
@@ -127,15 +130,33 @@ struct Server::Impl {
     startAccept();
   }
 
+  // No read is ever pending with a buffer: startRead() only waits until the socket is readable,
+  // and readAvailable() then reads without blocking. So the deadline can read what has already
+  // arrived, too, before it ends the cycle (see onDeadline).
   void startRead() {
-    const std::span<char> into = stream.writable();
-    socket.async_read_some(asio::buffer(into.data(), into.size()),
-                           [this, g = generation](const error_code& ec, std::size_t n) {
-                             if (g != generation || stopping) return;
-                             if (ec) return clientGone(ec);
-                             onBytes(n);
-                             startRead();
-                           });
+    socket.async_wait(stream_protocol::socket::wait_read,
+                      [this, g = generation](const error_code& ec) {
+                        if (g != generation || stopping) return;
+                        if (ec) return clientGone(ec);
+                        if (readAvailable()) startRead();
+                      });
+  }
+
+  /// Reads, without blocking, whatever the client has sent so far and judges it like any reply.
+  /// False when the client has gone (clientGone() has run).
+  bool readAvailable() {
+    for (;;) {
+      const std::span<char> into = stream.writable();
+      error_code ec;
+      const std::size_t n = socket.read_some(asio::buffer(into.data(), into.size()), ec);
+      if (ec == asio::error::would_block || ec == asio::error::try_again) return true;
+      if (ec) {
+        clientGone(ec);
+        return false;
+      }
+      onBytes(n);
+      if (n < into.size()) return true;  // the socket had no more than this
+    }
   }
 
   void onBytes(std::size_t n) {
@@ -175,6 +196,10 @@ struct Server::Impl {
 
   void onDeadline(std::uint64_t g) {
     if (g != generation || stopping) return;
+    // A reply already in the socket belongs to the frame it answers, even when fakelola itself
+    // was too late to read it before this deadline (a scheduling stall): read it first, or it
+    // would count as this frame's reply and this frame's reply as an extra one.
+    if (!readAvailable()) return;
     accounting.cycleEnded();  // the previous frame's time to answer is over
     if (options.maxFrames > 0 && framesSent >= options.maxFrames) return stop("frames");
     if (writing) {

@@ -2,40 +2,16 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
-#include <sstream>
-#include <stdexcept>
 #include <vector>
 
+#include "naokick/config/number_list.hpp"
 #include "naokick/kick/kick_geometry.hpp"
 #include "naokick/kick/whole_body_kick.hpp"
 
 namespace naokick::app {
 namespace {
 
-std::vector<double> numbers(const std::string& text, std::size_t count, const std::string& what) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(v)) {
-      throw std::invalid_argument(fmt::format("{}: '{}' is not a number", what, item));
-    }
-    out.push_back(v);
-  }
-  if (out.size() != count) {
-    throw std::invalid_argument(
-        fmt::format("{}: expected {} comma-separated numbers, got {}", what, count, out.size()));
-  }
-  return out;
-}
+using config::parseNumberList;  // throws config::NumberListError, a std::invalid_argument
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -45,16 +21,21 @@ PlannedKick planRequestedKick(const KickArguments& args, const motion::MotionCon
                               const std::string& configDir) {
   const kick::KickConfig config =
       kick::loadKickConfig(std::filesystem::path(configDir) / "kick.yaml");
-  const std::vector<double> b = numbers(args.ball, 2, "--kick-ball");
+  const std::vector<double> b = parseNumberList(args.ball, 2, "--kick-ball");
   kick::KickRequest request;
   if (!args.goal.empty()) {
-    const std::vector<double> g = numbers(args.goal, 4, "--kick-goal");
+    const std::vector<double> g = parseNumberList(args.goal, 4, "--kick-goal");
     request = kick::kickAtGoal(config, {b[0], b[1]}, {{g[0], g[1]}, {g[2], g[3]}});
   } else {
-    const std::vector<double> t = numbers(args.target, 2, "--kick-target");
+    const std::vector<double> t = parseNumberList(args.target, 2, "--kick-target");
     request = kick::kickToward(config, {b[0], b[1]}, {t[0], t[1]});
   }
 
+  return planKickRequest(request, motion, config);
+}
+
+PlannedKick planKickRequest(const kick::KickRequest& request, const motion::MotionConfig& motion,
+                            const kick::KickConfig& config) {
   kick::KickPlanResult plan = kick::planKick(motion, config, request);
   const kick::KickGeometryPlan& g = plan.kick.geometry;
   const kick::KickDiagnostics& d = plan.kick.diagnostics;

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "naokick/kick/kick_config.hpp"
+#include "naokick/kick/kick_request.hpp"
 #include "naokick/motion/joint_trajectory.hpp"
 #include "naokick/motion/motion_config.hpp"
 
@@ -28,5 +30,10 @@ struct PlannedKick {
 /// Throws std::invalid_argument (bad numbers) or config::ConfigError (kick.yaml). Not real-time.
 PlannedKick planRequestedKick(const KickArguments& args, const motion::MotionConfig& motion,
                               const std::string& configDir);
+
+/// Plans one request whose ball and target are already in {R} (from the command line or the
+/// DMS). Not real-time: tens to hundreds of milliseconds.
+PlannedKick planKickRequest(const kick::KickRequest& request, const motion::MotionConfig& motion,
+                            const kick::KickConfig& config);
 
 }  // namespace naokick::app

@@ -9,10 +9,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "auto_kick.hpp"
 #include "event_log.hpp"
 #include "kick_setup.hpp"
 #include "naokick/config/joint_limits.hpp"
 #include "naokick/motion/motion_config.hpp"
+#include "naokick/vision/dms_config.hpp"
 #include "run_loop.hpp"
 
 namespace {
@@ -66,12 +68,34 @@ int main(int argc, char** argv) {
       "--kick-goal", kickArgs.goal,
       "toward the goal with posts x1,y1,x2,y2 in {R} (m), target by the paper's rule");
   kickTarget->excludes(kickGoal);
-  kickTarget->needs(kickBall);
-  kickGoal->needs(kickBall);
   cli.add_flag("--once", once, "after standing (and the kick, if any) sit down and exit");
+  bool autoKick = false;
+  app::AutoKickOptions autoOptions;
+  auto* autoFlag = cli.add_flag(
+      "--auto", autoKick,
+      "the paper's flow: stand with the head at the DMS pose, find ball and goal in the camera "
+      "images, place them with the DMS, plan and kick (or report the offset to walk)");
+  auto* camera =
+      cli.add_option("--camera", autoOptions.bottomCamera, "--auto: bottom camera V4L2 device");
+  auto* images =
+      cli.add_option("--images", autoOptions.bottomImages,
+                     "--auto: bottom camera images (a 640×480 image or a folder of them)");
+  cli.add_option("--top-camera", autoOptions.topCamera,
+                 "--auto: top camera V4L2 device (the goal)");
+  cli.add_option("--top-images", autoOptions.topImages, "--auto: top camera images (the goal)");
+  camera->excludes(images);
+  kickBall->excludes(autoFlag);
   CLI11_PARSE(cli, argc, argv);
   if (kickBall->count() > 0 && kickTarget->count() == 0 && kickGoal->count() == 0) {
     spdlog::error("--kick-ball needs --kick-target or --kick-goal");
+    return 2;
+  }
+  if (!autoKick && kickBall->count() == 0 && (kickTarget->count() > 0 || kickGoal->count() > 0)) {
+    spdlog::error("--kick-target and --kick-goal need --kick-ball or --auto");
+    return 2;
+  }
+  if (!autoKick && (camera->count() > 0 || images->count() > 0)) {
+    spdlog::error("--camera and --images belong to --auto");
     return 2;
   }
 
@@ -82,6 +106,26 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     spdlog::error("config: {}", e.what());
     return 2;
+  }
+
+  // --auto: the robot stands with its head at the pose the ball's DMS network was trained for.
+  std::unique_ptr<app::AutoKick> vision;
+  if (autoKick) {
+    try {
+      const vision::DmsConfig dms =
+          vision::loadDmsConfig(std::filesystem::path(configDir) / "dms.yaml");
+      const vision::DmsTask& ballTask = dms.network(dms.ballNetworks.front()).task;
+      if (!ballTask.headPoseInput) {
+        cfg.stand.postureRad[lola::index(lola::Joint::HeadYaw)] = ballTask.headYawRad;
+        cfg.stand.postureRad[lola::index(lola::Joint::HeadPitch)] = ballTask.headPitchRad;
+      }
+      autoOptions.target.target = kickArgs.target;
+      autoOptions.target.goal = kickArgs.goal;
+      vision = std::make_unique<app::AutoKick>(autoOptions, cfg, configDir);
+    } catch (const std::exception& e) {
+      spdlog::error("auto: {}", e.what());
+      return 2;
+    }
   }
 
   // Plan the kick before anything moves: a refused plan is reported and the robot just stands.
@@ -129,7 +173,10 @@ int main(int argc, char** argv) {
     options.maxFrames = maxFrames;
     options.kick = kick.trajectory.get();
     options.once = once;
+    options.autoKick = vision.get();
+    if (vision) vision->start();
     app::runLoop(client, *module, events, options, *report);
+    if (vision) vision->stop();
   }
   recorder.reset();  // flushes
 
@@ -166,6 +213,7 @@ int main(int argc, char** argv) {
         {"kicks_played", module->playsCompleted()},
     };
     if (kickArgs.requested()) j["kick"] = kick.summary;
+    if (vision) j["auto"] = vision->summary();
     std::ofstream(reportPath) << j.dump(2) << "\n";
   }
   return report->reason == app::ExitReason::Finished ? 0 : 1;

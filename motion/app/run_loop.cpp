@@ -39,9 +39,16 @@ void runLoop(lola::Client& client, motion::MotionModule& module, EventLog& event
     if (options.maxFrames != 0 && frame >= options.maxFrames) requests.stop = true;
     // --once: the job is done when the kick has been played (or there is none) and the robot
     // stands again.
-    if (options.once && module.state() == motion::State::Standing &&
-        (options.kick == nullptr || module.playsCompleted() > 0)) {
-      requests.stop = true;
+    if (options.once && module.state() == motion::State::Standing) {
+      if (options.autoKick != nullptr) {
+        const AutoOutcome o = options.autoKick->outcome();
+        if (o == AutoOutcome::Refused || o == AutoOutcome::GaveUp ||
+            (o == AutoOutcome::Planned && module.playsCompleted() > 0)) {
+          requests.stop = true;
+        }
+      } else if (options.kick == nullptr || module.playsCompleted() > 0) {
+        requests.stop = true;
+      }
     }
     const motion::State before = module.state();
     const lola::ReceiveStatus status = client.receive(sensors);
@@ -73,6 +80,8 @@ void runLoop(lola::Client& client, motion::MotionModule& module, EventLog& event
       case lola::ReceiveStatus::Frame:
         lostSince = {};
         if (!answer(module.tick(sensors, requests), t0)) return;
+        if (options.autoKick != nullptr)
+          options.autoKick->onTick(sensors, module.state(), requests);
         break;
     }
     ++frame;

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdint>
 
+#include "auto_kick.hpp"
 #include "event_log.hpp"
 #include "naokick/lola/client.hpp"
 #include "naokick/lola/frame_log.hpp"
@@ -18,7 +19,8 @@ struct LoopOptions {
   const std::atomic<bool>* stop = nullptr;        // set by SIGINT/SIGTERM
   std::uint64_t maxFrames = 0;                    // 0: no limit; otherwise stop after this many
   const motion::JointTrajectory* kick = nullptr;  // played once the robot stands
-  bool once = false;  // after the kick (or at once, if there is none) sit down and exit
+  bool once = false;             // after the kick (or at once, if there is none) sit down and exit
+  AutoKick* autoKick = nullptr;  // --auto: vision and planning decide the kick
 };
 
 enum class ExitReason : std::uint8_t { Finished, LostLoLAWhileStopping, EncodeFailed };

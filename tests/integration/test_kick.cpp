@@ -65,14 +65,9 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   std::cout << "fakelola: missed " << rep["missed_cycles"] << ", latency "
             << rep["latency_us"].dump() << "\nnaokick kick: " << nrep["kick"].dump() << "\n";
   EXPECT_LE(rep["missed_cycles"].get<int>(), 2) << "0 expected; CI machines are shared";
-  // As in test_stand_sit: "extra_replies" comes from fakelola's own stalls, bounded like missed
-  // cycles; every real fault of a reply must be 0.
+  // No invalid reply of any kind, extra replies included.
   for (const auto& [reason, n] : rep["invalid_replies"].items()) {
-    if (reason == "extra_replies") {
-      EXPECT_LE(n.get<int>(), 2) << "extra replies (fakelola's own stalls)";
-    } else {
-      EXPECT_EQ(n.get<int>(), 0) << "invalid replies: " << reason;
-    }
+    EXPECT_EQ(n.get<int>(), 0) << "invalid replies: " << reason;
   }
   EXPECT_EQ(nrep["kicks_played"].get<int>(), 1);
   EXPECT_EQ(nrep["safety"]["rate_limited"].get<int>(), 0)

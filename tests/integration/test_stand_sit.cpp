@@ -72,15 +72,9 @@ TEST(StandSit, NaokickStandsHoldsAndSitsAgainstFakelolaEcho) {
   std::cout << "fakelola: " << rep.dump() << "\nnaokick: " << nrep.dump() << "\n";
   EXPECT_GE(rep["frames_sent"].get<int>(), 2000);
   EXPECT_LE(rep["missed_cycles"].get<int>(), 2) << "0 expected; CI machines are shared";
-  // No invalid reply of any kind. "extra_replies" is not a fault of the reply: when fakelola
-  // itself stalls past a deadline it sends the next frame before reading the reply to the last
-  // one, and then counts the next reply as a second one; it is bounded like missed cycles.
+  // No invalid reply of any kind, extra replies included.
   for (const auto& [reason, n] : rep["invalid_replies"].items()) {
-    if (reason == "extra_replies") {
-      EXPECT_LE(n.get<int>(), 2) << "extra replies (fakelola's own stalls)";
-    } else {
-      EXPECT_EQ(n.get<int>(), 0) << "invalid replies: " << reason;
-    }
+    EXPECT_EQ(n.get<int>(), 0) << "invalid replies: " << reason;
   }
   EXPECT_EQ(nrep["final_state"], "done");
   EXPECT_EQ(nrep["final_max_stiffness"].get<double>(), 0.0);

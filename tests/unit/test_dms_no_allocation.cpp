@@ -8,6 +8,7 @@
 #include "allocation_counter.hpp"
 #include "naokick/dms/mlp.hpp"
 #include "naokick/dms/training.hpp"
+#include "naokick/vision/dms_placer.hpp"
 #include "test_dms_data.hpp"
 
 namespace naokick::dms {
@@ -62,6 +63,31 @@ TEST(DmsNoAllocation, InferAndEvaluate) {
   counting.reset();
   EXPECT_EQ(allocations, 0U);
   EXPECT_TRUE(std::isnan(sink));  // the wrong-size calls were NaN
+}
+
+// The robot's DMS as shipped (config/dms.yaml and its weights): choosing the network for the
+// camera and head pose and placing a pixel allocates nothing either.
+TEST(DmsNoAllocation, PlacerWithTheShippedNetworks) {
+  const vision::DmsPlacer placer(
+      vision::loadDmsConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "dms.yaml"));
+  double sink = 0.0;
+  int placed = 0;
+  std::optional<naokick::test::CountAllocations> counting;
+  counting.emplace();
+  for (int k = 0; k < 1000; ++k) {
+    const vision::Pixel px{100.0 + k * 0.4, 300.0 + k * 0.1};
+    const double yaw = (k % 3 == 0) ? 0.0 : 0.1;  // fixed-pose and head-pose networks
+    const auto b =
+        placer.place(vision::DmsObject::Ball, vision::Camera::Bottom, px, yaw, 0.4363323);
+    const auto t = placer.place(vision::DmsObject::Target, vision::Camera::Top, px, 0.0, 0.4363323);
+    placed += (b.placed ? 1 : 0) + (t.placed ? 1 : 0);
+    sink += b.groundR.sum() + t.groundR.sum();
+  }
+  const std::uint64_t allocations = counting->count();
+  counting.reset();
+  EXPECT_EQ(allocations, 0U);
+  EXPECT_EQ(placed, 2000);
+  EXPECT_TRUE(std::isfinite(sink));
 }
 
 }  // namespace

@@ -1,13 +1,12 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <string>
 
 #include "naokick/config/config_error.hpp"
 #include "naokick/kick/kick_config.hpp"
+#include "temp_config_dir.hpp"
 
 namespace naokick::kick {
 namespace {
@@ -39,31 +38,15 @@ TEST(KickConfig, TheShippedFileLoadsAndItsContourIsEquationEight) {
   }
 }
 
-/// A copy of kick.yaml in a temp folder, with one thing broken.
+/// A copy of the config folder, with one thing broken in kick.yaml.
 class BrokenKickConfig : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("naokick-kick-" + std::to_string(::getpid()) + "-" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    fs::copy(fs::path(NAOKICK_CONFIG_DIR) / "kick.yaml", dir / "kick.yaml");
-  }
-  void TearDown() override { fs::remove_all(dir); }
   void replace(const std::string& from, const std::string& to) {
-    std::ifstream in(dir / "kick.yaml");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-    std::ofstream(dir / "kick.yaml") << text;
+    dir.replace("kick.yaml", from, to);
   }
   std::string error() {
     try {
-      (void)loadKickConfig(dir / "kick.yaml");
+      (void)loadKickConfig(dir.file("kick.yaml"));
     } catch (const config::ConfigError& e) {
       return e.what();
     }
@@ -75,7 +58,7 @@ class BrokenKickConfig : public ::testing::Test {
     EXPECT_NE(e.find(key), std::string::npos) << e;
     EXPECT_NE(e.find(what), std::string::npos) << e;
   }
-  fs::path dir;
+  test::TempConfigDir dir;
 };
 
 TEST_F(BrokenKickConfig, MissingBallRadius) {

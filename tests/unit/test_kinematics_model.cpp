@@ -2,19 +2,15 @@
 // ConfigError that names the field.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <string>
 
 #include "naokick/config/config_error.hpp"
+#include "temp_config_dir.hpp"
 #include "test_kinematics_common.hpp"
 
 namespace naokick::motion::kinematics {
 namespace {
-
-namespace fs = std::filesystem;
 
 TEST(RobotModel, TheShippedModelLoads) {
   const RobotModel& m = test::model();
@@ -28,34 +24,21 @@ TEST(RobotModel, TheShippedModelLoads) {
   EXPECT_DOUBLE_EQ(m.stand.hipHeightM, 0.220);
 }
 
+/// A copy of the config folder in which nao_v6.yaml is broken, one thing at a time.
 class BrokenModel : public ::testing::Test {
  protected:
-  void SetUp() override {
-    file = fs::temp_directory_path() /
-           ("naokick-model-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml");
-    std::ifstream in(fs::path(NAOKICK_CONFIG_DIR) / "nao_v6.yaml");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
-  }
-  void TearDown() override { fs::remove(file); }
+  /// The error of loading the shipped nao_v6.yaml with its first `from` replaced by `to`.
   std::string errorAfter(const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at == std::string::npos) return "";
-    std::string broken = text;
-    broken.replace(at, from.size(), to);
-    std::ofstream(file) << broken;
+    dir.restore("nao_v6.yaml");  // each call breaks the shipped file, not the last broken one
+    if (!dir.replace("nao_v6.yaml", from, to)) return "";
     try {
-      (void)loadRobotModel(file);
+      (void)loadRobotModel(dir.file("nao_v6.yaml"));
     } catch (const config::ConfigError& e) {
       return e.what();
     }
     return "no error";
   }
-  fs::path file;
-  std::string text;
+  naokick::test::TempConfigDir dir;  // not kinematics::test
 };
 
 TEST_F(BrokenModel, MissingFieldIsNamed) {

@@ -1,14 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <regex>
-#include <sstream>
+#include <string>
 
 #include "motion_fixture.hpp"
 #include "naokick/config/config_error.hpp"
 #include "naokick/motion/kinematics/center_of_mass.hpp"
 #include "naokick/motion/kinematics/stand_posture.hpp"
+#include "temp_config_dir.hpp"
 
 namespace naokick::motion {
 namespace {
@@ -18,35 +17,15 @@ namespace fs = std::filesystem;
 /// A copy of the real config folder in which one file can be broken.
 class BrokenConfig : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("naokick-config-" + std::to_string(::getpid()) + "-" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    for (const char* f : {"joints.yaml", "motion.yaml", "nao_v6.yaml"})
-      fs::copy(fs::path(NAOKICK_CONFIG_DIR) / f, dir / f);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  void replace(const std::string& file, const std::string& from, const std::string& to) {
-    std::ifstream in(dir / file);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-    std::ofstream(dir / file) << text;
-  }
   std::string error() {
     try {
-      loadMotionConfig(dir);
+      loadMotionConfig(dir.path());
     } catch (const config::ConfigError& e) {
       return e.what();
     }
     return "no error";
   }
-  fs::path dir;
+  test::TempConfigDir dir;
 };
 
 TEST(MotionConfig, TheShippedConfigLoadsAndTheStandLegsComeFromTheIK) {
@@ -71,41 +50,42 @@ TEST(MotionConfig, TheShippedConfigLoadsAndTheStandLegsComeFromTheIK) {
 }
 
 TEST_F(BrokenConfig, MissingJointIsNamed) {
-  replace("joints.yaml", "  RKneePitch:", "  RKneePitchX:");
+  dir.replace("joints.yaml", "  RKneePitch:", "  RKneePitchX:");
   EXPECT_NE(error().find("unknown joint 'RKneePitchX'"), std::string::npos) << error();
 }
 
 TEST_F(BrokenConfig, PostureOutsideTheLimitsIsNamed) {
-  replace("motion.yaml", "LShoulderRoll: 0.15", "LShoulderRoll: 2.5");
+  dir.replace("motion.yaml", "LShoulderRoll: 0.15", "LShoulderRoll: 2.5");
   const std::string e = error();
   EXPECT_NE(e.find("stand.upper_body_rad"), std::string::npos) << e;
   EXPECT_NE(e.find("LShoulderRoll = 2.5"), std::string::npos) << e;
 }
 
 TEST_F(BrokenConfig, LegJointsInTheStandAreRefusedAndAnUnreachableStandIsNamed) {
-  replace("motion.yaml", "    HeadYaw: 0.0\n    HeadPitch: 0.0\n    LShoulderPitch: 1.50",
-          "    HeadYaw: 0.0\n    HeadPitch: 0.0\n    LKneePitch: 1.0\n    LShoulderPitch: 1.50");
+  dir.replace(
+      "motion.yaml", "    HeadYaw: 0.0\n    HeadPitch: 0.0\n    LShoulderPitch: 1.50",
+      "    HeadYaw: 0.0\n    HeadPitch: 0.0\n    LKneePitch: 1.0\n    LShoulderPitch: 1.50");
   EXPECT_NE(error().find("LKneePitch is a leg joint"), std::string::npos) << error();
-  SetUp();
-  replace("nao_v6.yaml", "hip_height_m: 0.220", "hip_height_m: 0.300");
+  dir.restore("motion.yaml");
+  dir.replace("nao_v6.yaml", "hip_height_m: 0.220", "hip_height_m: 0.300");
   EXPECT_NE(error().find("stand.hip_height_m: 0.3 is outside"), std::string::npos) << error();
 }
 
 TEST_F(BrokenConfig, InvertedLimitsNotANumberAndMissingFile) {
-  replace("joints.yaml", "HeadPitch:      {min_rad: -0.6720, max_rad: 0.5149",
-          "HeadPitch:      {min_rad: 0.6720, max_rad: 0.5149");
+  dir.replace("joints.yaml", "HeadPitch:      {min_rad: -0.6720, max_rad: 0.5149",
+              "HeadPitch:      {min_rad: 0.6720, max_rad: 0.5149");
   EXPECT_NE(error().find("joints.HeadPitch: min_rad 0.672 is not below max_rad 0.5149"),
             std::string::npos)
       << error();
-  SetUp();
-  replace("motion.yaml", "duration_s: 3.0          #", "duration_s: soon #");
+  dir.restore("joints.yaml");
+  dir.replace("motion.yaml", "duration_s: 3.0          #", "duration_s: soon #");
   EXPECT_NE(error().find("stand.duration_s: 'soon' is not a number"), std::string::npos) << error();
-  fs::remove(dir / "motion.yaml");
+  fs::remove(dir.file("motion.yaml"));
   EXPECT_NE(error().find("motion.yaml: config file not found"), std::string::npos) << error();
 }
 
 TEST_F(BrokenConfig, TooFastStiffnessRampIsRefused) {
-  replace("motion.yaml", "stiffness_ramp_s: 1.0", "stiffness_ramp_s: 0.1");
+  dir.replace("motion.yaml", "stiffness_ramp_s: 1.0", "stiffness_ramp_s: 0.1");
   EXPECT_NE(error().find("faster than safety.stiffness_rate_per_s"), std::string::npos) << error();
 }
 

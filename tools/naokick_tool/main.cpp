@@ -6,18 +6,21 @@
 #include <functional>
 #include <iostream>
 
+#include "dms_commands.hpp"
 #include "kick_commands.hpp"
 #include "kinematics_commands.hpp"
 #include "naokick/config/config_error.hpp"
 #include "number_list.hpp"
+#include "render_command.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "naokick-tool: forward and inverse kinematics and centre of mass of the NAO v6 model"};
+  CLI::App app{"naokick-tool: the NAO v6 model (fk, ik, com), kick planning and the DMS"};
   app.require_subcommand(1);
   std::function<int()> run;
   naokick::tool::addKinematicsCommands(app, run);
   naokick::tool::addKickCommands(app, run);
+  naokick::tool::addDmsCommands(app, run);
+  naokick::tool::addRenderCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -36,5 +39,8 @@ int main(int argc, char** argv) {
   } catch (const naokick::config::ConfigError& e) {
     std::cerr << "naokick-tool: config: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "naokick-tool: " << e.what() << "\n";
+    return 1;
   }
 }

@@ -1,5 +1,6 @@
 #pragma once
-// "0.1, -0.2,3e-2" → numbers, with an error message that a person can act on.
+// The command line's lists of numbers: config::parseNumberList, with its error as a UsageError
+// so that main() exits 2 on it like on any other bad usage.
 
 #include <cstddef>
 #include <stdexcept>

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace naokick::dms {
@@ -198,12 +199,20 @@ TrainResult train(Mlp& net, const MatrixXd& inputs, const MatrixXd& targets,
   double b2t = 1.0;
 
   TrainResult result;
+  Params best = p;
+  double bestLoss = std::numeric_limits<double>::infinity();
   for (int it = 0;; ++it) {
     const bool last = it == o.iterations;
     const double loss = lossGrad(p, X, Y, last ? nullptr : &g, ws);
     if (it == 0) result.initialLoss = loss;
     if (it % o.recordEvery == 0 || last) result.curve.push_back({it, loss});
     if (o.progress && (it % o.progressEvery == 0 || last)) o.progress(it, loss);
+    // Adam's loss spikes now and then; the weights kept are those of the lowest loss seen.
+    if (o.keepBest && loss < bestLoss) {
+      bestLoss = loss;
+      best = p;
+      result.bestIteration = it;
+    }
     if (last) {
       result.finalLoss = loss;
       break;
@@ -228,7 +237,14 @@ TrainResult train(Mlp& net, const MatrixXd& inputs, const MatrixXd& targets,
       }
     }
   }
-  storeParams(p, net);
+  if (o.keepBest) {
+    result.bestLoss = bestLoss;
+    storeParams(best, net);
+  } else {
+    result.bestLoss = result.finalLoss;
+    result.bestIteration = o.iterations;
+    storeParams(p, net);
+  }
   return result;
 }
 

@@ -31,6 +31,7 @@ struct TrainOptions {
   double adamBeta2 = 0.999;
   double adamEpsilon = 1e-8;
   int recordEvery = 100;  // the loss curve keeps iteration 0, every k-th, and the last
+  bool keepBest = true;   // end with the weights of the lowest training loss seen (else the last)
   /// Called every progressEvery iterations and after the last with (iteration, loss), for a
   /// progress bar. `iteration` counts completed updates (0 = before the first).
   std::function<void(int iteration, double loss)> progress;
@@ -50,7 +51,9 @@ struct LossPoint {
 struct TrainResult {
   std::vector<LossPoint> curve;  // training loss (normalised units) by iteration
   double initialLoss = 0.0;
-  double finalLoss = 0.0;
+  double finalLoss = 0.0;  // the loss after the last iteration
+  double bestLoss = 0.0;   // the loss of the weights the network is left with
+  int bestIteration = 0;
 };
 
 /// Gradient of the loss with respect to every weight and bias, shaped like the network.
