@@ -79,11 +79,12 @@ struct AutoKick::Impl {
   nlohmann::json plan;
   vision::Percept plannedFrom{};
 
-  Impl(const AutoKickOptions& o, const motion::MotionConfig& m, const std::filesystem::path& dir)
+  Impl(const AutoKickOptions& o, const motion::MotionConfig& m, const vision::DmsConfig& dms,
+       const std::filesystem::path& dir)
       : motion(m),
         kickConfig(kick::loadKickConfig(dir / "kick.yaml")),
         cameras(vision::loadCameraConfig(dir / "camera.yaml")),
-        placer(vision::loadDmsConfig(dir / "dms.yaml")),
+        placer(dms),
         perception(cameras, placer),
         options(o) {
     const vision::CaptureSettings capture = vision::loadCaptureSettings(dir / "camera.yaml");
@@ -107,8 +108,8 @@ struct AutoKick::Impl {
 };
 
 AutoKick::AutoKick(const AutoKickOptions& options, const motion::MotionConfig& motion,
-                   const std::string& configDir)
-    : impl_(std::make_unique<Impl>(options, motion, configDir)) {}
+                   const vision::DmsConfig& dms, const std::string& configDir)
+    : impl_(std::make_unique<Impl>(options, motion, dms, configDir)) {}
 
 AutoKick::~AutoKick() { stop(); }
 

@@ -17,6 +17,7 @@
 #include "naokick/lola/frames.hpp"
 #include "naokick/motion/motion_config.hpp"
 #include "naokick/motion/motion_module.hpp"
+#include "naokick/vision/dms_config.hpp"
 #include "naokick/vision/latest_mailbox.hpp"
 #include "naokick/vision/percept.hpp"
 
@@ -47,10 +48,10 @@ enum class AutoOutcome : std::uint8_t { Running, Planned, Refused, GaveUp };
 
 class AutoKick {
  public:
-  /// Loads dms.yaml, its weights, camera.yaml and kick.yaml and opens nothing yet; throws
+  /// Loads the DMS weights named in `dms`, camera.yaml and kick.yaml and opens nothing yet; throws
   /// config::ConfigError / std::invalid_argument on bad config or options.
   AutoKick(const AutoKickOptions& options, const motion::MotionConfig& motion,
-           const std::string& configDir);
+           const vision::DmsConfig& dms, const std::string& configDir);
   ~AutoKick();  // stops and joins the thread
   AutoKick(const AutoKick&) = delete;
   AutoKick& operator=(const AutoKick&) = delete;

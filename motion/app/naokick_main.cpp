@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
       }
       autoOptions.target.target = kickArgs.target;
       autoOptions.target.goal = kickArgs.goal;
-      vision = std::make_unique<app::AutoKick>(autoOptions, cfg, configDir);
+      vision = std::make_unique<app::AutoKick>(autoOptions, cfg, dms, configDir);
     } catch (const std::exception& e) {
       spdlog::error("auto: {}", e.what());
       return 2;

@@ -4,7 +4,6 @@
 // post detector on a top camera frame.
 
 #include <benchmark/benchmark.h>
-
 #include <fmt/format.h>
 
 #include <numbers>

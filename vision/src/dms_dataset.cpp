@@ -50,6 +50,8 @@ std::vector<DmsSample> sampleDms(const DmsGeometry& geometry, const DmsTask& tas
   std::uniform_real_distribution<double> dpitch(task.headPitchMinRad, task.headPitchMaxRad);
   std::normal_distribution<double> noise(0.0, 1.0);
 
+  // A fixed-pose task has one camera view; only the head-pose task needs one per sample.
+  const CameraView fixedView = geometry.view(task.camera, task.headYawRad, task.headPitchRad);
   std::vector<DmsSample> out;
   out.reserve(static_cast<std::size_t>(count));
   const long maxTries = 200L * count + 1000;
@@ -65,8 +67,9 @@ std::vector<DmsSample> sampleDms(const DmsGeometry& geometry, const DmsTask& tas
     s.truePixel = {du(rng), dv(rng)};
     const double nu = noise(rng);
     const double nv = noise(rng);
-    const CameraView view = geometry.view(task.camera, s.headYawRad, s.headPitchRad);
-    const auto ground = pixelToGroundUndistorted(view, s.truePixel, task.pointHeightM);
+    const auto ground = pixelToGroundUndistorted(
+        task.headPoseInput ? geometry.view(task.camera, s.headYawRad, s.headPitchRad) : fixedView,
+        s.truePixel, task.pointHeightM);
     if (!ground || ground->head<2>().norm() > task.maxDistanceM) continue;
     s.groundR = ground->head<2>();
     s.pixel = {s.truePixel.u + task.pixelNoisePx * nu, s.truePixel.v + task.pixelNoisePx * nv};
