@@ -27,6 +27,8 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+# Debian 12's libmujoco-dev (2.2.2) ships a CMake config: mujoco::mujoco.
+find_package(mujoco 2.2 REQUIRED CONFIG)
 
 # The YAML files are data; the binaries find them at <bin>/../config, so copy them beside the build.
 # configure_file re-copies a file whenever it changes (the DMS weights in config/dms/ included).

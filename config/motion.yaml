@@ -72,3 +72,17 @@ realtime:
   lock_memory: true         # mlockall, so no page of the process is ever paged out or faulted in late
   prefault_stack_kib: 256   # the motion thread's stack touched once before the first tick
   overrun_budget_us: 1000   # a tick longer than this (frame in -> answer encoded) counts as an overrun
+
+balance:
+  # Single support only (a kick's traction, kick and wrap-up): the torso's measured roll and
+  # pitch (LoLA Angles) minus what the planned pose gives with the support sole flat, and the
+  # gyro, fed back into the support leg's ankle and hip. Tuned in the physics body (fakelola
+  # --sim, docs/physics.md); inert while the gyro reads exactly zero (fakelola --echo).
+  enabled: true
+  roll_gain: 1.0            # rad of correction per rad of torso roll error
+  roll_rate_gain_s: 0.05    # rad per rad/s of gyro x
+  pitch_gain: 1.0
+  pitch_rate_gain_s: 0.05
+  roll_hip_share: 1.0       # of the roll correction at the hip: at the ankle it tips the sole
+  pitch_hip_share: 0.0      # of the pitch correction at the hip; the rest at the ankle
+  max_correction_rad: 0.15

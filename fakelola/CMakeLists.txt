@@ -1,4 +1,4 @@
-# fakelola: a stand-in for the robot's LoLA socket server. It knows lola/ and config/ only,
+# fakelola: a stand-in for the robot's LoLA socket server. The library knows lola/ and config/ only,
 # never motion/: it plays the robot, not the module.
 add_library(naokick_fakelola
   src/sitting_pose.cpp
@@ -13,12 +13,16 @@ add_library(naokick_fakelola
   src/echo_source.cpp
   src/replay_source.cpp
   src/server.cpp
+  src/ball_track.cpp
 )
 add_library(naokick::fakelola ALIAS naokick_fakelola)
 target_include_directories(naokick_fakelola PUBLIC include)
 target_link_libraries(naokick_fakelola
-  PUBLIC naokick::lola naokick::config nlohmann_json::nlohmann_json
+  PUBLIC naokick::lola naokick::config nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE Boost::headers spdlog::spdlog fmt::fmt)
 
+# --sim: the MuJoCo body (fakelola/physics).
+add_subdirectory(physics)
+
 add_executable(fakelola app/main.cpp)
-target_link_libraries(fakelola PRIVATE naokick::fakelola CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(fakelola PRIVATE naokick::fakelola naokick::physics CLI11::CLI11 spdlog::spdlog)

@@ -4,6 +4,7 @@ add_library(naokick_motion
   src/joint_motion.cpp
   src/motion_module.cpp
   src/latency_histogram.cpp
+  src/stance_balance.cpp
   src/kinematics/robot_model.cpp
   src/kinematics/rotation.cpp
   src/kinematics/forward_kinematics.cpp

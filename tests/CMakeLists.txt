@@ -79,6 +79,8 @@ add_executable(fakelola_unit_tests
   unit/test_fakelola_replies.cpp
   unit/test_fakelola_replay.cpp
   unit/test_fakelola_server.cpp
+  unit/test_fakelola_lockstep.cpp
+  unit/test_ball_track.cpp
 )
 target_link_libraries(fakelola_unit_tests PRIVATE naokick::fakelola GTest::gtest_main nlohmann_json::nlohmann_json msgpackc-cxx)
 target_compile_definitions(fakelola_unit_tests PRIVATE
@@ -196,3 +198,27 @@ gtest_discover_tests(vision_sources_tests DISCOVERY_TIMEOUT 30)
 add_subdirectory(cross)
 add_subdirectory(deploy)
 add_subdirectory(jitter)
+
+# fakelola's physics body: the generated MJCF against the kinematic model, the servos, the
+# sensors, and the body standing (physics/).
+add_executable(physics_tests
+  physics/test_physics_model.cpp
+  physics/test_physics_servo.cpp
+  physics/test_physics_stand.cpp
+)
+target_link_libraries(physics_tests PRIVATE naokick::physics naokick::motion GTest::gtest_main)
+target_compile_definitions(physics_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim)
+
+# One kick in the physics body, lockstep (fakelola --sim against naokick). Not in the robot
+# build's emulated run: the physics is the laptop's, not the robot's.
+add_executable(integration_sim_kick integration/test_sim_kick.cpp)
+target_link_libraries(integration_sim_kick PRIVATE naokick::lola GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(integration_sim_kick PRIVATE
+  NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
+  NAOKICK_BINARY="$<TARGET_FILE:naokick>"
+  NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
+add_dependencies(integration_sim_kick naokick fakelola)
+add_test(NAME sim.table2_kick COMMAND integration_sim_kick)
+set_tests_properties(sim.table2_kick PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
+

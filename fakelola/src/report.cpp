@@ -38,6 +38,7 @@ nlohmann::json toJson(const Report& r) {
   return {
       {"mode", r.mode},
       {"stop_reason", r.stopReason},
+      {"clock", r.clock},
       {"frames_sent", r.replies.framesSent},
       {"replies_valid", r.replies.repliesValid},
       {"latency_us", summaryJson(r.latencyUs)},
@@ -66,7 +67,8 @@ std::string toText(const Report& r) {
     invalid += fmt::format(" extra_replies={}", r.replies.extraReplies);
   if (invalid.empty()) invalid = " none";
   std::string s;
-  s += fmt::format("fakelola ({}) stopped: {}\n", r.mode, r.stopReason);
+  const bool lockstep = r.clock == "lockstep";
+  s += fmt::format("fakelola ({}, {} clock) stopped: {}\n", r.mode, r.clock, r.stopReason);
   s += fmt::format("  frames sent {}, clients {}, valid replies {}, missed cycles {}\n",
                    r.replies.framesSent, r.clientsConnected, r.replies.repliesValid,
                    r.replies.missedCycles);
@@ -76,13 +78,21 @@ std::string toText(const Report& r) {
       "replies)\n",
       r.latencyUs.p50, r.latencyUs.p99, r.latencyUs.p999, r.latencyUs.max, r.latencyUs.mean,
       r.latencyUs.count);
-  s += fmt::format("  send jitter us:   p50 {:.0f}, p99 {:.0f}, p99.9 {:.0f}, max {:.0f}\n",
-                   r.sendJitterUs.p50, r.sendJitterUs.p99, r.sendJitterUs.p999, r.sendJitterUs.max);
+  if (!lockstep) {  // lockstep has no deadlines to be late for
+    s += fmt::format("  send jitter us:   p50 {:.0f}, p99 {:.0f}, p99.9 {:.0f}, max {:.0f}\n",
+                     r.sendJitterUs.p50, r.sendJitterUs.p99, r.sendJitterUs.p999,
+                     r.sendJitterUs.max);
+  }
   if (r.sendsSkipped + r.deadlinesSkipped + r.recordDropped > 0) {
-    s += fmt::format(
-        "  sends skipped (client not reading) {}, deadlines skipped (fakelola late) {}, "
-        "record dropped {}\n",
-        r.sendsSkipped, r.deadlinesSkipped, r.recordDropped);
+    if (lockstep) {
+      s += fmt::format("  sends skipped (client not reading) {}, record dropped {}\n",
+                       r.sendsSkipped, r.recordDropped);
+    } else {
+      s += fmt::format(
+          "  sends skipped (client not reading) {}, deadlines skipped (fakelola late) {}, "
+          "record dropped {}\n",
+          r.sendsSkipped, r.deadlinesSkipped, r.recordDropped);
+    }
   }
   return s;
 }

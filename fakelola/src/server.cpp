@@ -86,6 +86,11 @@ struct Server::Impl {
     r.clientsConnected = clients;
     r.sendsSkipped = sendsSkipped;
     r.deadlinesSkipped = deadlinesSkipped;
+    r.clock = options.lockstep ? "lockstep" : "realtime";
+    if (options.lockstep) {  // no deadlines: a send cannot be late
+      r.sendJitterUs = Summary{};
+      r.sendJitterHistogram.clear();
+    }
     r.finalMeasuredPosition = source.measuredPosition();
     r.finalCommandedStiffness = command.stiffness;
     if (recorder) r.recordDropped = recorder->dropped();
@@ -107,12 +112,14 @@ struct Server::Impl {
     ++clients;
     ++generation;
     writing = false;
+    lockstepAnswered = false;
     stream.clear();
     spdlog::info("client {} connected", clients);
     error_code ec;
     socket.non_blocking(true, ec);  // for readAvailable(); the asynchronous writes do not care
     if (ec) return clientGone(ec);
     startRead();
+    if (options.lockstep) return lockstepAdvance();  // the first frame goes out at once
     deadline = Clock::now();  // the first frame goes out at once, then every 12 ms from here
     onDeadline(generation);
   }
@@ -138,7 +145,11 @@ struct Server::Impl {
                       [this, g = generation](const error_code& ec) {
                         if (g != generation || stopping) return;
                         if (ec) return clientGone(ec);
-                        if (readAvailable()) startRead();
+                        if (!readAvailable()) return;
+                        // Lockstep: the open frame is answered, so the next one is due now
+                        // (unless it is still being written; then the write completion sends).
+                        if (options.lockstep && lockstepAnswered && !writing) lockstepAdvance();
+                        if (!stopping) startRead();
                       });
   }
 
@@ -165,7 +176,8 @@ struct Server::Impl {
     Reply reply;
     while (stream.next(reply)) {
       if (recorder) record(lola::Direction::Actuator, reply.bytes);
-      accounting.replyArrived(now, reply.outcome);
+      const ReplyRole role = accounting.replyArrived(now, reply.outcome);
+      if (options.lockstep && role == ReplyRole::First) lockstepAnswered = true;
       if (reply.outcome == ReplyOutcome::Valid) {
         command.merge(stream.frame(), reply.keyMask);
         source.command(stream.frame(), reply.keyMask);
@@ -204,22 +216,8 @@ struct Server::Impl {
     if (options.maxFrames > 0 && framesSent >= options.maxFrames) return stop("frames");
     if (writing) {
       ++sendsSkipped;  // the client has not read what it was sent: LoLA would not queue more
-    } else {
-      const std::span<const char> bytes = source.nextFrame(framesSent);
-      if (bytes.empty()) return stop("replay_end");
-      std::memcpy(sendBuffer.data(), bytes.data(), bytes.size());
-      const std::size_t size = bytes.size();
-      writing = true;
-      const auto sentAt = Clock::now();
-      accounting.frameSent(deadline, sentAt);
-      ++framesSent;
-      asio::async_write(socket, asio::buffer(sendBuffer.data(), size),
-                        [this, g](const error_code& ec, std::size_t) {
-                          if (g != generation || stopping) return;
-                          writing = false;
-                          if (ec) clientGone(ec);
-                        });
-      if (recorder) record(lola::Direction::Sensor, {sendBuffer.data(), size});
+    } else if (!sendFrame()) {
+      return;
     }
     // Absolute deadlines: the next one is 12 ms after this one's, never 12 ms after now. If
     // fakelola itself fell a whole cycle behind, the deadlines it missed are skipped, not bunched.
@@ -233,6 +231,78 @@ struct Server::Impl {
     timer.async_wait([this, g](const error_code& ec) {
       if (!ec) onDeadline(g);
     });
+  }
+
+  /// Sends the source's next frame. False when the source has run out (then it has stopped).
+  bool sendFrame() {
+    const std::span<const char> bytes = source.nextFrame(framesSent);
+    if (bytes.empty()) {
+      stop("replay_end");
+      return false;
+    }
+    std::memcpy(sendBuffer.data(), bytes.data(), bytes.size());
+    const std::size_t size = bytes.size();
+    writing = true;
+    const auto sentAt = Clock::now();
+    // Lockstep has no deadline to be late for; its cycle ends when the timeout would.
+    accounting.frameSent(options.lockstep ? sentAt : deadline, sentAt);
+    if (options.lockstep) deadline = sentAt + options.lockstepTimeout;
+    ++framesSent;
+    asio::async_write(socket, asio::buffer(sendBuffer.data(), size),
+                      [this, g = generation](const error_code& ec, std::size_t) {
+                        if (g != generation || stopping) return;
+                        writing = false;
+                        if (ec) return clientGone(ec);
+                        // Lockstep: a reply that came before the write had completed waited.
+                        if (options.lockstep && lockstepAnswered) lockstepAdvance();
+                      });
+    if (recorder) record(lola::Direction::Sensor, {sendBuffer.data(), size});
+    return true;
+  }
+
+  // The lockstep clock: a frame's cycle ends with its first reply (valid or not, see onBytes)
+  // or when lockstepTimeout has passed without one; then the next frame goes out at once. So
+  // SensorSource::nextFrame(n + 1) always follows the command() of the reply to frame n.
+
+  /// Lockstep: the open frame's cycle is over (answered, or timed out: then it is missed).
+  void lockstepAdvance() {
+    lockstepAnswered = false;
+    accounting.cycleEnded();
+    if (options.maxFrames > 0 && framesSent >= options.maxFrames) return stop("frames");
+    if (writing) {
+      // Timed out with the previous frame still unsent: the client is not reading.
+      ++sendsSkipped;
+      deadline = Clock::now() + options.lockstepTimeout;
+    } else if (!sendFrame()) {
+      return;
+    }
+    armLockstepTimeout();
+  }
+
+  /// Lockstep: wakes at `deadline`. Re-arming cancels the previous wait; the token makes an
+  /// expiry that was already queued when it was cancelled do nothing.
+  void armLockstepTimeout() {
+    timer.expires_at(deadline);
+    timer.async_wait([this, g = generation, t = ++lockstepToken](const error_code& ec) {
+      if (!ec && g == generation && t == lockstepToken && !stopping) onLockstepTimeout();
+    });
+  }
+
+  void onLockstepTimeout() {
+    // As at a deadline: a reply already in the socket answers the open frame.
+    if (!readAvailable()) return;
+    if (lockstepAnswered && writing) {  // answered: the write completion sends the next frame
+      deadline = Clock::now() + options.lockstepTimeout;
+      return armLockstepTimeout();
+    }
+    if (!lockstepAnswered && !warnedTimeout) {
+      warnedTimeout = true;  // once: a stalled client would flood the log
+      spdlog::warn(
+          "no reply within the lockstep timeout of {} ms: sending the next frame anyway, the "
+          "cycle counts as missed (reported once; all are counted)",
+          options.lockstepTimeout.count());
+    }
+    lockstepAdvance();
   }
 
   void stop(const char* reason) {
@@ -263,15 +333,18 @@ struct Server::Impl {
   JointCommand command;
   std::optional<lola::FrameLogWriter> recorder;
   std::array<char, lola::kMaxFrameBytes> sendBuffer{};
-  Clock::time_point deadline{};
+  Clock::time_point deadline{};  // the open cycle's end: next frame due, or lockstep timeout
   std::uint64_t generation = 0;  // bumped per connection: handlers of an old one do nothing
   std::uint64_t framesSent = 0;
   std::uint64_t clients = 0;
   std::uint64_t sendsSkipped = 0;
   std::uint64_t deadlinesSkipped = 0;
+  std::uint64_t lockstepToken = 0;  // bumped per lockstep timeout armed: older expiries do nothing
   bool writing = false;
+  bool lockstepAnswered = false;  // lockstep: the open frame has had its first reply
   bool stopping = false;
   bool warnedInvalid = false;
+  bool warnedTimeout = false;
   std::string stopReason = "unknown";
 };
 

@@ -95,6 +95,7 @@ KickConfig loadKickConfig(const std::filesystem::path& file) {
   const YamlNode margins = root.child("margins");
   c.comMarginM = margins.number("com_margin_m", 0.0, 0.05);
   c.footClearanceM = margins.number("foot_clearance_m", 0.0, 0.05);
+  c.groundClearanceM = margins.number("ground_clearance_m", 0.0, 0.03);
   return c;
 }
 

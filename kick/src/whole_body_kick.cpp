@@ -258,6 +258,8 @@ struct Builder {
           d.minGroundClearanceM = h;
           d.lowestSwingTick = tick;
         }
+        if (phase == Phase::Kick)
+          d.minKickGroundClearanceM = std::min(d.minKickGroundClearanceM, h);
       }
     }
     if (haveLast) {
@@ -275,7 +277,11 @@ struct Builder {
     haveLast = true;
     sinceLast = 1;
     if (keep) {
-      if (!out.kick.trajectory->push(p.q)) {
+      const motion::Support support =
+          !singleSupport
+              ? motion::Support::Both
+              : (f.support == kin::Side::Left ? motion::Support::Left : motion::Support::Right);
+      if (!out.kick.trajectory->push(p.q, support)) {
         refuse(KickRefusal::TooLong,
                fmt::format("the kick needs more than {} ticks", motion::JointTrajectory::kCapacity),
                0.0);
@@ -296,8 +302,8 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
                const Vector3d& offsetInRobot, const Eigen::Matrix3d& swingRotation) {
   KickDiagnostics& d = out.kick.diagnostics;
   d = KickDiagnostics{};
-  d.minComMarginM = d.minSoleGapM = d.minGroundClearanceM = d.minJointSlackRad =
-      std::numeric_limits<double>::max();
+  d.minComMarginM = d.minSoleGapM = d.minGroundClearanceM = d.minKickGroundClearanceM =
+      d.minJointSlackRad = std::numeric_limits<double>::max();
   d.maxSpeedRatio = 0.0;
   out.reason = KickRefusal::None;
   out.message.clear();
@@ -425,7 +431,8 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
   // contact) count only when they fail.
   const double comSlack = d.minComMarginM - c.comMarginM;
   const double gapSlack = d.minSoleGapM - c.footClearanceM;
-  const double groundSlack = d.minGroundClearanceM + kGroundToleranceM;
+  const double groundSlack = std::min(d.minGroundClearanceM + kGroundToleranceM,
+                                      d.minKickGroundClearanceM - c.groundClearanceM);
   const double speedSlack = kSpeedScoreM * (1.0 - d.maxSpeedRatio);
   // The contact counts 0.25 mm per mm of miss and 0.05 m per rad of normal error (0.9 mm per
   // degree): steep enough that the search trades the swing sole's roll against its pitch to keep
@@ -451,8 +458,13 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
                               d.minSoleGapM * 1e3, c.footClearanceM * 1e3);
   } else if (groundSlack < 0.0) {
     out.reason = KickRefusal::GroundContact;
-    out.message =
-        fmt::format("the swing sole dips {:.1f} mm into the ground", -d.minGroundClearanceM * 1e3);
+    out.message = d.minGroundClearanceM < 0.0
+                      ? fmt::format("the swing sole dips {:.1f} mm into the ground",
+                                    -d.minGroundClearanceM * 1e3)
+                      : fmt::format(
+                            "in the kick the swing sole comes {:.1f} mm above the ground (needs "
+                            "{:.1f} mm)",
+                            d.minKickGroundClearanceM * 1e3, c.groundClearanceM * 1e3);
   } else if (d.maxSpeedRatio > 1.0) {
     out.reason = KickRefusal::JointSpeed;
     out.message = fmt::format("{} would move at {:.0f} % of its allowed speed",

@@ -102,6 +102,15 @@ MotionConfig loadMotionConfig(const std::filesystem::path& dir) {
   c.realtime.lockMemory = rt.boolean("lock_memory");
   c.realtime.prefaultStackKib = static_cast<int>(rt.number("prefault_stack_kib", 0, 8192));
   c.realtime.overrunBudgetUs = static_cast<int>(rt.number("overrun_budget_us", 50, 12000));
+  const YamlNode bal = root.child("balance");
+  c.balance.enabled = bal.boolean("enabled");
+  c.balance.rollGain = bal.number("roll_gain", 0.0, 10.0);
+  c.balance.rollRateGainS = bal.number("roll_rate_gain_s", 0.0, 1.0);
+  c.balance.pitchGain = bal.number("pitch_gain", 0.0, 10.0);
+  c.balance.pitchRateGainS = bal.number("pitch_rate_gain_s", 0.0, 1.0);
+  c.balance.rollHipShare = bal.number("roll_hip_share", 0.0, 1.0);
+  c.balance.pitchHipShare = bal.number("pitch_hip_share", 0.0, 1.0);
+  c.balance.maxCorrectionRad = bal.number("max_correction_rad", 0.0, 0.3);
   // The stiffness ramps must be possible within the safety filter's stiffness rate.
   const double maxStiffness = *std::max_element(c.stand.stiffness.begin(), c.stand.stiffness.end());
   if (maxStiffness / c.stand.stiffnessRampS > c.safety.stiffnessRatePerS + 1e-9) {

@@ -35,7 +35,9 @@ void copyToDouble(const lola::JointArray<float>& in, lola::JointArray<T>& out) {
 }  // namespace
 
 MotionModule::MotionModule(const MotionConfig& config)
-    : config_(config), safety_(config.limits, config.safety) {
+    : config_(config),
+      safety_(config.limits, config.safety),
+      balance_(config.balance, config.model) {
   // Even before the first frame the command is defined: limp, at the limits' safe centre.
   command_.stiffness.fill(0.0F);
   command_.position = safety_.lastPosition();
@@ -186,10 +188,16 @@ const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
       break;
   }
 
+  balance_.observe(sensors);
   if (state_ == State::Limp || state_ == State::Done) {
     holdMeasured(sensors);
   } else {
+    // The support of the pose advance() is about to play, before it may finish the play.
+    const Support support = state_ == State::Playing && playing_ != nullptr
+                                ? playing_->support(playIndex_)
+                                : Support::Both;
     advance();
+    balance_.apply(position_, support, sensors);
   }
   finalise();
   return command_;

@@ -76,6 +76,7 @@ int runPlanKick(const KickOptions& o) {
       {"min_com_margin_m", d.minComMarginM},
       {"min_sole_gap_m", d.minSoleGapM},
       {"min_ground_clearance_m", d.minGroundClearanceM},
+      {"min_kick_ground_clearance_m", d.minKickGroundClearanceM},
       {"min_joint_slack_rad", d.minJointSlackRad},
       {"tightest_joint", lola::name(d.tightestJoint)},
       {"max_speed_ratio", d.maxSpeedRatio},
@@ -124,7 +125,8 @@ int runPlanKick(const KickOptions& o) {
         "  ball contact p_Bc {} ; foot contact (sole frame) {}\n"
         "  p0 {}  pk {}  pf {}  t_k {:.3f} s  t_f {:.3f} s  contact speed {:.2f} m/s\n"
         "  {}: {}\n"
-        "  smallest margins: CoM {:.1f} mm, soles {:.1f} mm, ground {:.1f} mm, joint {:.3f} rad "
+        "  smallest margins: CoM {:.1f} mm, soles {:.1f} mm, ground {:.1f} mm (in the kick {:.1f} "
+        "mm), joint {:.3f} rad "
         "({}), "
         "speed {:.0f} % ({})\n",
         j["ball"].dump(), request.targetInRobotM.x(), request.targetInRobotM.y(),
@@ -132,8 +134,8 @@ int runPlanKick(const KickOptions& o) {
         j["foot_contact_in_sole"].dump(), j["p0"].dump(), j["pk"].dump(), j["pf"].dump(),
         seg.toContactS, seg.afterContactS, g.contactSpeedMps, r.ok() ? "executable" : "refused",
         r.ok() ? "every pose checked" : r.message, d.minComMarginM * 1e3, d.minSoleGapM * 1e3,
-        d.minGroundClearanceM * 1e3, d.minJointSlackRad, lola::name(d.tightestJoint),
-        d.maxSpeedRatio * 100.0, lola::name(d.fastestJoint));
+        d.minGroundClearanceM * 1e3, d.minKickGroundClearanceM * 1e3, d.minJointSlackRad,
+        lola::name(d.tightestJoint), d.maxSpeedRatio * 100.0, lola::name(d.fastestJoint));
   }
   return 0;
 }

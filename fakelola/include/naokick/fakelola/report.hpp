@@ -15,6 +15,9 @@ namespace naokick::fakelola {
 struct Report {
   std::string mode;        // "echo" or "replay"
   std::string stopReason;  // "frames", "client_disconnected", "signal", "replay_end"
+  // "realtime" (a frame every 12 ms) or "lockstep" (a frame per reply; then sendJitterUs,
+  // sendJitterHistogram and deadlinesSkipped are empty: there are no deadlines to be late for)
+  std::string clock = "realtime";
   ReplyCounts replies;
   Summary latencyUs;
   Summary sendJitterUs;

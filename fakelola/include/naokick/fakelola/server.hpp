@@ -1,8 +1,10 @@
 #pragma once
 // The socket side of fakelola: a Unix stream socket served one client at a time, a sensor
-// frame every 12 ms on absolute deadlines while a client is connected, the client's replies
-// read continuously and accounted, and a report when it stops.
+// frame every 12 ms on absolute deadlines while a client is connected (or, with the lockstep
+// clock, each frame as soon as the previous one was answered), the client's replies read
+// continuously and accounted, and a report when it stops.
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -19,6 +21,13 @@ struct ServerOptions {
   bool exitOnDisconnect = false;  // stop when the connected client goes away
   std::string recordPath;         // frame log of everything sent and received; empty: none
   std::string mode = "echo";      // for the report
+  // Lockstep clock (for a simulator stepped one 12 ms frame per reply): the next frame goes
+  // out as soon as the previous one has had its first reply, valid or not, instead of at the
+  // next 12 ms deadline. Without a reply within lockstepTimeout it goes out anyway and that
+  // cycle counts as missed. SensorSource::nextFrame(n + 1) is called only after the reply to
+  // frame n was processed (SensorSource::command() for a valid one) or timed out.
+  bool lockstep = false;
+  std::chrono::milliseconds lockstepTimeout{1000};
 };
 
 class Server {

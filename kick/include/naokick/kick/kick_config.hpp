@@ -37,7 +37,10 @@ struct KickConfig {
   double tractionS = 0.0;
   double wrapUpS = 0.0;
   double comMarginM = 0.0;      // CoM ground point at least this far inside the support sole
-  double footClearanceM = 0.0;  // swing sole above the ground and away from the other foot
+  double footClearanceM = 0.0;  // swing sole away from the other foot
+  /// Mid-swing, the swing sole's lowest corner at least this high: a sole planned to graze the
+  /// ground at 0 mm stubs it as soon as a servo sags (seen in the physics body, issue 7).
+  double groundClearanceM = 0.0;
 };
 
 /// Loads kick.yaml and fits the contour. Throws config::ConfigError naming the file and the

@@ -60,7 +60,9 @@ struct KickDiagnostics {
   double minSoleGapM = 0.0;          // the two outlines seen from above
   double minGroundClearanceM = 0.0;  // swing sole's lowest corner above the ground, mid-swing
   std::size_t lowestSwingTick = 0;   // … at this trajectory index
-  double minJointSlackRad = 0.0;     // leg joints to their limits
+  /// The same during the kick phase only, where the foot sweeps fast and low toward the ball.
+  double minKickGroundClearanceM = 0.0;
+  double minJointSlackRad = 0.0;  // leg joints to their limits
   lola::Joint tightestJoint = lola::Joint::LHipYawPitch;
   double maxSpeedRatio = 0.0;  // |Δq| / (speed_fraction · speed · 12 ms), ≤ 1 to pass
   lola::Joint fastestJoint = lola::Joint::LHipYawPitch;

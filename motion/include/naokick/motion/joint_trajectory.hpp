@@ -6,10 +6,14 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "naokick/motion/motion_config.hpp"
 
 namespace naokick::motion {
+
+/// Which sole carries the robot during a pose: the balance acts only on single support.
+enum class Support : std::uint8_t { Both, Left, Right };
 
 class JointTrajectory {
  public:
@@ -17,19 +21,22 @@ class JointTrajectory {
 
   void clear() { size_ = 0; }
   /// Appends one cycle's pose; false when full. Not for the tick (it is for planning).
-  bool push(const JointAngles& q) {
+  bool push(const JointAngles& q, Support support = Support::Both) {
     if (size_ == kCapacity) return false;
+    support_[size_] = support;
     poses_[size_++] = q;
     return true;
   }
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
   const JointAngles& operator[](std::size_t i) const { return poses_[i]; }
+  Support support(std::size_t i) const { return support_[i]; }
   const JointAngles& front() const { return poses_[0]; }
   const JointAngles& back() const { return poses_[size_ - 1]; }
 
  private:
   std::array<JointAngles, kCapacity> poses_{};
+  std::array<Support, kCapacity> support_{};
   std::size_t size_ = 0;
 };
 

@@ -42,6 +42,18 @@ struct RealtimeConfig {
   int overrunBudgetUs = 1000;  // a tick (frame in → answer encoded) longer than this is an overrun
 };
 
+/// Feedback of the torso's tilt into the support leg in single support (stance_balance.hpp).
+struct BalanceConfig {
+  bool enabled = true;
+  double rollGain = 0.0;       // rad of correction per rad of roll error
+  double rollRateGainS = 0.0;  // rad per rad/s of gyro x
+  double pitchGain = 0.0;
+  double pitchRateGainS = 0.0;
+  double rollHipShare = 0.0;   // of the roll correction at the hip (the rest at the ankle)
+  double pitchHipShare = 0.0;  // of the pitch correction at the hip
+  double maxCorrectionRad = 0.0;
+};
+
 struct MotionConfig {
   config::JointLimits limits;
   kinematics::RobotModel model;
@@ -49,6 +61,7 @@ struct MotionConfig {
   SitConfig sit;
   SafetyConfig safety;
   RealtimeConfig realtime;
+  BalanceConfig balance;
 };
 
 /// Loads joints.yaml, nao_v6.yaml and motion.yaml from `dir` and computes the stand posture's

@@ -18,6 +18,7 @@
 #include "naokick/motion/joint_trajectory.hpp"
 #include "naokick/motion/motion_config.hpp"
 #include "naokick/motion/safety_filter.hpp"
+#include "naokick/motion/stance_balance.hpp"
 
 namespace naokick::motion {
 
@@ -64,6 +65,7 @@ class MotionModule {
   bool finished() const { return state_ == State::Done; }
   const lola::ActuatorFrame& lastCommand() const { return command_; }
   const SafetyFilter& safety() const { return safety_; }
+  const StanceBalance& balance() const { return balance_; }
   std::uint64_t ticks() const { return ticks_; }
 
  private:
@@ -76,6 +78,7 @@ class MotionModule {
 
   const MotionConfig& config_;
   SafetyFilter safety_;
+  StanceBalance balance_;
   JointMotion motion_;
   State state_ = State::Limp;
   lola::ActuatorFrame command_;

@@ -1,0 +1,53 @@
+# fakelola --sim: the MuJoCo body behind the LoLA socket. The NAO's geometry and masses are NOT
+# here: the model is generated from nao_v6.yaml (one source of truth), the limits and no-load
+# speeds from joints.yaml. SI units: m, kg, s, rad, N·m. Every field is required.
+
+simulation:
+  timestep_s: 0.001          # 12 physics steps per 12 ms LoLA frame
+  command_delay_frames: 3    # a reply to frame n first acts in frame n+3 (≈36 ms, HULKs/hulk#38)
+  # The body is put down standing on the stand posture and held still (not simulated) until
+  # every leg joint's delayed stiffness reaches this: a person holding the robot until the
+  # module has taken over. The module's stand-up then starts from the stand it is in.
+  release_stiffness: 0.5
+  fall_tilt_deg: 45.0        # torso z axis this far from vertical: the robot fell
+
+# Joint servos. Per motor class: the stall torque at the joint (motor stall torque × gear
+# ratio, gear efficiency not counted) and the reflected rotor inertia (armature). The torque
+# falls linearly from stall at rest to 0 at the joint's no-load speed (joints.yaml), so no joint
+# outruns its motor. The position loop's gain scales with the commanded stiffness, as LoLA's
+# Stiffness scales the motor board's current limit.
+# Motors and ratios: Aldebaran documentation, "H25 motors V3.2/V3.3" (RE-Max 24: 8000 rpm,
+# stall 59.5 mN·m; RE-Max 17: 11 900 rpm, 15.1 mN·m; legs type A 201.3, type B 130.85; arms and
+# head 150.27 / 173.22). 8000 rpm / 201.3 = 4.16 rad/s and / 130.85 = 6.40 rad/s are exactly the
+# V6 no-load speeds of joints.yaml. Armatures are estimates (rotor ≈ 1e-7 kg·m² × ratio²).
+servo:
+  position_gain_per_stall: 20.0   # kp = stall torque × this (N·m/rad): stall at 0.05 rad error
+  damping_s: 0.012                # kd = kp × this
+  joint_damping_nms: 0.05         # passive viscous friction of the gear train
+motors:
+  leg_a:  {stall_torque_nm: 11.98, armature_kgm2: 0.0041}  # HipYawPitch, HipRoll, AnkleRoll
+  leg_b:  {stall_torque_nm: 7.79,  armature_kgm2: 0.0017}  # HipPitch, KneePitch, AnklePitch
+  arm_a:  {stall_torque_nm: 2.27,  armature_kgm2: 0.0005}  # HeadYaw, ShoulderPitch, ElbowYaw
+  arm_b:  {stall_torque_nm: 2.61,  armature_kgm2: 0.0006}  # HeadPitch, ShoulderRoll, ElbowRoll
+  wrist:  {stall_torque_nm: 0.40,  armature_kgm2: 0.0001}  # WristYaw, Hand (not used by a kick)
+
+# The field and the ball.
+ground:
+  friction: 1.0              # sliding, soles on carpet
+  # How soft the sole-floor contact is (MuJoCo's solref time constant). MuJoCo's default 0.02 s
+  # lets the loaded edge of a sole sink so far that a 10 mm CoM margin tips the support foot
+  # onto its edge in single support (an inverted pendulum on a mattress); a carpet on a hard
+  # floor is far stiffer. Two physics steps at least.
+  sole_contact_time_constant_s: 0.004
+  ball_rolling_friction_m: 0.003  # rolling resistance (lever arm): ≈ 0.6 m/s² deceleration
+ball:
+  radius_m: 0.0325           # the paper's ball (Table I)
+  # The orange street-hockey ball of the SPL until 2015 had this size; its rule books give
+  # about 55 g. A thin-walled ball: I = 2/3 m r².
+  mass_kg: 0.055
+  sliding_friction: 0.6
+
+# The inertial unit in the torso frame: Aldebaran 2.8 documentation, "NAO V6 inertial unit".
+imu:
+  accelerometer_m: [-0.008, 0.00606, 0.027]
+  gyrometer_m: [-0.008, 0.006, 0.029]

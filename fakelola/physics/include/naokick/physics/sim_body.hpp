@@ -1,0 +1,99 @@
+#pragma once
+// The NAO v6 in MuJoCo: the scene of nao_mjcf.hpp, put down standing in {R} (the world frame
+// is the paper's robot frame of the stand: on the ground between the feet, x forward), the
+// servos of servo.hpp applied at every physics step, and the sensors LoLA reports read back.
+// Real-time safe after construction: mj_step works in mjData's preallocated stack.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <string>
+
+#include "naokick/config/joint_limits.hpp"
+#include "naokick/lola/joints.hpp"
+#include "naokick/physics/physics_config.hpp"
+#include "naokick/physics/servo.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace naokick::physics {
+
+struct BodyPose {
+  lola::JointArray<double> jointsRad{};  // the 25 LoLA joints (hands ignored)
+  Eigen::Isometry3d torsoInWorld = Eigen::Isometry3d::Identity();
+};
+
+class SimBody {
+ public:
+  /// Loads `mjcf`; throws std::runtime_error with MuJoCo's message if it does not compile.
+  SimBody(const std::string& mjcf, const PhysicsConfig& physics, const config::JointLimits& limits);
+  ~SimBody();
+  SimBody(const SimBody&) = delete;
+  SimBody& operator=(const SimBody&) = delete;
+
+  /// Puts the body at `pose` at rest and the ball at (x, y) on the ground, time 0.
+  void reset(const BodyPose& pose, const Eigen::Vector2d& ballXyM);
+
+  /// The servo targets and stiffness now in force (after LoLA's delay).
+  void setServoCommand(const lola::JointArray<float>& positionRad,
+                       const lola::JointArray<float>& stiffness);
+  /// Advances one 12 ms LoLA frame.
+  void stepFrame();
+
+  double timeS() const;
+  /// Joint angles (hands: the commanded value; the model has no hands).
+  lola::JointArray<float> jointPositions() const;
+  /// As LoLA reports them: gravity in the torso frame when still (upright z ≈ −9.81).
+  Eigen::Vector3f accelerometer() const;
+  Eigen::Vector3f gyroscope() const;  // rad/s in the torso frame
+  /// Torso roll (about x) and pitch (about y, + leaning forward), rad.
+  Eigen::Vector2f torsoAngles() const;
+  /// The angle between the torso's z axis and the vertical, rad.
+  double torsoTiltRad() const;
+  /// Sole load (kg) at the 8 FSRs: LFoot FL, FR, RL, RR, then RFoot.
+  std::array<float, 8> fsr() const;
+  Eigen::Vector3d ballPositionM() const;
+  Eigen::Vector3d ballVelocityMps() const;
+  Eigen::Isometry3d torsoInWorld() const;
+  /// The AnkleRoll frame of one foot (the kinematics' last leg frame), world frame.
+  Eigen::Isometry3d footInWorld(bool left) const;
+
+  double totalMassKg() const;
+  /// The whole-body CoM (ball excluded), world frame.
+  Eigen::Vector3d comInWorldM() const;
+
+  /// Writes the compiled model as MJCF (for MuJoCo's viewer). False on failure.
+  bool saveXml(const std::string& path) const;
+
+ private:
+  Eigen::Isometry3d bodyInWorld(int body) const;
+
+  mjModel_* model_ = nullptr;
+  mjData_* data_ = nullptr;
+  PhysicsConfig physics_;
+  config::JointLimits limits_;
+  // Per LoLA joint: MuJoCo joint id (−1 for the hands), its qpos and dof addresses.
+  std::array<int, lola::kJointCount> jointId_{};
+  std::array<int, lola::kJointCount> qposAdr_{};
+  std::array<int, lola::kJointCount> dofAdr_{};
+  std::array<int, lola::kJointCount> actuator_{};
+  std::array<ServoParams, lola::kJointCount> servo_{};
+  int rightHipYawPitchQpos_ = 0;
+  int torsoBody_ = 0;
+  int ballBody_ = 0;
+  int ballQpos_ = 0;
+  int ballDof_ = 0;
+  int rootQpos_ = 0;
+  int accelAdr_ = 0;
+  int gyroAdr_ = 0;
+  int leftSoleGeom_ = 0;
+  int rightSoleGeom_ = 0;
+  int leftFootBody_ = 0;
+  int rightFootBody_ = 0;
+  lola::JointArray<float> target_{};
+  lola::JointArray<float> stiffness_{};
+};
+
+}  // namespace naokick::physics

@@ -1,0 +1,93 @@
+#pragma once
+// fakelola --sim: sensor frames from the MuJoCo body. Each frame: the command as it stood
+// `command_delay_frames` ago drives the servos for one 12 ms frame, then the joints, IMU, FSRs
+// and chest button are read into the same 896-byte frame LoLA sends. The ball's path is
+// tracked for the kick's outcome, the torso's tilt for a fall.
+//
+// The body starts standing on the stand posture, held still (not simulated) until every leg
+// joint's delayed stiffness reaches release_stiffness: a person setting the robot down.
+// Real-time safe per frame once constructed.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "naokick/fakelola/ball_track.hpp"
+#include "naokick/fakelola/chest_presses.hpp"
+#include "naokick/fakelola/joint_command.hpp"
+#include "naokick/fakelola/sensor_source.hpp"
+#include "naokick/lola/encode.hpp"
+#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/physics/sim_body.hpp"
+#include "naokick/physics/sim_scene.hpp"
+
+namespace naokick::physics {
+
+struct SimOutcome {
+  bool released = false;
+  double releasedAtS = -1.0;
+  bool fell = false;
+  double fellAtS = -1.0;
+  double maxTiltDeg = 0.0;
+  double simulatedS = 0.0;
+  fakelola::BallOutcome ball;
+};
+
+nlohmann::json toJson(const SimOutcome& o);
+/// A few lines for the terminal.
+std::string toText(const SimOutcome& o);
+
+class SimSource final : public fakelola::SensorSource {
+ public:
+  SimSource(const SimScene& scene, const Eigen::Vector2d& ballXyM, fakelola::ChestPresses presses);
+
+  std::span<const char> nextFrame(std::uint64_t frame) override;
+  void command(const lola::ActuatorFrame& reply, std::uint16_t keyMask) override;
+  lola::JointArray<float> measuredPosition() const override { return frame_.position; }
+
+  SimOutcome outcome() const;
+  /// Keeps one row a frame (time, torso, both ankles, ball, CoM, tilt) in a buffer reserved
+  /// here for `maxFrames`, for writeTrace(). Call before the run.
+  void keepTrace(std::size_t maxFrames);
+  /// The trace as CSV. False if the file cannot be written.
+  bool writeTrace(const std::string& path) const;
+  const SimBody& body() const { return body_; }
+  const lola::SensorFrame& lastFrame() const { return frame_; }
+
+ private:
+  const fakelola::JointCommand& effective() const;
+  bool legsStiff(const fakelola::JointCommand& c) const;
+  void addTraceRow(double timeS, const Eigen::Vector3d& ball, const fakelola::JointCommand& cmd);
+
+  SimBody body_;
+  PhysicsConfig physics_;
+  fakelola::ChestPresses presses_;
+  fakelola::BallTrack ballTrack_;
+  fakelola::JointCommand latest_;
+  std::vector<fakelola::JointCommand> pending_;  // the delay line, sized once
+  std::size_t oldest_ = 0;
+  bool released_ = false;
+  double releasedAtS = -1.0;
+  bool fell_ = false;
+  double fellAtS_ = -1.0;
+  double maxTiltRad_ = 0.0;
+  double heldTimeS_ = 0.0;  // time spent held, before the physics ran
+  lola::SensorFrame frame_;
+  lola::FrameBuffer buffer_;
+  struct TraceRow {
+    double t;
+    Eigen::Vector3d torso, torsoRpy, lAnkle, rAnkle, ball, com;
+    double tilt;
+    double lLoadKg, rLoadKg;
+    std::array<float, 11> legErrorRad;
+    Eigen::Vector2d lFootTilt, rFootTilt;  // roll, pitch of each AnkleRoll frame
+    Eigen::Vector3d planComInLSole,
+        simComInLSole;  // commanded joints by the kinematics; the body  // measured − effective
+                        // command, LHipYawPitch … RAnkleRoll
+  };
+  std::vector<TraceRow> trace_;
+  std::size_t traceCapacity_ = 0;
+  motion::kinematics::RobotModel robot_;
+};
+
+}  // namespace naokick::physics

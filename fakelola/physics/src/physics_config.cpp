@@ -1,0 +1,113 @@
+#include "naokick/physics/physics_config.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "naokick/config/yaml_reader.hpp"
+
+namespace naokick::physics {
+
+using lola::Joint;
+
+Motor motorOf(Joint j) {
+  switch (j) {
+    case Joint::LHipYawPitch:
+    case Joint::LHipRoll:
+    case Joint::RHipRoll:
+    case Joint::LAnkleRoll:
+    case Joint::RAnkleRoll:
+      return Motor::LegA;
+    case Joint::LHipPitch:
+    case Joint::RHipPitch:
+    case Joint::LKneePitch:
+    case Joint::RKneePitch:
+    case Joint::LAnklePitch:
+    case Joint::RAnklePitch:
+      return Motor::LegB;
+    case Joint::HeadYaw:
+    case Joint::LShoulderPitch:
+    case Joint::RShoulderPitch:
+    case Joint::LElbowYaw:
+    case Joint::RElbowYaw:
+      return Motor::ArmA;
+    case Joint::HeadPitch:
+    case Joint::LShoulderRoll:
+    case Joint::RShoulderRoll:
+    case Joint::LElbowRoll:
+    case Joint::RElbowRoll:
+      return Motor::ArmB;
+    default:
+      return Motor::Wrist;  // WristYaw, Hand
+  }
+}
+
+int PhysicsConfig::stepsPerFrame() const {
+  return static_cast<int>(std::lround(0.012 / timestepS));
+}
+
+namespace {
+
+Eigen::Vector3d vector3(const config::YamlNode& parent, const std::string& key) {
+  const config::YamlNode n = parent.child(key);
+  if (!n.node().IsSequence() || n.node().size() != 3) n.fail("must be a list of 3 numbers");
+  Eigen::Vector3d v;
+  for (std::size_t i = 0; i < 3; ++i) {
+    try {
+      v[static_cast<Eigen::Index>(i)] = n.node()[i].as<double>();
+    } catch (const YAML::Exception&) {
+      n.fail(fmt::format("element {} is not a number", i));
+    }
+    if (std::abs(v[static_cast<Eigen::Index>(i)]) > 1.0) n.fail("more than 1 m from the torso");
+  }
+  return v;
+}
+
+}  // namespace
+
+PhysicsConfig loadPhysicsConfig(const std::filesystem::path& file) {
+  const config::YamlNode root = config::YamlNode::load(file);
+  PhysicsConfig c;
+  const config::YamlNode sim = root.child("simulation");
+  c.timestepS = sim.number("timestep_s", 0.0001, 0.006);
+  const double delay = sim.number("command_delay_frames", 0, 10);
+  if (delay != std::floor(delay)) sim.child("command_delay_frames").fail("must be a whole number");
+  c.commandDelayFrames = static_cast<int>(delay);
+  c.releaseStiffness = sim.number("release_stiffness", 0.0, 1.0);
+  c.fallTiltDeg = sim.number("fall_tilt_deg", 5.0, 90.0);
+  const double steps = 0.012 / c.timestepS;
+  if (std::abs(steps - std::round(steps)) > 1e-6)
+    sim.child("timestep_s").fail("must divide the 12 ms frame into whole steps");
+
+  const config::YamlNode servo = root.child("servo");
+  c.positionGainPerStall = servo.number("position_gain_per_stall", 0.1, 1000.0);
+  c.dampingS = servo.number("damping_s", 0.0, 1.0);
+  c.jointDampingNms = servo.number("joint_damping_nms", 0.0, 10.0);
+
+  const config::YamlNode motors = root.child("motors");
+  const std::array<const char*, kMotorCount> names{"leg_a", "leg_b", "arm_a", "arm_b", "wrist"};
+  for (std::size_t i = 0; i < kMotorCount; ++i) {
+    const config::YamlNode m = motors.child(names[i]);
+    c.motors[i].stallTorqueNm = m.number("stall_torque_nm", 0.01, 100.0);
+    c.motors[i].armatureKgM2 = m.number("armature_kgm2", 0.0, 1.0);
+  }
+
+  const config::YamlNode ground = root.child("ground");
+  c.groundFriction = ground.number("friction", 0.05, 5.0);
+  c.contactTimeConstS = ground.number("sole_contact_time_constant_s", 0.0005, 0.05);
+  if (c.contactTimeConstS < 2.0 * c.timestepS)
+    ground.child("sole_contact_time_constant_s")
+        .fail(fmt::format("must be at least two physics steps ({} s)", 2.0 * c.timestepS));
+  c.ballRollingFrictionM = ground.number("ball_rolling_friction_m", 0.0, 0.1);
+  const config::YamlNode ball = root.child("ball");
+  c.ballRadiusM = ball.number("radius_m", 0.01, 0.2);
+  c.ballMassKg = ball.number("mass_kg", 0.001, 2.0);
+  c.ballSlidingFriction = ball.number("sliding_friction", 0.0, 5.0);
+
+  const config::YamlNode imu = root.child("imu");
+  c.accelerometerInTorsoM = vector3(imu, "accelerometer_m");
+  c.gyrometerInTorsoM = vector3(imu, "gyrometer_m");
+  return c;
+}
+
+}  // namespace naokick::physics

@@ -1,0 +1,235 @@
+#include "naokick/physics/sim_body.hpp"
+
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "naokick/physics/nao_mjcf.hpp"
+
+namespace naokick::physics {
+
+namespace {
+
+using lola::Joint;
+
+constexpr const char* kSceneFile = "naokick_nao_v6.xml";
+
+int idOf(const mjModel* m, mjtObj type, const char* name) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) throw std::runtime_error(fmt::format("physics model: no '{}'", name));
+  return id;
+}
+
+bool isHand(Joint j) { return j == Joint::LHand || j == Joint::RHand; }
+
+/// FSR positions in the foot's sole plane (x, y from the ankle), left foot: FL, FR, RL, RR
+/// (B-Human, NaoTH; facts §2). The right foot is the mirror image.
+constexpr std::array<std::array<double, 2>, 4> kLeftFsrXyM{
+    {{0.07025, 0.0299}, {0.07025, -0.0231}, {-0.03025, 0.0299}, {-0.02965, -0.0191}}};
+
+}  // namespace
+
+SimBody::SimBody(const std::string& mjcf, const PhysicsConfig& physics,
+                 const config::JointLimits& limits)
+    : physics_(physics), limits_(limits) {
+  // Compile from memory: MuJoCo's virtual file system (large: keep it off the stack).
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), kSceneFile, static_cast<int>(mjcf.size())) != 0)
+    throw std::runtime_error("physics model: cannot make MuJoCo's in-memory file");
+  const int file = mj_findFileVFS(vfs.get(), kSceneFile);
+  std::memcpy(vfs->filedata[file], mjcf.data(), mjcf.size());
+  std::array<char, 1000> error{};
+  model_ = mj_loadXML(kSceneFile, vfs.get(), error.data(), static_cast<int>(error.size()));
+  mj_deleteVFS(vfs.get());
+  if (model_ == nullptr)
+    throw std::runtime_error(fmt::format("physics model does not compile: {}", error.data()));
+  data_ = mj_makeData(model_);
+
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    const auto j = static_cast<Joint>(i);
+    if (isHand(j)) {
+      jointId_[i] = -1;
+      continue;
+    }
+    const std::string name(lola::name(j));
+    jointId_[i] = idOf(model_, mjOBJ_JOINT, name.c_str());
+    qposAdr_[i] = model_->jnt_qposadr[jointId_[i]];
+    dofAdr_[i] = model_->jnt_dofadr[jointId_[i]];
+    actuator_[i] = idOf(model_, mjOBJ_ACTUATOR, name.c_str());
+    const double stall = physics_.motor(j).stallTorqueNm;
+    const double kp = stall * physics_.positionGainPerStall;
+    servo_[i] = {kp, kp * physics_.dampingS, stall, limits_[i].speedRadPerS};
+  }
+  rightHipYawPitchQpos_ = model_->jnt_qposadr[idOf(model_, mjOBJ_JOINT, kRightHipYawPitchJoint)];
+  torsoBody_ = idOf(model_, mjOBJ_BODY, kTorsoBody);
+  ballBody_ = idOf(model_, mjOBJ_BODY, kBallBody);
+  ballQpos_ = model_->jnt_qposadr[model_->body_jntadr[ballBody_]];
+  ballDof_ = model_->jnt_dofadr[model_->body_jntadr[ballBody_]];
+  rootQpos_ = model_->jnt_qposadr[model_->body_jntadr[torsoBody_]];
+  accelAdr_ = model_->sensor_adr[idOf(model_, mjOBJ_SENSOR, kAccelerometerSensor)];
+  gyroAdr_ = model_->sensor_adr[idOf(model_, mjOBJ_SENSOR, kGyroSensor)];
+  leftSoleGeom_ = idOf(model_, mjOBJ_GEOM, kLeftSoleGeom);
+  rightSoleGeom_ = idOf(model_, mjOBJ_GEOM, kRightSoleGeom);
+  leftFootBody_ = model_->geom_bodyid[leftSoleGeom_];
+  rightFootBody_ = model_->geom_bodyid[rightSoleGeom_];
+}
+
+SimBody::~SimBody() {
+  if (data_ != nullptr) mj_deleteData(data_);
+  if (model_ != nullptr) mj_deleteModel(model_);
+}
+
+void SimBody::reset(const BodyPose& pose, const Eigen::Vector2d& ballXyM) {
+  mj_resetData(model_, data_);
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    target_[i] = static_cast<float>(pose.jointsRad[i]);
+    stiffness_[i] = 0.0F;
+    if (jointId_[i] >= 0) data_->qpos[qposAdr_[i]] = pose.jointsRad[i];
+  }
+  data_->qpos[rightHipYawPitchQpos_] = pose.jointsRad[lola::index(Joint::LHipYawPitch)];
+  const Eigen::Vector3d p = pose.torsoInWorld.translation();
+  const Eigen::Quaterniond q(pose.torsoInWorld.linear());
+  mjtNum* root = data_->qpos + rootQpos_;
+  root[0] = p.x();
+  root[1] = p.y();
+  root[2] = p.z();
+  root[3] = q.w();
+  root[4] = q.x();
+  root[5] = q.y();
+  root[6] = q.z();
+  mjtNum* ball = data_->qpos + ballQpos_;
+  ball[0] = ballXyM.x();
+  ball[1] = ballXyM.y();
+  ball[2] = physics_.ballRadiusM;
+  ball[3] = 1.0;
+  ball[4] = ball[5] = ball[6] = 0.0;
+  mj_forward(model_, data_);
+}
+
+void SimBody::setServoCommand(const lola::JointArray<float>& positionRad,
+                              const lola::JointArray<float>& stiffness) {
+  target_ = positionRad;
+  stiffness_ = stiffness;
+}
+
+void SimBody::stepFrame() {
+  const int steps = physics_.stepsPerFrame();
+  for (int k = 0; k < steps; ++k) {
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      if (jointId_[i] < 0) continue;
+      data_->ctrl[actuator_[i]] = servoTorque(servo_[i], stiffness_[i], target_[i],
+                                              data_->qpos[qposAdr_[i]], data_->qvel[dofAdr_[i]]);
+    }
+    mj_step(model_, data_);
+  }
+}
+
+double SimBody::timeS() const { return data_->time; }
+
+lola::JointArray<float> SimBody::jointPositions() const {
+  lola::JointArray<float> q{};
+  for (std::size_t i = 0; i < lola::kJointCount; ++i)
+    q[i] = jointId_[i] >= 0 ? static_cast<float>(data_->qpos[qposAdr_[i]]) : target_[i];
+  return q;
+}
+
+Eigen::Vector3f SimBody::accelerometer() const {
+  // MuJoCo's accelerometer gives the specific force (+g upward when still); LoLA the reverse.
+  const mjtNum* a = data_->sensordata + accelAdr_;
+  return {-static_cast<float>(a[0]), -static_cast<float>(a[1]), -static_cast<float>(a[2])};
+}
+
+Eigen::Vector3f SimBody::gyroscope() const {
+  const mjtNum* g = data_->sensordata + gyroAdr_;
+  return {static_cast<float>(g[0]), static_cast<float>(g[1]), static_cast<float>(g[2])};
+}
+
+Eigen::Isometry3d SimBody::torsoInWorld() const { return bodyInWorld(torsoBody_); }
+
+Eigen::Isometry3d SimBody::footInWorld(bool left) const {
+  return bodyInWorld(left ? leftFootBody_ : rightFootBody_);
+}
+
+Eigen::Isometry3d SimBody::bodyInWorld(int body) const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  const mjtNum* x = data_->xpos + 3 * body;
+  const mjtNum* r = data_->xmat + 9 * body;
+  t.translation() = Eigen::Vector3d(x[0], x[1], x[2]);
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) t.linear()(row, col) = r[3 * row + col];
+  return t;
+}
+
+Eigen::Vector2f SimBody::torsoAngles() const {
+  const Eigen::Matrix3d r = torsoInWorld().linear();
+  const double roll = std::atan2(r(2, 1), r(2, 2));
+  const double pitch = -std::asin(std::clamp(r(2, 0), -1.0, 1.0));
+  return {static_cast<float>(roll), static_cast<float>(pitch)};
+}
+
+double SimBody::torsoTiltRad() const {
+  const Eigen::Matrix3d r = torsoInWorld().linear();
+  return std::acos(std::clamp(r(2, 2), -1.0, 1.0));
+}
+
+std::array<float, 8> SimBody::fsr() const {
+  std::array<float, 8> out{};
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    int foot = -1;
+    if (con.geom1 == leftSoleGeom_ || con.geom2 == leftSoleGeom_) foot = 0;
+    if (con.geom1 == rightSoleGeom_ || con.geom2 == rightSoleGeom_) foot = 1;
+    if (foot < 0) continue;
+    mjtNum f[6];
+    mj_contactForce(model_, data_, c, f);
+    const double normalKg = std::abs(f[0]) / 9.81;
+    // The contact point in the foot's frame, then shared among the four FSRs bilinearly.
+    const int body = foot == 0 ? leftFootBody_ : rightFootBody_;
+    const mjtNum* x = data_->xpos + 3 * body;
+    const mjtNum* r = data_->xmat + 9 * body;
+    const double dx = con.pos[0] - x[0], dy = con.pos[1] - x[1], dz = con.pos[2] - x[2];
+    const double px = r[0] * dx + r[3] * dy + r[6] * dz;
+    double py = r[1] * dx + r[4] * dy + r[7] * dz;
+    if (foot == 1) py = -py;  // the right foot mirrored onto the left's layout
+    const double front = kLeftFsrXyM[0][0], rear = kLeftFsrXyM[2][0];
+    const double yLeft = kLeftFsrXyM[0][1], yRight = kLeftFsrXyM[1][1];
+    const double u = std::clamp((px - rear) / (front - rear), 0.0, 1.0);
+    double v = std::clamp((py - yRight) / (yLeft - yRight), 0.0, 1.0);  // 1: the sensor at +y
+    // On the right foot +y (mirrored) is its inner side, where its FR and RR sit.
+    const std::size_t base = foot == 0 ? 0 : 4;
+    const double fl = foot == 0 ? v : 1.0 - v;
+    out[base + 0] += static_cast<float>(normalKg * u * fl);
+    out[base + 1] += static_cast<float>(normalKg * u * (1.0 - fl));
+    out[base + 2] += static_cast<float>(normalKg * (1.0 - u) * fl);
+    out[base + 3] += static_cast<float>(normalKg * (1.0 - u) * (1.0 - fl));
+  }
+  return out;
+}
+
+Eigen::Vector3d SimBody::ballPositionM() const {
+  const mjtNum* b = data_->qpos + ballQpos_;
+  return {b[0], b[1], b[2]};
+}
+
+Eigen::Vector3d SimBody::ballVelocityMps() const {
+  const mjtNum* v = data_->qvel + ballDof_;
+  return {v[0], v[1], v[2]};
+}
+
+double SimBody::totalMassKg() const { return model_->body_subtreemass[torsoBody_]; }
+
+Eigen::Vector3d SimBody::comInWorldM() const {
+  const mjtNum* c = data_->subtree_com + 3 * torsoBody_;
+  return {c[0], c[1], c[2]};
+}
+
+bool SimBody::saveXml(const std::string& path) const {
+  std::array<char, 1000> error{};
+  return mj_saveLastXML(path.c_str(), model_, error.data(), static_cast<int>(error.size())) == 1;
+}
+
+}  // namespace naokick::physics

@@ -1,0 +1,211 @@
+#include "naokick/physics/sim_source.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "naokick/fakelola/cycle.hpp"
+#include "naokick/fakelola/sitting_pose.hpp"
+#include "naokick/motion/kinematics/center_of_mass.hpp"
+#include "naokick/motion/kinematics/forward_kinematics.hpp"
+
+namespace naokick::physics {
+
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+lola::JointArray<float> toFloat(const lola::JointArray<double>& q) {
+  lola::JointArray<float> f{};
+  for (std::size_t i = 0; i < q.size(); ++i) f[i] = static_cast<float>(q[i]);
+  return f;
+}
+
+}  // namespace
+
+nlohmann::json toJson(const SimOutcome& o) {
+  return {{"released", o.released},
+          {"released_at_s", o.releasedAtS},
+          {"fell", o.fell},
+          {"fell_at_s", o.fellAtS},
+          {"max_tilt_deg", o.maxTiltDeg},
+          {"simulated_s", o.simulatedS},
+          {"ball", fakelola::toJson(o.ball)}};
+}
+
+std::string toText(const SimOutcome& o) {
+  std::string t = "sim: ";
+  t += o.released
+           ? fmt::format("released at {:.2f} s, {:.2f} s simulated", o.releasedAtS, o.simulatedS)
+           : std::string("never released (the legs were never stiff)");
+  t += o.fell ? fmt::format("; FELL at {:.2f} s", o.fellAtS) : std::string("; stood");
+  t += fmt::format(" (max torso tilt {:.1f} deg)\n", o.maxTiltDeg);
+  const auto& b = o.ball;
+  if (!b.kicked) return t + "sim: ball not kicked\n";
+  return t +
+         fmt::format(
+             "sim: ball kicked at {:.2f} s: direction {:.2f} deg ({}, {} points, rms {:.1f} mm), "
+             "speed {:.2f} m/s, {:.2f} m from its place{}\n",
+             b.contactTimeS, b.directionDeg, b.fitMethod, b.fitPoints, 1000.0 * b.fitRmsM,
+             b.speedMps, b.distanceM, b.rolling ? ", still rolling" : "");
+}
+
+SimSource::SimSource(const SimScene& scene, const Eigen::Vector2d& ballXyM,
+                     fakelola::ChestPresses presses)
+    : body_(scene.mjcf, scene.physics, scene.limits),
+      physics_(scene.physics),
+      presses_(std::move(presses)),
+      frame_(fakelola::standingStillTemplate()),
+      robot_(scene.robot) {
+  body_.reset(scene.stand, ballXyM);
+  latest_.position = toFloat(scene.stand.jointsRad);  // stiffness 0 until a client says so
+  pending_.assign(static_cast<std::size_t>(std::max(physics_.commandDelayFrames, 1)), latest_);
+  frame_.position = body_.jointPositions();
+}
+
+const fakelola::JointCommand& SimSource::effective() const {
+  if (physics_.commandDelayFrames == 0) return latest_;
+  return pending_[oldest_];
+}
+
+bool SimSource::legsStiff(const fakelola::JointCommand& c) const {
+  for (std::size_t i = lola::index(lola::Joint::LHipYawPitch);
+       i <= lola::index(lola::Joint::RAnkleRoll); ++i) {
+    if (!(c.stiffness[i] >= physics_.releaseStiffness)) return false;
+  }
+  return true;
+}
+
+std::span<const char> SimSource::nextFrame(std::uint64_t frame) {
+  // The delay line, as EchoBody has it: the newest command goes in where the oldest was.
+  if (physics_.commandDelayFrames > 0) {
+    pending_[oldest_] = latest_;
+    oldest_ = (oldest_ + 1) % pending_.size();
+  }
+  const fakelola::JointCommand& cmd = effective();
+  const double frameTimeS = static_cast<double>(frame) * fakelola::kCycleSeconds;
+  if (!released_ && legsStiff(cmd)) {
+    released_ = true;
+    releasedAtS = frameTimeS;
+  }
+  if (released_) {
+    body_.setServoCommand(cmd.position, cmd.stiffness);
+    body_.stepFrame();
+    const double tilt = body_.torsoTiltRad();
+    maxTiltRad_ = std::max(maxTiltRad_, tilt);
+    if (!fell_ && tilt * kDeg > physics_.fallTiltDeg) {
+      fell_ = true;
+      fellAtS_ = frameTimeS;
+    }
+  }
+  const Eigen::Vector3d ball = body_.ballPositionM();
+  ballTrack_.add(frameTimeS, ball.head<2>());
+
+  frame_.position = body_.jointPositions();
+  frame_.stiffness = cmd.stiffness;
+  if (released_) {
+    const Eigen::Vector3f acc = body_.accelerometer();
+    const Eigen::Vector3f gyro = body_.gyroscope();
+    const Eigen::Vector2f angles = body_.torsoAngles();
+    frame_.accelerometer = {acc.x(), acc.y(), acc.z()};
+    frame_.gyroscope = {gyro.x(), gyro.y(), gyro.z()};
+    frame_.angles = {angles.x(), angles.y()};
+    frame_.fsr = body_.fsr();
+  }  // held: the still, upright template values
+  frame_.touch[static_cast<std::size_t>(lola::Touch::ChestButton)] = presses_.value(frame);
+  if (trace_.size() < traceCapacity_) addTraceRow(frameTimeS, ball, cmd);
+  if (!lola::encodeSensor(frame_, buffer_)) return {};  // cannot happen: 896 bytes
+  return buffer_.bytes();
+}
+
+void SimSource::addTraceRow(double timeS, const Eigen::Vector3d& ball,
+                            const fakelola::JointCommand& cmd) {
+  std::array<float, 11> err{};
+  for (std::size_t k = 0; k < err.size(); ++k) {
+    const std::size_t i = lola::index(lola::Joint::LHipYawPitch) + k;
+    err[k] = frame_.position[i] - cmd.position[i];
+  }
+  const Eigen::Vector2f a = body_.torsoAngles();
+  const auto& f = frame_.fsr;
+  const auto tilt = [](const Eigen::Isometry3d& t) {
+    const Eigen::Matrix3d r = t.linear();
+    return Eigen::Vector2d(std::atan2(r(2, 1), r(2, 2)),
+                           -std::asin(std::clamp(r(2, 0), -1.0, 1.0)));
+  };
+  lola::JointArray<double> q{};
+  for (std::size_t i = 0; i < q.size(); ++i) q[i] = cmd.position[i];
+  const Eigen::Vector3d planCom =
+      motion::kinematics::comInSole(robot_, q, motion::kinematics::Side::Left);
+  Eigen::Isometry3d lSole = body_.footInWorld(true);
+  lSole = lSole * Eigen::Translation3d(0.0, 0.0, -robot_.footHeightM);
+  const Eigen::Vector3d simCom = lSole.inverse() * body_.comInWorldM();
+  trace_.push_back({timeS, body_.torsoInWorld().translation(), Eigen::Vector3d(a.x(), a.y(), 0.0),
+                    body_.footInWorld(true).translation(), body_.footInWorld(false).translation(),
+                    ball, body_.comInWorldM(), body_.torsoTiltRad(), f[0] + f[1] + f[2] + f[3],
+                    f[4] + f[5] + f[6] + f[7], err, tilt(body_.footInWorld(true)),
+                    tilt(body_.footInWorld(false)), planCom, simCom});
+}
+
+void SimSource::command(const lola::ActuatorFrame& reply, std::uint16_t keyMask) {
+  latest_.merge(reply, keyMask);
+}
+
+void SimSource::keepTrace(std::size_t maxFrames) {
+  traceCapacity_ = maxFrames;
+  trace_.reserve(maxFrames);
+}
+
+bool SimSource::writeTrace(const std::string& path) const {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) return false;
+  std::fputs(
+      "t_s,torso_x,torso_y,torso_z,torso_roll,torso_pitch,lankle_x,lankle_y,lankle_z,"
+      "rankle_x,rankle_y,rankle_z,ball_x,ball_y,ball_z,com_x,com_y,com_z,tilt_deg,lfoot_kg,rfoot_"
+      "kg",
+      f);
+  for (std::size_t k = 0; k < 11; ++k)
+    std::fprintf(f, ",err_%s",
+                 std::string(lola::name(static_cast<lola::Joint>(
+                                 lola::index(lola::Joint::LHipYawPitch) + k)))
+                     .c_str());
+  std::fputs(
+      ",lfoot_roll,lfoot_pitch,rfoot_roll,rfoot_pitch,plan_com_lsole_x,plan_com_lsole_y,"
+      "plan_com_lsole_z,sim_com_lsole_x,sim_com_lsole_y,sim_com_lsole_z\n",
+      f);
+  const auto v = [f](const Eigen::Vector3d& p) {
+    std::fprintf(f, ",%.5f,%.5f,%.5f", p.x(), p.y(), p.z());
+  };
+  for (const TraceRow& r : trace_) {
+    std::fprintf(f, "%.3f", r.t);
+    v(r.torso);
+    std::fprintf(f, ",%.5f,%.5f", r.torsoRpy.x(), r.torsoRpy.y());
+    v(r.lAnkle);
+    v(r.rAnkle);
+    v(r.ball);
+    v(r.com);
+    std::fprintf(f, ",%.3f,%.3f,%.3f", r.tilt * kDeg, r.lLoadKg, r.rLoadKg);
+    for (const float e : r.legErrorRad) std::fprintf(f, ",%.4f", e);
+    std::fprintf(f, ",%.4f,%.4f,%.4f,%.4f", r.lFootTilt.x(), r.lFootTilt.y(), r.rFootTilt.x(),
+                 r.rFootTilt.y());
+    v(r.planComInLSole);
+    v(r.simComInLSole);
+    std::fputs("\n", f);
+  }
+  return std::fclose(f) == 0;
+}
+
+SimOutcome SimSource::outcome() const {
+  SimOutcome o;
+  o.released = released_;
+  o.releasedAtS = releasedAtS;
+  o.fell = fell_;
+  o.fellAtS = fellAtS_;
+  o.maxTiltDeg = maxTiltRad_ * kDeg;
+  o.simulatedS = body_.timeS();
+  o.ball = ballTrack_.outcome();
+  return o;
+}
+
+}  // namespace naokick::physics

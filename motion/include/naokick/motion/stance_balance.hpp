@@ -1,0 +1,39 @@
+#pragma once
+// Balance in single support: the kick is planned statically (the CoM over the support sole),
+// but lifting and swinging a leg in 0.2 s pushes the body; with 10 mm of CoM margin a few
+// hundredths of a radian of roll tip the support foot onto its edge (seen in the physics body,
+// issue 7). This feeds the torso's measured tilt and rate (LoLA's Angles and Gyroscope) back
+// into the support leg's ankle and hip: the error is the measured torso roll/pitch minus the
+// roll/pitch the planned pose gives with the support sole flat on the ground.
+//
+// It acts only while the IMU is alive: a kinematic stand-in (fakelola --echo) reports exactly
+// zero gyro and angles, and feeding that back would bend the kick. Real-time safe.
+
+#include "naokick/lola/frames.hpp"
+#include "naokick/motion/joint_trajectory.hpp"
+#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/motion/motion_config.hpp"
+
+namespace naokick::motion {
+
+class StanceBalance {
+ public:
+  StanceBalance(const BalanceConfig& config, const kinematics::RobotModel& model);
+
+  /// Watches the IMU; call every tick with the sensor frame.
+  void observe(const lola::SensorFrame& sensors);
+  /// Adds the correction to the support leg of `q` (the planned pose) when `support` is a
+  /// single support and the balance is on and the IMU alive. Returns the correction's size.
+  double apply(JointAngles& q, Support support, const lola::SensorFrame& sensors);
+
+  bool imuLive() const { return imuLive_; }
+  double maxCorrectionRad() const { return maxApplied_; }
+
+ private:
+  BalanceConfig config_;
+  const kinematics::RobotModel& model_;
+  bool imuLive_ = false;
+  double maxApplied_ = 0.0;
+};
+
+}  // namespace naokick::motion

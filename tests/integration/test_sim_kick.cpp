@@ -1,0 +1,57 @@
+// The paper's Table II kick in the physics body: naokick plans it from the ball and target it
+// is given, stands on the chest press and plays it against fakelola --sim in lockstep (one
+// 12 ms frame per reply: the same result on a busy machine). The robot must not fall and the
+// ball must roll within ±3° of the planned θ (the paper's real robot: 19.07° ± 1.16° against
+// 19.36°). fakelola stops after 900 frames (10.8 s: the kick, the ball's roll, standing), before
+// any sit-down; naokick is then stopped with SIGTERM.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+
+#include "loop_run.hpp"
+
+namespace naokick::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(SimKick, TableTwoStaysUpAndRollsTheBallAlongTheta) {
+  const fs::path dir = scratchDir("sim-kick");
+  const fs::path sock = dir / "lola.sock";
+  ChildProcess fake(
+      {NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball", "0.15,-0.05",
+       "--press-chest-at", "50", "--frames", "900", "--outcome", (dir / "outcome.json").string(),
+       "--report", (dir / "fake.json").string(), "--config", NAOKICK_CONFIG_DIR},
+      (dir / "fake.txt").string());
+  ASSERT_TRUE(waitForSocket(sock, 10s)) << readText(dir / "fake.txt");
+  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--kick-ball", "0.15,-0.05",
+                    "--kick-target", "2,0.6", "--no-realtime", "--report",
+                    (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
+                   (dir / "nao.txt").string());
+  const auto fakeExit = fake.waitFor(100s);
+  ASSERT_TRUE(fakeExit.has_value()) << "fakelola did not finish 900 frames";
+  EXPECT_EQ(*fakeExit, 0) << readText(dir / "fake.txt");
+  nao.signal(SIGTERM);
+  ASSERT_TRUE(nao.waitFor(20s).has_value()) << readText(dir / "nao.txt");
+
+  const auto out = readJsonFile(dir / "outcome.json");
+  const auto nrep = readJsonFile(dir / "nao.json");
+  std::cout << "outcome: " << out.dump() << "\n";
+  ASSERT_TRUE(nrep["kick"]["accepted"].get<bool>()) << nrep["kick"].dump();
+  const double theta = nrep["kick"]["theta_deg"].get<double>();
+  EXPECT_NEAR(theta, 19.36, 0.01);
+  EXPECT_EQ(nrep["kicks_played"].get<int>(), 1);
+  EXPECT_TRUE(out["released"].get<bool>());
+  EXPECT_FALSE(out["fell"].get<bool>()) << "max tilt " << out["max_tilt_deg"];
+  ASSERT_TRUE(out["ball"]["kicked"].get<bool>());
+  const double direction = out["ball"]["direction_deg"].get<double>();
+  EXPECT_NEAR(direction, theta, 3.0);
+  EXPECT_GT(out["ball"]["speed_mps"].get<double>(), 0.1);
+  const auto rep = readJsonFile(dir / "fake.json");
+  EXPECT_EQ(rep["missed_cycles"].get<int>(), 0) << "lockstep waits for every reply";
+}
+
+}  // namespace
+}  // namespace naokick::test
