@@ -16,6 +16,7 @@ add_executable(motion_unit_tests
   unit/test_motion_module.cpp
   unit/test_motion_config.cpp
   unit/test_number_list.cpp
+  unit/test_stance_balance.cpp
 )
 target_link_libraries(motion_unit_tests PRIVATE naokick::motion GTest::gtest_main)
 target_compile_definitions(motion_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
