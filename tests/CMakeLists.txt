@@ -223,3 +223,32 @@ add_dependencies(integration_sim_kick naokick fakelola)
 add_test(NAME sim.table2_kick COMMAND integration_sim_kick)
 set_tests_properties(sim.table2_kick PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
+# naokick-tool experiment (docs/experiments.md): its pure parts — placement draws, the floor
+# through the foot's curvature, judging a trial, aggregating trials — and one kick end to end.
+set(NAOKICK_EXPERIMENT_SOURCES
+  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_stats.cpp
+  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_trial.cpp
+  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_sweep.cpp
+  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_report.cpp
+  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/jitter_process.cpp
+)
+add_executable(experiment_unit_tests unit/test_experiment_stats.cpp ${NAOKICK_EXPERIMENT_SOURCES})
+target_include_directories(experiment_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/naokick_tool)
+target_link_libraries(experiment_unit_tests PRIVATE naokick::kick naokick::fakelola GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(experiment_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(experiment_unit_tests)
+
+# One kick of Table II through the whole harness. Asserts the records, not the physics.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_executable(experiment_one_kick_test experiment/test_experiment_one_kick.cpp
+    ${CMAKE_SOURCE_DIR}/tools/naokick_tool/jitter_process.cpp)
+  target_include_directories(experiment_one_kick_test PRIVATE ${CMAKE_SOURCE_DIR}/tools/naokick_tool)
+  target_link_libraries(experiment_one_kick_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(experiment_one_kick_test PRIVATE
+    NAOKICK_TOOL="$<TARGET_FILE:naokick-tool>"
+    NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
+    NAOKICK_EXPERIMENT_OUT="${CMAKE_CURRENT_BINARY_DIR}/experiment/one_kick")
+  add_dependencies(experiment_one_kick_test naokick-tool naokick fakelola)
+  add_test(NAME experiment.one_kick COMMAND experiment_one_kick_test)
+  set_tests_properties(experiment.one_kick PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS experiment)
+endif()

@@ -1,5 +1,5 @@
 # naokick-tool: command-line access to the model (fk, ik, com), kick planning, the DMS and the
-# jitter suite, for people and scripts.
+# jitter suite and the kick experiments in the simulator, for people and scripts.
 add_executable(naokick-tool
   naokick_tool/main.cpp
   naokick_tool/number_list.cpp
@@ -17,5 +17,12 @@ add_executable(naokick-tool
   naokick_tool/jitter_distribution.cpp
   naokick_tool/jitter_report.cpp
   naokick_tool/jitter_plot.cpp
+  naokick_tool/plot_canvas.cpp
+  naokick_tool/experiment_stats.cpp
+  naokick_tool/experiment_trial.cpp
+  naokick_tool/experiment_sweep.cpp
+  naokick_tool/experiment_report.cpp
+  naokick_tool/experiment_plot.cpp
+  naokick_tool/experiment_command.cpp
 )
-target_link_libraries(naokick-tool PRIVATE naokick::motion naokick::kick naokick::vision CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${OpenCV_LIBS})
+target_link_libraries(naokick-tool PRIVATE naokick::motion naokick::kick naokick::vision naokick::fakelola CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${OpenCV_LIBS})

@@ -4,10 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "number_list.hpp"
+#include "plot_canvas.hpp"
 
 namespace naokick::tool {
 namespace {
@@ -18,15 +17,6 @@ constexpr int kLeft = 90;
 constexpr int kRight = 30;
 constexpr int kTop = 60;
 constexpr int kBottom = 60;
-
-void text(cv::Mat& img, const std::string& t, cv::Point at, double scale = 0.45,
-          cv::Scalar colour = {60, 60, 60}) {
-  cv::putText(img, t, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
-}
-
-void save(const cv::Mat& img, const std::string& path) {
-  if (!cv::imwrite(path, img)) throw UsageError(fmt::format("cannot write plot '{}'", path));
-}
 
 const cv::Scalar kColours[] = {{200, 80, 0}, {40, 40, 220}, {40, 160, 40}, {120, 0, 160}};
 
@@ -57,12 +47,12 @@ void writeLossPlot(const std::vector<LossSeries>& series, const std::string& png
   for (double d = lo; d <= hi + 1e-9; d += 1.0) {
     const int y = kTop + static_cast<int>(std::lround(h * (hi - d) / (hi - lo)));
     cv::line(img, {kLeft, y}, {kLeft + w, y}, cv::Scalar(225, 225, 225), 1);
-    text(img, fmt::format("1e{:.0f}", d), {15, y + 5});
+    drawText(img, fmt::format("1e{:.0f}", d), {15, y + 5});
   }
   for (int i = 0; i <= 5; ++i) {
     const int x = kLeft + w * i / 5;
     cv::line(img, {x, kTop}, {x, kTop + h}, cv::Scalar(235, 235, 235), 1);
-    text(img, fmt::format("{:.0f}", itMax * i / 5), {x - 20, kTop + h + 20});
+    drawText(img, fmt::format("{:.0f}", itMax * i / 5), {x - 20, kTop + h + 20});
   }
   cv::rectangle(img, {kLeft, kTop}, {kLeft + w, kTop + h}, cv::Scalar(150, 150, 150), 1);
   for (std::size_t k = 0; k < series.size(); ++k) {
@@ -74,13 +64,13 @@ void writeLossPlot(const std::vector<LossSeries>& series, const std::string& png
                px(curve[i].iteration, curve[i].loss), c, 2, cv::LINE_AA);
     }
     const double last = curve.empty() ? 0.0 : curve.back().loss;
-    text(img, fmt::format("{} (final {:.3g})", series[k].label, last),
-         {kLeft + w - 300, kTop + 25 + 22 * static_cast<int>(k)}, 0.5, c);
+    drawText(img, fmt::format("{} (final {:.3g})", series[k].label, last),
+             {kLeft + w - 300, kTop + 25 + 22 * static_cast<int>(k)}, 0.5, c);
   }
-  text(img, title, {20, 30}, 0.6, {0, 0, 0});
-  text(img, "iteration", {kLeft + w / 2 - 30, kHeight - 15});
-  text(img, "training loss (MSE, normalised units)", {kLeft, kTop - 8});
-  save(img, pngPath);
+  drawText(img, title, {20, 30}, 0.6, {0, 0, 0});
+  drawText(img, "iteration", {kLeft + w / 2 - 30, kHeight - 15});
+  drawText(img, "training loss (MSE, normalised units)", {kLeft, kTop - 8});
+  savePng(img, pngPath);
 }
 
 void writeScatterPlot(const std::vector<Eigen::Vector2d>& truth,
@@ -115,12 +105,13 @@ void writeScatterPlot(const std::vector<Eigen::Vector2d>& truth,
     cv::circle(img, px(p), 4, cv::Scalar(200, 80, 0), cv::FILLED, cv::LINE_AA);
   for (const auto& p : estimates)
     cv::circle(img, px(p), 3, cv::Scalar(40, 40, 220), cv::FILLED, cv::LINE_AA);
-  text(img, title, {20, 30}, 0.6, {0, 0, 0});
-  text(img, "blue: true position, red: estimate; {R} from above, x_R up, y_R left", {20, 50});
-  text(img,
-       fmt::format("x_R {:.3f}..{:.3f} m, y_R {:.3f}..{:.3f} m", lo.x(), hi.x(), lo.y(), hi.y()),
-       {kLeft, kHeight - 20});
-  save(img, pngPath);
+  drawText(img, title, {20, 30}, 0.6, {0, 0, 0});
+  drawText(img, "blue: true position, red: estimate; {R} from above, x_R up, y_R left", {20, 50});
+  drawText(
+      img,
+      fmt::format("x_R {:.3f}..{:.3f} m, y_R {:.3f}..{:.3f} m", lo.x(), hi.x(), lo.y(), hi.y()),
+      {kLeft, kHeight - 20});
+  savePng(img, pngPath);
 }
 
 }  // namespace naokick::tool

@@ -5,10 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "number_list.hpp"
+#include "plot_canvas.hpp"
 
 namespace naokick::tool {
 namespace {
@@ -23,11 +22,6 @@ constexpr double kBinsPerDecade = 20.0;
 
 const cv::Scalar kColours[] = {{200, 80, 0}, {40, 160, 40}, {120, 0, 160}, {0, 140, 220}};
 
-void text(cv::Mat& img, const std::string& t, cv::Point at, double scale = 0.45,
-          cv::Scalar colour = {60, 60, 60}) {
-  cv::putText(img, t, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
-}
-
 // Log-spaced bins (index = floor(20·log10 µs)) so that the microsecond body and the
 // millisecond tail both show; a sample below 1 µs goes to the first bin.
 std::map<int, std::uint64_t> logBins(const LatencyDistribution& d) {
@@ -40,10 +34,6 @@ std::map<int, std::uint64_t> logBins(const LatencyDistribution& d) {
     bins[static_cast<int>(std::floor(kBinsPerDecade * std::log10(std::max(1.0, d.maxUs))))] +=
         d.overflow;
   return bins;
-}
-
-void dashedVertical(cv::Mat& img, int x, int y0, int y1, cv::Scalar c) {
-  for (int y = y0; y < y1; y += 8) cv::line(img, {x, y}, {x, std::min(y + 4, y1)}, c, 1);
 }
 
 }  // namespace
@@ -74,20 +64,20 @@ void writeJitterPlot(const std::vector<PlotSeries>& series, const std::string& p
   for (int d = 0; d <= static_cast<int>(yHi); ++d) {
     const int y = yOf(std::pow(10.0, d));
     cv::line(img, {kLeft, y}, {kLeft + w, y}, cv::Scalar(225, 225, 225), 1);
-    text(img, d == 0 ? "1" : fmt::format("1e{}", d), {kLeft - 40, y + 5});
+    drawText(img, d == 0 ? "1" : fmt::format("1e{}", d), {kLeft - 40, y + 5});
   }
   for (int d = 0; d <= static_cast<int>(xHi); ++d) {
     const int x = xOf(std::pow(10.0, d));
     cv::line(img, {x, kTop}, {x, kTop + h}, cv::Scalar(225, 225, 225), 1);
     const std::string label = d < 3 ? fmt::format("{:.0f} us", std::pow(10.0, d))
                                     : fmt::format("{:.0f} ms", std::pow(10.0, d - 3));
-    text(img, label, {std::min(x - 18, kLeft + w - 45), kTop + h + 20});
+    drawText(img, label, {std::min(x - 18, kLeft + w - 45), kTop + h + 20});
   }
   cv::rectangle(img, {kLeft, kTop}, {kLeft + w, kTop + h}, cv::Scalar(150, 150, 150), 1);
   const int xDeadline = xOf(deadlineUs);
   cv::line(img, {xDeadline, kTop}, {xDeadline, kTop + h}, cv::Scalar(0, 0, 230), 2);
-  text(img, fmt::format("deadline {:.0f} ms", deadlineUs / 1000.0), {xDeadline - 120, kTop + 15},
-       0.45, {0, 0, 230});
+  drawText(img, fmt::format("deadline {:.0f} ms", deadlineUs / 1000.0),
+           {xDeadline - 120, kTop + 15}, 0.45, {0, 0, 230});
 
   for (std::size_t k = 0; k < series.size(); ++k) {
     const cv::Scalar c = kColours[k % 4];
@@ -105,18 +95,18 @@ void writeJitterPlot(const std::vector<PlotSeries>& series, const std::string& p
     const int markTop = kTop + 30 + 14 * static_cast<int>(k);
     for (const auto& [name, v] : {std::pair{"p50", p50}, {"p99", p99}, {"p99.9", p999}}) {
       const int x = xOf(v);
-      dashedVertical(img, x, markTop, kTop + h, c);
-      text(img, name, {x + 3, markTop + 10}, 0.35, c);
+      drawDashedLine(img, {x, markTop}, {x, kTop + h}, c);
+      drawText(img, name, {x + 3, markTop + 10}, 0.35, c);
     }
-    text(img,
-         fmt::format("{} (n {}): p50 {:.0f}, p99 {:.0f}, p99.9 {:.0f}, max {:.0f} us",
-                     series[k].label, d.count(), p50, p99, p999, d.maxUs),
-         {kLeft, kTop + h + 62 + 18 * static_cast<int>(k)}, 0.45, c);
+    drawText(img,
+             fmt::format("{} (n {}): p50 {:.0f}, p99 {:.0f}, p99.9 {:.0f}, max {:.0f} us",
+                         series[k].label, d.count(), p50, p99, p999, d.maxUs),
+             {kLeft, kTop + h + 62 + 18 * static_cast<int>(k)}, 0.45, c);
   }
-  text(img, title, {20, 30}, 0.6, {0, 0, 0});
-  text(img, "latency (log)", {kLeft + w / 2 - 40, kTop + h + 40 - 2});
-  text(img, "count per bin (1/20 decade, log)", {kLeft, kTop - 8});
-  if (!cv::imwrite(pngPath, img)) throw UsageError(fmt::format("cannot write plot '{}'", pngPath));
+  drawText(img, title, {20, 30}, 0.6, {0, 0, 0});
+  drawText(img, "latency (log)", {kLeft + w / 2 - 40, kTop + h + 40 - 2});
+  drawText(img, "count per bin (1/20 decade, log)", {kLeft, kTop - 8});
+  savePng(img, pngPath);
 }
 
 }  // namespace naokick::tool

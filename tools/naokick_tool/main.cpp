@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "dms_commands.hpp"
+#include "experiment_command.hpp"
 #include "jitter_command.hpp"
 #include "kick_commands.hpp"
 #include "kinematics_commands.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   naokick::tool::addDmsCommands(app, run);
   naokick::tool::addRenderCommand(app, run);
   naokick::tool::addJitterCommand(app, run);
+  naokick::tool::addExperimentCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,74 @@
+// experiment.one_kick: naokick-tool experiment end to end — one kick of Table II in the
+// simulator (fakelola --sim, naokick --once) — and what it wrote: the keys of experiment.json
+// and one trial record. Nothing about the physics is asserted (the kick may still fall or
+// miss while the balance is tuned): only that the harness runs and records what happened.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "jitter_process.hpp"
+
+namespace naokick::tool {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Experiment, OneKickRunsAndRecordsItsTrial) {
+  const fs::path out(NAOKICK_EXPERIMENT_OUT);
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const fs::path stdoutPath = out.parent_path() / "one_kick.stdout";
+  const fs::path stderrPath = out.parent_path() / "one_kick.stderr";
+  std::optional<int> code;
+  {
+    ChildProcess tool(
+        {NAOKICK_TOOL, "experiment", "--ball", "0.15,-0.05", "--target", "2,0.6", "--kicks", "1",
+         "--placement-sigma", "0", "--json", "--out", out.string(), "--config", NAOKICK_CONFIG_DIR},
+        stdoutPath.string(), stderrPath.string());
+    code = tool.waitFor(280s);
+  }
+  ASSERT_TRUE(code.has_value()) << "naokick-tool experiment did not end\n" << readText(stderrPath);
+  ASSERT_EQ(*code, 0) << readText(stderrPath);
+
+  const nlohmann::json printed = nlohmann::json::parse(readText(stdoutPath));
+  const nlohmann::json written = nlohmann::json::parse(readText(out / "experiment.json"));
+  EXPECT_EQ(printed, written);
+  for (const char* key :
+       {"theta_deg", "mean_deg", "std_deg", "success_rate", "kicks", "kicked", "falls",
+        "ball_speed_mps", "placement_sigma_m", "seed", "floor_std_deg", "rho_m", "trials"}) {
+    EXPECT_TRUE(written.contains(key)) << key;
+  }
+  EXPECT_EQ(written["kicks"], 1);
+  EXPECT_EQ(written["placement_sigma_m"], 0.0);
+  EXPECT_EQ(written["floor_std_deg"], 0.0);
+  EXPECT_TRUE(written["complete"].get<bool>());
+  ASSERT_EQ(written["trials"].size(), 1u);
+  const nlohmann::json& t = written["trials"][0];
+  for (const char* key : {"dx_m", "dy_m", "direction_deg", "speed_mps", "distance_m", "fell",
+                          "max_tilt_deg", "reason"}) {
+    EXPECT_TRUE(t.contains(key)) << key;
+  }
+  EXPECT_EQ(t["dx_m"], 0.0);
+  EXPECT_EQ(t["dy_m"], 0.0);
+  EXPECT_FALSE(t["reason"].get<std::string>().empty());
+  EXPECT_TRUE(fs::exists(out / "fig11.png"));
+  std::cout << "trial 1: " << t.dump() << "\n";
+}
+
+}  // namespace
+}  // namespace naokick::tool

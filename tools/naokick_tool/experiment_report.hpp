@@ -1,0 +1,55 @@
+#pragma once
+// naokick-tool experiment: experiment.json (one setting: its summary and every trial), the
+// terminal summary, and the sweep's sweep.json and markdown table. See docs/experiments.md.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "experiment_stats.hpp"
+#include "experiment_sweep.hpp"
+
+namespace naokick::tool {
+
+inline constexpr const char* kSimulatedNote = "simulated (MuJoCo), not a robot";
+
+/// What one setting was run with, and the geometry it was judged by.
+struct ExperimentSetup {
+  ExperimentSetting setting;
+  int kicks = 0;
+  double placementSigmaM = 0.0;
+  std::uint64_t seed = 1;
+  double thetaDeg = kExperimentNaN;  // the planned θ: atan2 of target − nominal ball
+  double ballRadiusM = kExperimentNaN;
+  // From the first naokick.json with a plan: the kicking leg, the contact on the foot, ρ there.
+  std::string leg;
+  Eigen::Vector3d footContactInSoleM = Eigen::Vector3d::Constant(kExperimentNaN);
+  double rhoM = kExperimentNaN;
+  double floorStdDeg = kExperimentNaN;
+  bool sitDown = false;  // the trial's ending (experiment_trial.hpp)
+  int frames = 900;
+  std::string outDir;
+  std::string configDir;
+  std::string fakelola;
+  std::string naokick;
+};
+
+/// The keys docs/experiments.md lists; NaN numbers are null. `complete` false while trials
+/// are still to come (the file is rewritten after every trial).
+nlohmann::json experimentJson(const ExperimentSetup& setup, const ExperimentSummary& summary,
+                              const std::vector<TrialRecord>& trials, bool complete);
+
+nlohmann::json trialJson(const TrialRecord& trial);
+
+/// A few lines for the terminal, one per trial at the end.
+std::string experimentText(const nlohmann::json& experiment);
+
+/// sweep.json: the sweep's settings, each its experiment.json without the trials.
+nlohmann::json sweepJson(const std::string& sweep, const std::vector<nlohmann::json>& experiments);
+
+/// | setting | θ | mean | std | floor | success | speed | falls |, one row per experiment.
+std::string sweepMarkdown(const std::string& sweep, const std::vector<nlohmann::json>& experiments);
+
+}  // namespace naokick::tool

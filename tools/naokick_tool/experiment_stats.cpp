@@ -1,0 +1,108 @@
+#include "experiment_stats.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "naokick/fakelola/ball_track.hpp"
+
+namespace naokick::tool {
+namespace {
+
+/// A uniform number in (0, 1]: the top 53 bits of one draw, never 0 (log of it is finite).
+double unitOpenBelow(std::mt19937_64& rng) {
+  return (static_cast<double>(rng() >> 11) + 1.0) * 0x1.0p-53;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> drawPlacementErrors(std::size_t n, double sigmaM, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // Box–Muller: one pair of uniforms gives the trial's (dx, dy).
+    const double r = std::sqrt(-2.0 * std::log(unitOpenBelow(rng)));
+    const double phi = 2.0 * std::numbers::pi * unitOpenBelow(rng);
+    out.emplace_back(sigmaM * r * std::cos(phi), sigmaM * r * std::sin(phi));
+  }
+  return out;
+}
+
+double radiusOfCurvature(const std::function<double(double)>& slopeAt, double y, double stepM) {
+  const double f1 = slopeAt(y);
+  const double f2 = (slopeAt(y + stepM) - slopeAt(y - stepM)) / (2.0 * stepM);
+  if (f2 == 0.0) return std::numeric_limits<double>::infinity();
+  return std::pow(1.0 + f1 * f1, 1.5) / std::abs(f2);
+}
+
+double contourRadiusOfCurvature(const kick::FootContour& contour, kick::Side foot, double ySoleM) {
+  return radiusOfCurvature([&](double y) { return kick::evaluateContour(contour, foot, y).slope; },
+                           ySoleM);
+}
+
+double floorStdDeg(double sigmaM, double ballRadiusM, double rhoM) {
+  if (sigmaM == 0.0) return 0.0;
+  if (std::isnan(rhoM)) return kExperimentNaN;  // ρ = ∞ (a flat front): the normal never turns
+  return sigmaM * (180.0 / std::numbers::pi) / (ballRadiusM + rhoM);
+}
+
+double lateralOffsetM(const Eigen::Vector2d& e, double thetaDeg) {
+  const double t = thetaDeg * std::numbers::pi / 180.0;
+  return -e.x() * std::sin(t) + e.y() * std::cos(t);
+}
+
+double wrapDeg(double d) {
+  double w = std::remainder(d, 360.0);
+  if (w <= -180.0) w += 360.0;
+  return w;
+}
+
+ExperimentSummary summarize(const std::vector<TrialRecord>& trials, double thetaDeg) {
+  ExperimentSummary s;
+  s.thetaDeg = thetaDeg;
+  s.kicks = static_cast<int>(trials.size());
+  std::vector<double> directions;
+  double speed = 0.0;
+  double distance = 0.0;
+  for (const TrialRecord& t : trials) {
+    directions.push_back(t.ok() ? t.directionDeg : kExperimentNaN);
+    if (t.kicked) ++s.kicked;
+    if (t.fell) ++s.falls;
+    if (t.ok()) {
+      ++s.ok;
+      speed += t.speedMps;
+      distance += t.distanceM;
+      if (std::abs(wrapDeg(t.directionDeg - thetaDeg)) <= kSuccessToleranceDeg) ++s.successes;
+    } else {
+      ++s.failures[t.reason];
+    }
+  }
+  if (s.ok > 0) {
+    s.ballSpeedMps = speed / s.ok;
+    s.ballDistanceM = distance / s.ok;
+  }
+  double sl = 0.0, sd = 0.0;
+  for (const TrialRecord& t : trials) {
+    if (!t.ok()) continue;
+    sl += t.lateralM;
+    sd += wrapDeg(t.directionDeg - thetaDeg);
+  }
+  if (s.ok >= 2) {
+    const double ml = sl / s.ok, md = sd / s.ok;
+    double sll = 0.0, sld = 0.0;
+    for (const TrialRecord& t : trials) {
+      if (!t.ok()) continue;
+      sll += (t.lateralM - ml) * (t.lateralM - ml);
+      sld += (t.lateralM - ml) * (wrapDeg(t.directionDeg - thetaDeg) - md);
+    }
+    if (sll > 0.0) s.lateralSlopeDegPerM = sld / sll;
+  }
+  const fakelola::AngleStats a = fakelola::angleStats(directions, thetaDeg, kSuccessToleranceDeg);
+  s.meanDeg = a.meanDeg;
+  s.stdDeg = a.stdDeg;
+  s.successRate = a.successRate;
+  return s;
+}
+
+}  // namespace naokick::tool
