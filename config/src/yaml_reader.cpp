@@ -50,6 +50,22 @@ double YamlNode::number(const std::string& key, double lo, double hi) const {
   return v;
 }
 
+std::vector<double> YamlNode::numbers(const std::string& key, std::size_t count) const {
+  const YamlNode c = child(key);
+  if (!c.node_.IsSequence() || c.node_.size() != count)
+    c.fail(fmt::format("is not a list of {} numbers", count));
+  std::vector<double> v(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    try {
+      v[i] = c.node_[i].as<double>();
+    } catch (const YAML::Exception&) {
+      c.fail(fmt::format("element {} is not a number", i));
+    }
+    if (!std::isfinite(v[i])) c.fail(fmt::format("element {} is not finite", i));
+  }
+  return v;
+}
+
 bool YamlNode::boolean(const std::string& key) const {
   const YamlNode c = child(key);
   try {

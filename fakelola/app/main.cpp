@@ -29,10 +29,8 @@ namespace {
 /// The ball's place from --ball "x,y" or a scenario file (`ball_xy_m: [x, y]`), in {R}.
 Eigen::Vector2d ballPlace(const std::string& ball, const std::string& scenario) {
   if (!scenario.empty()) {
-    const auto root = naokick::config::YamlNode::load(scenario);
-    const auto node = root.child("ball_xy_m");
-    if (!node.node().IsSequence() || node.node().size() != 2) node.fail("must be [x, y] in m");
-    return {node.node()[0].as<double>(), node.node()[1].as<double>()};
+    const auto v = naokick::config::YamlNode::load(scenario).numbers("ball_xy_m", 2);
+    return {v[0], v[1]};
   }
   const auto v = naokick::config::parseNumberList(ball, 2, "--ball (x,y in m)");
   return {v[0], v[1]};

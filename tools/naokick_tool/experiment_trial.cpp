@@ -23,17 +23,6 @@ constexpr auto kSocketTimeout = 30s;         // loading the MuJoCo scene takes a
 constexpr int kChestPressFrame = 50;
 constexpr auto kStopGrace = 20s;  // naokick's own stop after SIGTERM
 
-bool waitForSocket(const std::string& socket, const ChildProcess& server,
-                   std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end && server.running()) {
-    std::error_code ec;
-    if (fs::is_socket(socket, ec)) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return false;
-}
-
 /// "x,y" with every digit a double has (shortest round trip).
 std::string xy(const Eigen::Vector2d& v) { return fmt::format("{},{}", v.x(), v.y()); }
 
@@ -97,16 +86,6 @@ std::vector<std::string> naokickCommand(const TrialSpec& spec, const std::string
                                 spec.configDir};
   if (spec.sitDown) argv.push_back("--once");
   return argv;
-}
-
-nlohmann::json readJsonOrNull(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return nullptr;
-  }
 }
 
 TrialRecord judgeTrial(const TrialSpec& spec, const TrialRun& run, const nlohmann::json& outcome,

@@ -69,7 +69,4 @@ TrialRecord judgeTrial(const TrialSpec& spec, const TrialRun& run, const nlohman
 /// a program does; a program that cannot be started is a failed trial too.
 TrialRecord runTrial(const TrialSpec& spec);
 
-/// A JSON file, or null when it is missing or not JSON.
-nlohmann::json readJsonOrNull(const std::string& path);
-
 }  // namespace naokick::tool

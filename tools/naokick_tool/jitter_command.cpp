@@ -35,16 +35,6 @@ struct JitterOptions {
   bool json = false;
 };
 
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return nullptr;
-  }
-}
-
 int runJitterCommand(const JitterOptions& o) {
   if (!(o.maxMissedFraction >= 0.0 && o.maxMissedFraction <= 1.0))
     throw UsageError("--max-missed-fraction: 0 … 1");
@@ -77,14 +67,14 @@ int runJitterCommand(const JitterOptions& o) {
   in.cyclictestIntervalUs = o.cyclictestIntervalUs;
   in.maxMissedFraction = o.maxMissedFraction;
   in.run = &run;
-  in.fakelola = readJson(run.fakelolaReport);
+  in.fakelola = readJsonOrNull(run.fakelolaReport);
   if (!in.fakelola.is_object())
     throw std::runtime_error(
         fmt::format("no fakelola report '{}' (fakelola exit {}): see fakelola.txt in {}",
                     run.fakelolaReport, run.fakelolaExit, r.outDir));
-  in.naokick = readJson(run.naokickReport);
+  in.naokick = readJsonOrNull(run.naokickReport);
   if (r.cyclictest && !run.cyclictestResult.empty()) {
-    const nlohmann::json c = readJson(run.cyclictestResult);
+    const nlohmann::json c = readJsonOrNull(run.cyclictestResult);
     if (c.is_object()) {
       in.cyclictest = fromCyclictestJson(c);
     } else {

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -112,6 +113,27 @@ std::optional<int> runToEnd(const std::vector<std::string>& argv, const std::str
     return p.waitFor(timeout);
   } catch (const StartError&) {
     return std::nullopt;
+  }
+}
+
+bool waitForSocket(const std::string& socket, const ChildProcess& server,
+                   std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end && server.running()) {
+    std::error_code ec;
+    if (std::filesystem::is_socket(socket, ec)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+nlohmann::json readJsonOrNull(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return nullptr;
   }
 }
 

@@ -1,10 +1,12 @@
 #pragma once
-// naokick-tool jitter: the programs it runs (fakelola, naokick, cyclictest, stress-ng) as child
-// processes with their output in files. posix_spawn, so nothing runs between fork and exec.
+// naokick-tool jitter and experiment: the programs they run (fakelola, naokick, cyclictest,
+// stress-ng) as child processes with their output in files. posix_spawn, so nothing runs
+// between fork and exec.
 
 #include <sys/types.h>
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -44,6 +46,13 @@ class ChildProcess {
   std::string name_;
   std::optional<int> exitCode_;
 };
+
+/// Waits until `socket` exists as a socket, while `server` runs, at most `timeout`.
+bool waitForSocket(const std::string& socket, const ChildProcess& server,
+                   std::chrono::milliseconds timeout);
+
+/// A JSON file, or null when it is missing or not JSON (a child that died before writing it).
+nlohmann::json readJsonOrNull(const std::string& path);
 
 /// The full path of `program` on PATH, or nullopt.
 std::optional<std::string> findOnPath(const std::string& program);

@@ -40,17 +40,6 @@ void requireProgram(const std::string& program, const std::string& why) {
     throw UsageError(fmt::format("'{}' not found on PATH: {}", program, why));
 }
 
-bool waitForSocket(const fs::path& socket, const ChildProcess& server,
-                   std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end && server.running()) {
-    std::error_code ec;
-    if (fs::is_socket(socket, ec)) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return false;
-}
-
 std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
@@ -177,7 +166,7 @@ JitterRun runJitter(const JitterRunOptions& o) {
        "--frames", std::to_string(o.frames + kFrameMargin), "--report", run.fakelolaReport});
   ChildProcess fakelola(run.fakelolaCommand, (out / "fakelola.txt").string(),
                         (out / "fakelola.txt").string());
-  if (!waitForSocket(socket, fakelola, 10s))
+  if (!waitForSocket(socket.string(), fakelola, 10s))
     throw std::runtime_error("fakelola did not open its socket: see fakelola.txt");
 
   std::vector<std::string> naokick{

@@ -48,19 +48,12 @@ int PhysicsConfig::stepsPerFrame() const {
 
 namespace {
 
-Eigen::Vector3d vector3(const config::YamlNode& parent, const std::string& key) {
-  const config::YamlNode n = parent.child(key);
-  if (!n.node().IsSequence() || n.node().size() != 3) n.fail("must be a list of 3 numbers");
-  Eigen::Vector3d v;
-  for (std::size_t i = 0; i < 3; ++i) {
-    try {
-      v[static_cast<Eigen::Index>(i)] = n.node()[i].as<double>();
-    } catch (const YAML::Exception&) {
-      n.fail(fmt::format("element {} is not a number", i));
-    }
-    if (std::abs(v[static_cast<Eigen::Index>(i)]) > 1.0) n.fail("more than 1 m from the torso");
-  }
-  return v;
+/// A point in the torso frame: three numbers, none more than 1 m out.
+Eigen::Vector3d torsoPoint(const config::YamlNode& parent, const std::string& key) {
+  const std::vector<double> v = parent.numbers(key, 3);
+  for (const double x : v)
+    if (std::abs(x) > 1.0) parent.child(key).fail("is more than 1 m from the torso");
+  return {v[0], v[1], v[2]};
 }
 
 }  // namespace
@@ -105,8 +98,8 @@ PhysicsConfig loadPhysicsConfig(const std::filesystem::path& file) {
   c.ballSlidingFriction = ball.number("sliding_friction", 0.0, 5.0);
 
   const config::YamlNode imu = root.child("imu");
-  c.accelerometerInTorsoM = vector3(imu, "accelerometer_m");
-  c.gyrometerInTorsoM = vector3(imu, "gyrometer_m");
+  c.accelerometerInTorsoM = torsoPoint(imu, "accelerometer_m");
+  c.gyrometerInTorsoM = torsoPoint(imu, "gyrometer_m");
   return c;
 }
 

@@ -14,19 +14,8 @@ using config::YamlNode;
 
 /// A list of three finite numbers, e.g. `com_m: [0.01, 0, -0.02]`.
 Eigen::Vector3d vector3(const YamlNode& parent, const std::string& key) {
-  const YamlNode c = parent.child(key);
-  if (!c.node().IsSequence() || c.node().size() != 3) c.fail("is not a list of 3 numbers");
-  Eigen::Vector3d v;
-  for (std::size_t i = 0; i < 3; ++i) {
-    try {
-      v[static_cast<Eigen::Index>(i)] = c.node()[i].as<double>();
-    } catch (const YAML::Exception&) {
-      c.fail(fmt::format("element {} is not a number", i));
-    }
-    if (!std::isfinite(v[static_cast<Eigen::Index>(i)]))
-      c.fail(fmt::format("element {} is not finite", i));
-  }
-  return v;
+  const std::vector<double> v = parent.numbers(key, 3);
+  return {v[0], v[1], v[2]};
 }
 
 /// A configured axis, normalised, that must be the one the FK/IK are written for.

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "naokick/config/config_error.hpp"
 #include "naokick/lola/joints.hpp"
@@ -22,6 +23,9 @@ class YamlNode {
   double number(const std::string& key) const;  // throws if missing or not a number
   /// A number that must satisfy lo ≤ v ≤ hi.
   double number(const std::string& key, double lo, double hi) const;
+  /// A list of exactly `count` finite numbers, e.g. `com_m: [0.01, 0, -0.02]`; throws naming
+  /// the element that is not a number or not finite.
+  std::vector<double> numbers(const std::string& key, std::size_t count) const;
   /// `true` or `false` (YAML's spellings); throws if missing or anything else.
   bool boolean(const std::string& key) const;
   /// A map that names all 25 joints; throws on a missing or unknown joint name.
