@@ -71,7 +71,13 @@ if nao["final_max_stiffness"] != 0: errors.append(f"final stiffness {nao['final_
 if nao["frames_answered"] < 400: errors.append(f"{nao['frames_answered']} frames answered")
 if fake["replies_valid"] < 400: errors.append(f"{fake['replies_valid']} valid replies")
 if fake["missed_cycles"] > 2: errors.append(f"{fake['missed_cycles']} missed cycles")
-errors += [f"{n} invalid replies: {k}" for k, n in fake["invalid_replies"].items() if n != 0]
+# A reply can straddle a deadline fakelola itself missed (the VM took the CPU away for a whole
+# cycle: deadlines_skipped); it then counts as an extra reply. That much is the host's, not
+# the bundle's; any other invalid reply fails.
+extra_allowed = fake.get("deadlines_skipped", 0)
+for k, n in fake["invalid_replies"].items():
+    if n != 0 and not (k == "extra_replies" and n <= extra_allowed):
+        errors.append(f"{n} invalid replies: {k}")
 if errors: sys.exit("FAIL: " + "; ".join(errors))
 PY
 echo "PASS: naokick ran from the bundle alone in an empty root"
