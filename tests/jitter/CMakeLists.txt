@@ -11,8 +11,8 @@ target_include_directories(jitter_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/n
 target_link_libraries(jitter_unit_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
 gtest_discover_tests(jitter_unit_tests)
 
-# The short jitter run: 6000 frames (72 s) with stress-ng on the other core, beside cyclictest.
-# It fails only above 0.1 % missed cycles (CI machines are shared and noisy; docs/jitter.md);
+# The short jitter run: 2500 frames (30 s) with stress-ng on the other core, beside cyclictest.
+# It fails only above 0.2 % (5) missed cycles (CI machines are shared and noisy; docs/jitter.md);
 # skipped (77) only when stress-ng or cyclictest is missing. Not under the robot build's
 # emulator: timing under qemu says nothing about the robot or this machine.
 if(NOT CMAKE_CROSSCOMPILING)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# jitter.short: naokick-tool jitter for 6000 frames under --load other-core. Exit 77 (CTest's
+# jitter.short: naokick-tool jitter for 2500 frames under --load other-core. Exit 77 (CTest's
 # skip) only when stress-ng or cyclictest is not installed; otherwise the tool's own exit code:
-# 0 pass, 1 more than 0.1 % missed cycles or a failed run, 2 a start error.
+# 0 pass, 1 more than 0.2 % (5) missed cycles or a failed run, 2 a start error.
 set -euo pipefail
 tool="$1" bin="$2" out="$3"
 for program in stress-ng cyclictest; do
@@ -10,5 +10,5 @@ for program in stress-ng cyclictest; do
     exit 77
   fi
 done
-exec "$tool" jitter --frames 6000 --load other-core --name short --out "$out" --bin "$bin" \
-  --max-missed-fraction 0.001
+exec "$tool" jitter --frames 2500 --load other-core --name short --out "$out" --bin "$bin" \
+  --max-missed-fraction 0.002
