@@ -3,6 +3,7 @@
 add_library(naokick_fakelola
   src/sitting_pose.cpp
   src/joint_command.cpp
+  src/command_delay.cpp
   src/echo_body.cpp
   src/chest_presses.cpp
   src/reply_outcome.cpp

@@ -76,6 +76,7 @@ endif()
 # fakelola's logic as pure classes (echo body, chest presses, reply accounting, replay), and
 # its Server over a Unix socket in the test's own temp directory.
 add_executable(fakelola_unit_tests
+  unit/test_command_delay.cpp
   unit/test_fakelola_echo.cpp
   unit/test_fakelola_replies.cpp
   unit/test_fakelola_replay.cpp

@@ -6,26 +6,38 @@
 
 namespace naokick::fakelola {
 
-EchoBody::EchoBody(const config::JointLimits& limits, const lola::JointArray<float>& start)
-    : limits_(limits) {
+namespace {
+
+lola::JointArray<float> clampedToLimits(const config::JointLimits& limits,
+                                        const lola::JointArray<float>& q) {
+  lola::JointArray<float> c{};
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-    position_[i] = std::clamp(start[i], static_cast<float>(limits_[i].minRad),
-                              static_cast<float>(limits_[i].maxRad));
+    c[i] = std::clamp(q[i], static_cast<float>(limits[i].minRad),
+                      static_cast<float>(limits[i].maxRad));
   }
-  latest_.position = position_;  // stiffness 0: nothing moves until a client says so
-  pending_.fill(latest_);
+  return c;
 }
 
+// Stiffness 0 at `position`: nothing moves until a client says so.
+JointCommand limpAt(const lola::JointArray<float>& position) {
+  JointCommand c{};
+  c.position = position;
+  return c;
+}
+
+}  // namespace
+
+EchoBody::EchoBody(const config::JointLimits& limits, const lola::JointArray<float>& start)
+    : limits_(limits),
+      position_(clampedToLimits(limits, start)),
+      delay_(kCommandDelayFrames, limpAt(position_)) {}
+
 void EchoBody::command(const lola::ActuatorFrame& reply, std::uint16_t keyMask) {
-  latest_.merge(reply, keyMask);
+  delay_.command(reply, keyMask);
 }
 
 void EchoBody::step() {
-  // The newest command goes in where the oldest was; the oldest left is now two steps old,
-  // i.e. the command that followed the reply to the frame three frames before this one.
-  pending_[oldest_] = latest_;
-  oldest_ = (oldest_ + 1) % pending_.size();
-  const JointCommand& cmd = effective();
+  const JointCommand& cmd = delay_.step();
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     if (!(cmd.stiffness[i] > 0.0F)) continue;  // limp (or NaN, which never gets here): stays put
     const config::JointLimit& l = limits_[i];

@@ -28,8 +28,7 @@ lola::ActuatorFrame standCommand(float stiffness) {
 }
 
 constexpr std::uint16_t kPositionAndStiffness =
-    (1U << static_cast<unsigned>(lola::ActuatorKey::Position)) |
-    (1U << static_cast<unsigned>(lola::ActuatorKey::Stiffness));
+    lola::keyBit(lola::ActuatorKey::Position) | lola::keyBit(lola::ActuatorKey::Stiffness);
 
 TEST(PhysicsStand, HeldUntilTheLegsAreStiffThenReleased) {
   SimSource sim(scene(), {0.5, 0.0}, fakelola::ChestPresses{});

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "naokick/config/yaml_reader.hpp"
+#include "naokick/fakelola/command_delay.hpp"
+#include "naokick/fakelola/cycle.hpp"
 
 namespace naokick::physics {
 
@@ -43,7 +45,7 @@ Motor motorOf(Joint j) {
 }
 
 int PhysicsConfig::stepsPerFrame() const {
-  return static_cast<int>(std::lround(0.012 / timestepS));
+  return static_cast<int>(std::lround(fakelola::kCycleSeconds / timestepS));
 }
 
 namespace {
@@ -63,12 +65,13 @@ PhysicsConfig loadPhysicsConfig(const std::filesystem::path& file) {
   PhysicsConfig c;
   const config::YamlNode sim = root.child("simulation");
   c.timestepS = sim.number("timestep_s", 0.0001, 0.006);
-  const double delay = sim.number("command_delay_frames", 0, 10);
+  const double delay =
+      sim.number("command_delay_frames", 0, static_cast<double>(fakelola::kMaxCommandDelayFrames));
   if (delay != std::floor(delay)) sim.child("command_delay_frames").fail("must be a whole number");
   c.commandDelayFrames = static_cast<int>(delay);
   c.releaseStiffness = sim.number("release_stiffness", 0.0, 1.0);
   c.fallTiltDeg = sim.number("fall_tilt_deg", 5.0, 90.0);
-  const double steps = 0.012 / c.timestepS;
+  const double steps = fakelola::kCycleSeconds / c.timestepS;
   if (std::abs(steps - std::round(steps)) > 1e-6)
     sim.child("timestep_s").fail("must divide the 12 ms frame into whole steps");
 

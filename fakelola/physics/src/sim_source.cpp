@@ -17,10 +17,11 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-lola::JointArray<float> toFloat(const lola::JointArray<double>& q) {
-  lola::JointArray<float> f{};
-  for (std::size_t i = 0; i < q.size(); ++i) f[i] = static_cast<float>(q[i]);
-  return f;
+// Stiffness 0 at the stand: nothing is driven until a client says so.
+fakelola::JointCommand limpAt(const lola::JointArray<double>& q) {
+  fakelola::JointCommand c{};
+  for (std::size_t i = 0; i < q.size(); ++i) c.position[i] = static_cast<float>(q[i]);
+  return c;
 }
 
 }  // namespace
@@ -57,17 +58,12 @@ SimSource::SimSource(const SimScene& scene, const Eigen::Vector2d& ballXyM,
     : body_(scene.mjcf, scene.physics, scene.limits),
       physics_(scene.physics),
       presses_(std::move(presses)),
+      delay_(static_cast<std::size_t>(scene.physics.commandDelayFrames),
+             limpAt(scene.stand.jointsRad)),
       frame_(fakelola::standingStillTemplate()),
       robot_(scene.robot) {
   body_.reset(scene.stand, ballXyM);
-  latest_.position = toFloat(scene.stand.jointsRad);  // stiffness 0 until a client says so
-  pending_.assign(static_cast<std::size_t>(std::max(physics_.commandDelayFrames, 1)), latest_);
   frame_.position = body_.jointPositions();
-}
-
-const fakelola::JointCommand& SimSource::effective() const {
-  if (physics_.commandDelayFrames == 0) return latest_;
-  return pending_[oldest_];
 }
 
 bool SimSource::legsStiff(const fakelola::JointCommand& c) const {
@@ -79,16 +75,11 @@ bool SimSource::legsStiff(const fakelola::JointCommand& c) const {
 }
 
 std::span<const char> SimSource::nextFrame(std::uint64_t frame) {
-  // The delay line, as EchoBody has it: the newest command goes in where the oldest was.
-  if (physics_.commandDelayFrames > 0) {
-    pending_[oldest_] = latest_;
-    oldest_ = (oldest_ + 1) % pending_.size();
-  }
-  const fakelola::JointCommand& cmd = effective();
+  const fakelola::JointCommand& cmd = delay_.step();
   const double frameTimeS = static_cast<double>(frame) * fakelola::kCycleSeconds;
   if (!released_ && legsStiff(cmd)) {
     released_ = true;
-    releasedAtS = frameTimeS;
+    releasedAtS_ = frameTimeS;
   }
   if (released_) {
     body_.setServoCommand(cmd.position, cmd.stiffness);
@@ -149,7 +140,7 @@ void SimSource::addTraceRow(double timeS, const Eigen::Vector3d& ball,
 }
 
 void SimSource::command(const lola::ActuatorFrame& reply, std::uint16_t keyMask) {
-  latest_.merge(reply, keyMask);
+  delay_.command(reply, keyMask);
 }
 
 void SimSource::keepTrace(std::size_t maxFrames) {
@@ -199,7 +190,7 @@ bool SimSource::writeTrace(const std::string& path) const {
 SimOutcome SimSource::outcome() const {
   SimOutcome o;
   o.released = released_;
-  o.releasedAtS = releasedAtS;
+  o.releasedAtS = releasedAtS_;
   o.fell = fell_;
   o.fellAtS = fellAtS_;
   o.maxTiltDeg = maxTiltRad_ * kDeg;

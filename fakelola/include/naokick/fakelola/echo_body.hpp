@@ -4,17 +4,14 @@
 // it is (no gravity, no falling: fakelola has no dynamics). A command reaches the motors three
 // frames late, as on LoLA (≈36 ms, HULKs/hulk#38): the reply to frame n first shows in frame n+3.
 
-#include <array>
 #include <cstdint>
 
 #include "naokick/config/joint_limits.hpp"
+#include "naokick/fakelola/command_delay.hpp"
 #include "naokick/fakelola/joint_command.hpp"
 #include "naokick/lola/frames.hpp"
 
 namespace naokick::fakelola {
-
-/// Frames between a reply and the first sensor frame that shows it.
-inline constexpr std::size_t kCommandDelayFrames = 3;
 
 class EchoBody {
  public:
@@ -30,20 +27,14 @@ class EchoBody {
   /// Measured Position (rad) after the last step().
   const lola::JointArray<float>& position() const { return position_; }
   /// Measured Stiffness: the effective (delayed) commanded stiffness.
-  const lola::JointArray<float>& stiffness() const { return effective().stiffness; }
+  const lola::JointArray<float>& stiffness() const { return delay_.effective().stiffness; }
   /// The newest command, not yet delayed.
-  const JointCommand& latestCommand() const { return latest_; }
+  const JointCommand& latestCommand() const { return delay_.latest(); }
 
  private:
-  const JointCommand& effective() const { return pending_[oldest_]; }
-
   config::JointLimits limits_;
   lola::JointArray<float> position_;
-  JointCommand latest_;
-  // The command as it stood at each of the last three steps; pending_[oldest_] is the one
-  // from two steps ago, i.e. the command as it was after the reply three frames back.
-  std::array<JointCommand, kCommandDelayFrames> pending_;
-  std::size_t oldest_ = 0;
+  CommandDelay delay_;
 };
 
 }  // namespace naokick::fakelola

@@ -14,7 +14,7 @@
 
 #include "naokick/fakelola/ball_track.hpp"
 #include "naokick/fakelola/chest_presses.hpp"
-#include "naokick/fakelola/joint_command.hpp"
+#include "naokick/fakelola/command_delay.hpp"
 #include "naokick/fakelola/sensor_source.hpp"
 #include "naokick/lola/encode.hpp"
 #include "naokick/motion/kinematics/robot_model.hpp"
@@ -55,7 +55,6 @@ class SimSource final : public fakelola::SensorSource {
   const lola::SensorFrame& lastFrame() const { return frame_; }
 
  private:
-  const fakelola::JointCommand& effective() const;
   bool legsStiff(const fakelola::JointCommand& c) const;
   void addTraceRow(double timeS, const Eigen::Vector3d& ball, const fakelola::JointCommand& cmd);
 
@@ -63,15 +62,12 @@ class SimSource final : public fakelola::SensorSource {
   PhysicsConfig physics_;
   fakelola::ChestPresses presses_;
   fakelola::BallTrack ballTrack_;
-  fakelola::JointCommand latest_;
-  std::vector<fakelola::JointCommand> pending_;  // the delay line, sized once
-  std::size_t oldest_ = 0;
+  fakelola::CommandDelay delay_;
   bool released_ = false;
-  double releasedAtS = -1.0;
+  double releasedAtS_ = -1.0;
   bool fell_ = false;
   double fellAtS_ = -1.0;
   double maxTiltRad_ = 0.0;
-  double heldTimeS_ = 0.0;  // time spent held, before the physics ran
   lola::SensorFrame frame_;
   lola::FrameBuffer buffer_;
   struct TraceRow {
@@ -79,11 +75,10 @@ class SimSource final : public fakelola::SensorSource {
     Eigen::Vector3d torso, torsoRpy, lAnkle, rAnkle, ball, com;
     double tilt;
     double lLoadKg, rLoadKg;
-    std::array<float, 11> legErrorRad;
+    std::array<float, 11> legErrorRad;  // measured − effective command, LHipYawPitch … RAnkleRoll
     Eigen::Vector2d lFootTilt, rFootTilt;  // roll, pitch of each AnkleRoll frame
-    Eigen::Vector3d planComInLSole,
-        simComInLSole;  // commanded joints by the kinematics; the body  // measured − effective
-                        // command, LHipYawPitch … RAnkleRoll
+    Eigen::Vector3d planComInLSole;        // of the commanded joints, by the kinematics
+    Eigen::Vector3d simComInLSole;         // of the body
   };
   std::vector<TraceRow> trace_;
   std::size_t traceCapacity_ = 0;
