@@ -28,8 +28,13 @@ stand:
     hands: 0.3
 
 sit:
-  # The pose of a real NAO v6 sitting (the recorded fixture frame), head centred.
-  posture_rad:
+  # Down to a crouch, then the stiffness goes. Each of the `waypoints` poses is leg IK (as the
+  # stand's) with the soles flat and the whole-body CoM held over the centre of the feet, the
+  # hips lowered from the stand's height to the crouch's; the upper body blends from the stand's
+  # to the one below. A straight joint-space move to the real robot's sitting pose (the recorded
+  # fixture frame) carries the CoM 46 mm forward, near the toes: the physics body tipped
+  # forward on it (docs/physics.md). The arms are the fixture's, the head centred.
+  upper_body_rad:
     HeadYaw: 0.0
     HeadPitch: 0.0
     LShoulderPitch: 0.544528
@@ -37,17 +42,6 @@ sit:
     LElbowYaw: -1.45734
     LElbowRoll: -0.0349
     LWristYaw: -0.122762
-    LHipYawPitch: -0.513848
-    LHipRoll: -0.30369
-    LHipPitch: -1.44038
-    LKneePitch: 2.1
-    LAnklePitch: -1.18
-    LAnkleRoll: 0.024586
-    RHipRoll: 0.222472
-    RHipPitch: -1.43126
-    RKneePitch: 2.1
-    RAnklePitch: -1.18
-    RAnkleRoll: 0.0322559
     RShoulderPitch: 0.503194
     RShoulderRoll: -0.0276539
     RElbowYaw: 1.58305
@@ -55,8 +49,13 @@ sit:
     RWristYaw: -0.0997519
     LHand: 0.0188
     RHand: 0.036
+  crouch:
+    hip_height_m: 0.160       # hip-joint centres above the ground (the stand's: 0.220)
+    torso_pitch_rad: 0.30     # forward: the torso over the feet while the hips go back
+    com_forward_m: 0.0        # CoM ground point ahead of the centre of the feet
+  waypoints: 10
   duration_s: 3.0
-  stiffness_release_s: 0.5  # full → 0 once seated
+  stiffness_release_s: 0.5  # full → 0 once crouched
 
 safety:
   speed_fraction: 0.9       # commanded change per tick ≤ this × no-load speed × 12 ms

@@ -2,6 +2,8 @@ add_library(naokick_motion
   src/motion_config.cpp
   src/safety_filter.cpp
   src/joint_motion.cpp
+  src/joint_path.cpp
+  src/sit_down_path.cpp
   src/motion_module.cpp
   src/latency_histogram.cpp
   src/stance_balance.cpp

@@ -17,6 +17,7 @@ add_executable(motion_unit_tests
   unit/test_motion_config.cpp
   unit/test_number_list.cpp
   unit/test_stance_balance.cpp
+  unit/test_sit_down.cpp
 )
 target_link_libraries(motion_unit_tests PRIVATE naokick::motion GTest::gtest_main)
 target_compile_definitions(motion_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
@@ -221,8 +222,9 @@ target_compile_definitions(integration_sim_kick PRIVATE
   NAOKICK_BINARY="$<TARGET_FILE:naokick>"
   NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
 add_dependencies(integration_sim_kick naokick fakelola)
-add_test(NAME sim.table2_kick COMMAND integration_sim_kick)
-set_tests_properties(sim.table2_kick PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
+add_test(NAME sim.table2_kick COMMAND integration_sim_kick --gtest_filter=SimKick.*)
+add_test(NAME sim.stand_sit COMMAND integration_sim_kick --gtest_filter=SimSitDown.*)
+set_tests_properties(sim.table2_kick sim.stand_sit PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
 # naokick-tool experiment (docs/experiments.md): its pure parts — placement draws, the floor
 # through the foot's curvature, judging a trial, aggregating trials — and one kick end to end.

@@ -4,6 +4,7 @@
 
 #include "naokick/config/yaml_reader.hpp"
 #include "naokick/motion/kinematics/stand_posture.hpp"
+#include "naokick/motion/sit_down_path.hpp"
 
 namespace naokick::motion {
 namespace {
@@ -32,7 +33,9 @@ JointAngles upperBody(const YamlNode& section, const std::string& key) {
     if (!joint) m.fail(fmt::format("unknown joint '{}'", name));
     if (lola::isLegJoint(*joint)) {
       m.fail(fmt::format(
-          "{} is a leg joint: the stand's legs come from the stand numbers in nao_v6.yaml", name));
+          "{} is a leg joint: the legs come from leg IK (the stand numbers in nao_v6.yaml, the "
+          "sit's crouch)",
+          name));
     }
   }
   JointAngles q{};
@@ -81,8 +84,18 @@ MotionConfig loadMotionConfig(const std::filesystem::path& dir) {
   c.stand.stiffness = groupStiffness(stand.child("stiffness"));
 
   const YamlNode sit = root.child("sit");
-  c.sit.postureRad = sit.jointMap("posture_rad");
-  checkPosture(sit, "posture_rad", c.sit.postureRad, c.limits);
+  const JointAngles sitUpper = upperBody(sit, "upper_body_rad");
+  checkPosture(sit, "upper_body_rad", sitUpper, c.limits);
+  const YamlNode crouch = sit.child("crouch");
+  c.sit.crouch.hipHeightM =
+      crouch.number("hip_height_m", c.model.footHeightM, c.model.stand.hipHeightM);
+  c.sit.crouch.feetApartM = c.model.stand.feetApartM;
+  c.sit.crouch.torsoPitchRad = crouch.number("torso_pitch_rad", -0.5, 1.0);
+  c.sit.crouch.comForwardM = crouch.number("com_forward_m", -0.05, 0.05);
+  const int waypoints = static_cast<int>(sit.number("waypoints", 1, 50));
+  c.sit.waypointsRad = sitDownWaypoints(c.model, c.limits, c.stand.postureRad, sitUpper,
+                                        c.sit.crouch, waypoints, "motion.yaml: sit.crouch");
+  c.sit.postureRad = c.sit.waypointsRad.back();
   c.sit.durationS = sit.number("duration_s", 0.5, 30.0);
   c.sit.stiffnessReleaseS = sit.number("stiffness_release_s", 0.05, 10.0);
 

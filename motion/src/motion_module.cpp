@@ -87,8 +87,8 @@ void MotionModule::startSitDown() {
   JointStiffness stiffTo = config_.stand.stiffness;
   for (std::size_t i = 0; i < lola::kJointCount; ++i)
     stiffTo[i] = std::max(stiffTo[i], stiffFrom[i]);
-  motion_.start(position_, s.postureRad, s.durationS, stiffFrom, stiffTo,
-                config_.stand.stiffnessRampS, config_.limits, config_.safety.speedFraction);
+  sitPath_.start(position_, s.waypointsRad, s.durationS, stiffFrom, stiffTo,
+                 config_.stand.stiffnessRampS, config_.limits, config_.safety.speedFraction);
   state_ = State::SittingDown;
 }
 
@@ -115,9 +115,9 @@ void MotionModule::advance() {
       }
       break;
     case State::SittingDown:
-      motion_.step(position_, stiffness_);
-      if (motion_.done()) {
-        // Seated: let go of the stiffness where the robot is.
+      sitPath_.step(position_, stiffness_);
+      if (sitPath_.done()) {
+        // Crouched: let go of the stiffness where the robot is.
         const JointStiffness zero{};
         motion_.start(position_, position_, 0.0, stiffness_, zero, config_.sit.stiffnessReleaseS,
                       config_.limits, config_.safety.speedFraction);

@@ -3,7 +3,8 @@
 // 12 ms frame per reply: the same result on a busy machine). The robot must not fall and the
 // ball must roll within ±3° of the planned θ (the paper's real robot: 19.07° ± 1.16° against
 // 19.36°). fakelola stops after 900 frames (10.8 s: the kick, the ball's roll, standing), before
-// any sit-down; naokick is then stopped with SIGTERM.
+// any sit-down; naokick is then stopped with SIGTERM. A second test stands and sits without a
+// kick.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -51,6 +52,36 @@ TEST(SimKick, TableTwoStaysUpAndRollsTheBallAlongTheta) {
   EXPECT_GT(out["ball"]["speed_mps"].get<double>(), 0.1);
   const auto rep = readJsonFile(dir / "fake.json");
   EXPECT_EQ(rep["missed_cycles"].get<int>(), 0) << "lockstep waits for every reply";
+}
+
+// The whole life of the module without a kick: stand on the chest press, then (--once) sit down
+// through the crouch and ramp the stiffness to 0. The physics body must stay on its feet
+// throughout: a straight joint-space move to the real robot's sitting pose tipped it over
+// forward (5.5 s, docs/physics.md). What the limp body does after naokick has gone is not
+// simulated: fakelola steps the physics only while a client answers.
+TEST(SimSitDown, StandThenSitStaysOnItsFeet) {
+  const fs::path dir = scratchDir("sim-sit");
+  const fs::path sock = dir / "lola.sock";
+  ChildProcess fake({NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball",
+                     "1.0,0", "--press-chest-at", "50", "--frames", "1500", "--exit-on-disconnect",
+                     "--outcome", (dir / "outcome.json").string(), "--config", NAOKICK_CONFIG_DIR},
+                    (dir / "fake.txt").string());
+  ASSERT_TRUE(waitForSocket(sock, 10s)) << readText(dir / "fake.txt");
+  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--once", "--no-realtime", "--report",
+                    (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
+                   (dir / "nao.txt").string());
+  const auto naoExit = nao.waitFor(100s);
+  ASSERT_TRUE(naoExit.has_value()) << "naokick did not stand, sit and finish";
+  EXPECT_EQ(*naoExit, 0) << readText(dir / "nao.txt");
+  ASSERT_TRUE(fake.waitFor(20s).has_value()) << readText(dir / "fake.txt");
+
+  const auto out = readJsonFile(dir / "outcome.json");
+  const auto nrep = readJsonFile(dir / "nao.json");
+  std::cout << "outcome: " << out.dump() << "\n";
+  EXPECT_EQ(nrep["final_state"].get<std::string>(), "done") << nrep.dump();
+  EXPECT_TRUE(out["released"].get<bool>());
+  EXPECT_FALSE(out["fell"].get<bool>()) << "fell at " << out["fell_at_s"];
+  EXPECT_LT(out["max_tilt_deg"].get<double>(), 25.0) << "the crouch leans the torso 17 deg";
 }
 
 }  // namespace

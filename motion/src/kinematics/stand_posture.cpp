@@ -31,7 +31,14 @@ JointAngles armsHangingUpperBody(const config::JointLimits& limits) {
 
 JointAngles standPosture(const RobotModel& m, const config::JointLimits& limits,
                          const JointAngles& upperBodyRad) {
-  const StandNumbers& st = m.stand;
+  return postureWithComOverFeet(
+      m, limits, upperBodyRad, m.stand,
+      fmt::format("nao_v6.yaml: stand: hip_height_m {}", m.stand.hipHeightM));
+}
+
+JointAngles postureWithComOverFeet(const RobotModel& m, const config::JointLimits& limits,
+                                   const JointAngles& upperBodyRad, const StandNumbers& st,
+                                   const std::string& where) {
   // The soles in {R}: flat, yaw 0, feetApartM apart. The torso in {R}: pitched, the hips at
   // hipHeightM, shifted forward by torsoXM (searched).
   Eigen::Isometry3d soleInRobot[2] = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
@@ -53,9 +60,8 @@ JointAngles standPosture(const RobotModel& m, const config::JointLimits& limits,
       const LegIkResult& bad = legs.supportLeg.reachable() ? legs.otherLeg : legs.supportLeg;
       const Side badSide = legs.supportLeg.reachable() ? Side::Right : Side::Left;
       throw config::ConfigError(
-          fmt::format("nao_v6.yaml: stand: hip_height_m {} with the torso {:.4f} m forward is "
-                      "not reachable: {}",
-                      st.hipHeightM, torsoXM, describe(bad, badSide)));
+          fmt::format("{} with the torso {:.4f} m forward is not reachable: {}", where, torsoXM,
+                      describe(bad, badSide)));
     }
     legs.writeTo(q);
     const double errorM = comInRobotFrame(m, q).x() - comTargetXM;
@@ -63,7 +69,7 @@ JointAngles standPosture(const RobotModel& m, const config::JointLimits& limits,
     torsoXM -=
         errorM;  // the torso carries most of the mass: a contraction, converges in a few steps
   }
-  throw config::ConfigError("nao_v6.yaml: stand: the CoM search did not converge");
+  throw config::ConfigError(where + ": the CoM search did not converge");
 }
 
 JointAngles standPosture(const RobotModel& m, const config::JointLimits& limits) {

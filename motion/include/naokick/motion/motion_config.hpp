@@ -3,6 +3,7 @@
 // before the module ever sets a stiffness.
 
 #include <filesystem>
+#include <vector>
 
 #include "naokick/config/joint_limits.hpp"
 #include "naokick/lola/joints.hpp"
@@ -21,7 +22,9 @@ struct StandConfig {
 };
 
 struct SitConfig {
-  JointAngles postureRad;
+  JointAngles postureRad;                 // the crouch: the last waypoint
+  std::vector<JointAngles> waypointsRad;  // the path down, each CoM over the feet (sit_down_path)
+  kinematics::StandNumbers crouch;        // hip height, torso pitch, CoM offset of the crouch
   double durationS = 3.0;
   double stiffnessReleaseS = 0.5;
 };

@@ -15,6 +15,7 @@
 
 #include "naokick/lola/frames.hpp"
 #include "naokick/motion/joint_motion.hpp"
+#include "naokick/motion/joint_path.hpp"
 #include "naokick/motion/joint_trajectory.hpp"
 #include "naokick/motion/motion_config.hpp"
 #include "naokick/motion/safety_filter.hpp"
@@ -80,6 +81,7 @@ class MotionModule {
   SafetyFilter safety_;
   StanceBalance balance_;
   JointMotion motion_;
+  JointPath sitPath_;  // the sit-down, through config.sit.waypointsRad
   State state_ = State::Limp;
   lola::ActuatorFrame command_;
   JointAngles position_;      // the motion's pose this tick, before the safety filter

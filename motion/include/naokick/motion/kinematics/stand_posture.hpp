@@ -1,6 +1,8 @@
 #pragma once
 // The stand posture, computed by leg IK from the readable stand numbers in nao_v6.yaml.
 
+#include <string>
+
 #include "naokick/config/joint_limits.hpp"
 #include "naokick/motion/kinematics/forward_kinematics.hpp"
 #include "naokick/motion/kinematics/robot_model.hpp"
@@ -20,6 +22,14 @@ JointAngles armsHangingUpperBody(const config::JointLimits& limits);
 /// (a short fixed-point search on the torso offset, each step closed-form IK).
 JointAngles standPosture(const RobotModel& model, const config::JointLimits& limits,
                          const JointAngles& upperBodyRad);
+
+/// The same for any StandNumbers (the sit-down's crouch poses): hips `n.hipHeightM` above the
+/// ground, torso pitched by `n.torsoPitchRad`, CoM `n.comForwardM` ahead of the centre of the
+/// feet. `where` names the numbers' source in the ConfigError thrown if they are unreachable
+/// (e.g. "motion.yaml: sit: crouch_hip_height_m 0.15"). Not real-time safe.
+JointAngles postureWithComOverFeet(const RobotModel& model, const config::JointLimits& limits,
+                                   const JointAngles& upperBodyRad, const StandNumbers& n,
+                                   const std::string& where);
 
 /// standPosture with armsHangingUpperBody(limits). Not real-time safe.
 JointAngles standPosture(const RobotModel& model, const config::JointLimits& limits);

@@ -1,0 +1,114 @@
+// The sit-down goes down a crouch whose every waypoint holds the CoM over the feet, through a
+// path that keeps each joint within its speed and ends exactly on the crouch.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "motion_fixture.hpp"
+#include "naokick/config/config_error.hpp"
+#include "naokick/motion/joint_motion.hpp"
+#include "naokick/motion/joint_path.hpp"
+#include "naokick/motion/kinematics/center_of_mass.hpp"
+#include "naokick/motion/kinematics/forward_kinematics.hpp"
+#include "naokick/motion/sit_down_path.hpp"
+#include "temp_config_dir.hpp"
+
+namespace naokick::motion {
+namespace {
+
+using kinematics::Side;
+
+// The CoM's ground point against the centre of the feet, in {R} (soles flat at the stand).
+Eigen::Vector2d comOffFeetCentreM(const MotionConfig& c, const JointAngles& q) {
+  const Eigen::Vector3d com = kinematics::comInRobotFrame(c.model, q);
+  const Eigen::Vector2d centre(c.model.sole.centreInSoleM(Side::Left).x(), 0.0);
+  return com.head<2>() - centre;
+}
+
+TEST(SitDownPath, EveryWaypointHoldsTheCoMOverTheFeetWithTheSolesFlatAndGoesDown) {
+  const MotionConfig& c = test::realConfig();
+  ASSERT_EQ(c.sit.waypointsRad.size(), 10U);
+  EXPECT_EQ(c.sit.postureRad, c.sit.waypointsRad.back());
+  double lastKnee = c.stand.postureRad[lola::Joint::LKneePitch];
+  for (const JointAngles& q : c.sit.waypointsRad) {
+    const Eigen::Vector2d off = comOffFeetCentreM(c, q);
+    EXPECT_LT(std::abs(off.x()), 1e-6) << "the search holds x";
+    EXPECT_LT(std::abs(off.y()), 0.001) << "the sit's arms are not quite mirrored";
+    for (const Side side : {Side::Left, Side::Right}) {
+      const Eigen::Isometry3d sole =
+          kinematics::soleInTorso(c.model, side, kinematics::legAngles(q, side));
+      // Flat soles: the sole's z axis is the torso's z turned by the torso pitch alone.
+      EXPECT_NEAR(sole.linear()(1, 2), 0.0, 1e-6);
+    }
+    EXPECT_GT(q[lola::Joint::LKneePitch], lastKnee) << "each waypoint lower than the last";
+    lastKnee = q[lola::Joint::LKneePitch];
+    for (std::size_t i = 0; i < lola::kJointCount; ++i)
+      EXPECT_TRUE(c.limits[i].contains(q[i])) << lola::kJointNames[i];
+  }
+  EXPECT_NEAR(c.sit.postureRad[lola::Joint::LShoulderPitch], 0.544528, 1e-9) << "the sit's arms";
+}
+
+TEST(SitDownPath, ACrouchTheLegsCannotReachIsNamed) {
+  test::TempConfigDir dir;
+  dir.replace("motion.yaml", "hip_height_m: 0.160", "hip_height_m: 0.080");
+  try {
+    loadMotionConfig(dir.path());
+    FAIL() << "an unreachable crouch was accepted";
+  } catch (const config::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("motion.yaml: sit.crouch (waypoint"), std::string::npos) << what;
+    EXPECT_NE(what.find("is not reachable"), std::string::npos) << what;
+  }
+}
+
+TEST(JointPath, EndsOnTheLastWaypointWithinEveryJointSpeedAndStartsAtRest) {
+  const MotionConfig& c = test::realConfig();
+  JointPath path;
+  const JointStiffness one = [] {
+    JointStiffness s;
+    s.fill(1.0);
+    return s;
+  }();
+  path.start(c.stand.postureRad, c.sit.waypointsRad, 0.5, one, one, 0.0, c.limits, 0.9);
+  JointAngles q = c.stand.postureRad;
+  JointAngles last = q;
+  JointStiffness s{};
+  int steps = 0;
+  double firstStepMax = 0.0;
+  while (!path.done()) {
+    path.step(q, s);
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      const double speed = std::abs(q[i] - last[i]) / kCycleS;
+      EXPECT_LE(speed, 0.9 * c.limits[i].speedRadPerS + 1e-9) << lola::kJointNames[i];
+      if (steps == 0) firstStepMax = std::max(firstStepMax, std::abs(q[i] - last[i]));
+    }
+    last = q;
+    ASSERT_LT(++steps, 10000);
+  }
+  EXPECT_GE(path.durationS(), 0.5);
+  EXPECT_LT(firstStepMax, 1e-3) << "minimum jerk: at rest at the start (full speed: 0.05)";
+  for (std::size_t i = 0; i < lola::kJointCount; ++i)
+    EXPECT_DOUBLE_EQ(q[i], c.sit.postureRad[i]) << lola::kJointNames[i];
+}
+
+TEST(JointPath, OneWaypointIsTheMinimumJerkMove) {
+  const MotionConfig& c = test::realConfig();
+  JointStiffness zero{};
+  JointPath path;
+  JointMotion move;
+  const std::array<JointAngles, 1> to{c.sit.postureRad};
+  path.start(c.stand.postureRad, to, 2.0, zero, zero, 0.0, c.limits, 0.9);
+  move.start(c.stand.postureRad, c.sit.postureRad, 2.0, zero, zero, 0.0, c.limits, 0.9);
+  EXPECT_DOUBLE_EQ(path.durationS(), move.durationS());
+  JointAngles a{}, b{};
+  JointStiffness sa{}, sb{};
+  while (!move.done()) {
+    path.step(a, sa);
+    move.step(b, sb);
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) ASSERT_NEAR(a[i], b[i], 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace naokick::motion
