@@ -226,18 +226,21 @@ add_test(NAME sim.table2_kick COMMAND integration_sim_kick --gtest_filter=SimKic
 add_test(NAME sim.stand_sit COMMAND integration_sim_kick --gtest_filter=SimSitDown.*)
 set_tests_properties(sim.table2_kick sim.stand_sit PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
-# naokick-tool experiment (docs/experiments.md): its pure parts — placement draws, the floor
-# through the foot's curvature, judging a trial, aggregating trials — and one kick end to end.
+# naokick-tool experiment (docs/experiments.md): its pure parts (placement draws, the floor
+# through the foot's curvature, judging a trial, aggregating trials), the --dms estimate of a
+# rendered frame, and one kick end to end.
 set(NAOKICK_EXPERIMENT_SOURCES
   ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_stats.cpp
   ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_trial.cpp
+  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_dms.cpp
   ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_sweep.cpp
   ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_report.cpp
   ${CMAKE_SOURCE_DIR}/tools/naokick_tool/jitter_process.cpp
 )
-add_executable(experiment_unit_tests unit/test_experiment_stats.cpp ${NAOKICK_EXPERIMENT_SOURCES})
+add_executable(experiment_unit_tests unit/test_experiment_stats.cpp unit/test_experiment_dms.cpp
+  ${NAOKICK_EXPERIMENT_SOURCES})
 target_include_directories(experiment_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/naokick_tool)
-target_link_libraries(experiment_unit_tests PRIVATE naokick::kick naokick::fakelola GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(experiment_unit_tests PRIVATE naokick::kick naokick::fakelola naokick::vision GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(experiment_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(experiment_unit_tests)
 

@@ -20,6 +20,7 @@ add_executable(naokick-tool
   naokick_tool/plot_canvas.cpp
   naokick_tool/experiment_stats.cpp
   naokick_tool/experiment_trial.cpp
+  naokick_tool/experiment_dms.cpp
   naokick_tool/experiment_sweep.cpp
   naokick_tool/experiment_report.cpp
   naokick_tool/experiment_plot.cpp

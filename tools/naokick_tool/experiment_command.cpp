@@ -11,6 +11,7 @@
 #include <memory>
 #include <numbers>
 
+#include "experiment_dms.hpp"
 #include "experiment_plot.hpp"
 #include "experiment_report.hpp"
 #include "experiment_stats.hpp"
@@ -48,6 +49,7 @@ struct ExperimentOptions {
   std::string sweep;
   bool sitDown = false;
   int frames = 0;  // 0: 900, or 3000 with --sit-down
+  bool dms = false;
 };
 
 /// The options checked and resolved: the programs, the config, the kick geometry.
@@ -57,6 +59,7 @@ struct Resolved {
   std::string naokick;
   std::string configDir;
   kick::KickConfig kick;
+  std::unique_ptr<DmsBallEstimator> dms;  // with --dms
 };
 
 std::string program(const std::string& given, const char* name, const char* option) {
@@ -72,6 +75,41 @@ void writeJson(const fs::path& path, const nlohmann::json& j) {
   std::ofstream out(path);
   out << j.dump(2) << "\n";
   if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
+}
+
+/// The floor from what is known so far: ρ from the first plan; σ the placement's, or with --dms
+/// the measured spread of the DMS error across K (the ball's offset from the plan then).
+void updateFloor(ExperimentSetup& e, const ExperimentSummary& s) {
+  e.floorSigmaM = e.dms ? s.dmsLateralStdM : e.placementSigmaM;
+  e.floorStdDeg = floorStdDeg(e.floorSigmaM, e.ballRadiusM, e.rhoM);
+}
+
+/// One trial; with --dms naokick is given the DMS's estimate of the placed ball from a rendered
+/// frame (kept as dms-bottom.png), and a ball the DMS does not place fails the trial unrun.
+TrialRecord runOneTrial(const Resolved& r, TrialSpec spec) {
+  if (!r.dms) return runTrial(spec);
+  fs::create_directories(spec.dir);
+  const DmsEstimate estimate =
+      r.dms->estimate(spec.placedBallM(), dmsFrameSeed(r.o->seed, spec.index));
+  writeDmsFramePng(estimate, (fs::path(spec.dir) / "dms-bottom.png").string());
+  if (!estimate.ok()) return notRunTrial(spec, estimate.reason, estimate.message);
+  spec.dmsBallM = estimate.ballM;
+  return runTrial(spec);
+}
+
+/// The trial's progress line: its reason, and what it measured.
+std::string progressLine(const ExperimentSetup& e, int kicks, const TrialRecord& t) {
+  const std::string dms = t.dmsErrorM.allFinite()
+                              ? fmt::format(", dms error {:+.1f},{:+.1f} mm", t.dmsErrorM.x() * 1e3,
+                                            t.dmsErrorM.y() * 1e3)
+                              : std::string();
+  return fmt::format(
+      "[{}] trial {}/{}: {}{}{}\n", e.setting.name, t.index, kicks, t.reason,
+      std::isfinite(t.directionDeg)
+          ? fmt::format(", direction {:.2f} deg (theta {:.2f}), {:.2f} m/s{}", t.directionDeg,
+                        e.thetaDeg, t.speedMps, t.fell ? ", fell" : "")
+          : (t.message.empty() ? std::string() : " (" + t.message + ")"),
+      dms);
 }
 
 struct SettingRun {
@@ -96,7 +134,11 @@ SettingRun runSetting(const Resolved& r, const ExperimentSetting& setting, const
                                   {setting.targetM.x(), setting.targetM.y(), r_B}) *
                180.0 / std::numbers::pi;
   e.ballRadiusM = r_B;
-  e.floorStdDeg = floorStdDeg(o.placementSigmaM, r_B, kExperimentNaN);
+  e.dms = r.dms != nullptr;
+  if (r.dms) {
+    e.dmsHeadYawDeg = r.dms->head().yawRad * 180.0 / std::numbers::pi;
+    e.dmsHeadPitchDeg = r.dms->head().pitchRad * 180.0 / std::numbers::pi;
+  }
   e.outDir = fs::absolute(dir).string();
   e.configDir = r.configDir;
   e.fakelola = r.fakelola;
@@ -106,6 +148,7 @@ SettingRun runSetting(const Resolved& r, const ExperimentSetting& setting, const
       drawPlacementErrors(static_cast<std::size_t>(o.kicks), o.placementSigmaM, o.seed);
   std::vector<TrialRecord> trials;
   ExperimentSummary summary;
+  updateFloor(e, summary);
   nlohmann::json j;
   for (int i = 1; i <= o.kicks; ++i) {
     TrialSpec spec;
@@ -120,26 +163,22 @@ SettingRun runSetting(const Resolved& r, const ExperimentSetting& setting, const
     spec.configDir = r.configDir;
     spec.sitDown = e.sitDown;
     spec.frames = e.frames;
-    const TrialRecord& t = trials.emplace_back(runTrial(spec));
+    const TrialRecord& t = trials.emplace_back(runOneTrial(r, spec));
     if (e.leg.empty() && t.footContactInSoleM.allFinite() &&
         (t.leg == "left" || t.leg == "right")) {
       // The plan is the same in every trial (the nominal ball): ρ from the first that has one.
+      // With --dms each trial plans for its own estimate; the first's ρ stands for all.
       e.leg = t.leg;
       e.footContactInSoleM = t.footContactInSoleM;
       e.rhoM = contourRadiusOfCurvature(r.kick.contour,
                                         t.leg == "left" ? kick::Side::Left : kick::Side::Right,
                                         t.footContactInSoleM.y());
-      e.floorStdDeg = floorStdDeg(o.placementSigmaM, r_B, e.rhoM);
     }
     summary = summarize(trials, e.thetaDeg);
+    updateFloor(e, summary);
     j = experimentJson(e, summary, trials, i == o.kicks);
     writeJson(dir / "experiment.json", j);  // after every trial: a stopped run keeps its trials
-    std::cerr << fmt::format(
-        "[{}] trial {}/{}: {}{}\n", setting.name, i, o.kicks, t.reason,
-        std::isfinite(t.directionDeg)
-            ? fmt::format(", direction {:.2f} deg (theta {:.2f}), {:.2f} m/s{}", t.directionDeg,
-                          e.thetaDeg, t.speedMps, t.fell ? ", fell" : "")
-            : (t.message.empty() ? std::string() : " (" + t.message + ")"));
+    std::cerr << progressLine(e, o.kicks, t);
   }
   writeDirectionPlot(e, summary, trials, plotPath);
   j["files"] = {{"json", (fs::absolute(dir) / "experiment.json").string()},
@@ -162,6 +201,7 @@ int runExperimentCommand(const ExperimentOptions& o) {
   r.naokick = program(o.naokick, "naokick", "--naokick");
   r.configDir = fs::absolute(o.configDir).string();
   r.kick = kick::loadKickConfig(fs::path(r.configDir) / "kick.yaml");  // ConfigError: exit 2
+  if (o.dms) r.dms = std::make_unique<DmsBallEstimator>(r.configDir);  // ConfigError: exit 2
 
   if (o.sweep.empty()) {
     const std::vector<double> b = parseNumberList(o.ball, 2, "--ball (x,y in m, {R})");
@@ -249,6 +289,10 @@ void addExperimentCommand(CLI::App& app, std::function<int()>& run) {
                 "after --frames (the sit-down tips the physics body over: docs/physics.md)");
   cmd->add_option("--frames", o->frames,
                   "fakelola's frames a trial (default 900; 3000 with --sit-down)");
+  cmd->add_flag("--dms", o->dms,
+                "plan each kick for the ball the DMS places in a rendered bottom camera frame of "
+                "the placed ball (detector + DMS networks as naokick --auto), not for the nominal "
+                "ball; the target is still given");
   cmd->add_flag("--json", o->json, "print experiment.json (sweep.json with --sweep)");
   cmd->add_option("--out", o->out, "output folder (default build/experiment/NAME)");
   cmd->add_option("--name", o->name,

@@ -12,6 +12,12 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 
 nlohmann::json xy(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
 
+/// [x, y], or null unless both are numbers.
+nlohmann::json xyOrNull(const Eigen::Vector2d& v) {
+  if (!v.allFinite()) return nullptr;
+  return xy(v);
+}
+
 nlohmann::json xyz(const Eigen::Vector3d& v) {
   if (!v.allFinite()) return nullptr;
   return {v.x(), v.y(), v.z()};
@@ -28,6 +34,28 @@ std::string fixed(double v, int digits, const char* unit = "") {
   return fmt::format("{:.{}f}{}", v, digits, unit);
 }
 
+/// Element i of a JSON [x, y] (null: NaN).
+double at(const nlohmann::json& j, const char* key, std::size_t i) {
+  if (!j.contains(key) || !j[key].is_array() || j[key].size() <= i || !j[key][i].is_number())
+    return kExperimentNaN;
+  return j[key][i].get<double>();
+}
+
+bool withDms(const nlohmann::json& experiment) {
+  return experiment.contains("dms") && experiment["dms"].is_boolean() &&
+         experiment["dms"].get<bool>();
+}
+
+/// "+0.12 ± 0.34 / -0.56 ± 0.78" (x / y, mm) of an experiment's DMS error.
+std::string dmsErrorText(const nlohmann::json& j) {
+  const auto axis = [&j](std::size_t i) {
+    const double m = at(j, "dms_error_mean_mm", i);
+    return (std::isfinite(m) ? fmt::format("{:+.2f}", m) : std::string("–")) + " ± " +
+           fixed(at(j, "dms_error_std_mm", i), 2);
+  };
+  return axis(0) + " / " + axis(1);
+}
+
 }  // namespace
 
 nlohmann::json trialJson(const TrialRecord& t) {
@@ -39,6 +67,8 @@ nlohmann::json trialJson(const TrialRecord& t) {
       {"dy_m", t.placementErrorM.y()},
       {"lateral_m", t.lateralM},
       {"ball_placed", xy(t.ballPlacedM)},
+      {"dms_ball_m", xyOrNull(t.dmsBallM)},
+      {"dms_error_m", xyOrNull(t.dmsErrorM)},
       {"accepted", t.accepted},
       {"plan_theta_deg", num(t.planThetaDeg)},
       {"kicked", t.kicked},
@@ -81,6 +111,7 @@ nlohmann::json experimentJson(const ExperimentSetup& e, const ExperimentSummary&
       {"mean_error_deg",
        num(std::isfinite(s.meanDeg) ? wrapDeg(s.meanDeg - e.thetaDeg) : kExperimentNaN)},
       {"floor_std_deg", num(e.floorStdDeg)},
+      {"floor_sigma_m", num(e.floorSigmaM)},
       {"lateral_slope_deg_per_mm", num(s.lateralSlopeDegPerM / 1000.0)},
       {"floor_slope_deg_per_mm", num(180.0 / std::numbers::pi / (e.ballRadiusM + e.rhoM) / 1000.0)},
       {"rho_m", num(e.rhoM)},
@@ -92,6 +123,11 @@ nlohmann::json experimentJson(const ExperimentSetup& e, const ExperimentSummary&
       {"ball_distance_m", num(s.ballDistanceM)},
       {"failures", failures},
       {"placement_sigma_m", e.placementSigmaM},
+      {"dms", e.dms},
+      {"dms_head_deg", e.dms ? nlohmann::json{e.dmsHeadYawDeg, e.dmsHeadPitchDeg} : nullptr},
+      {"dms_estimates", s.dmsEstimates},
+      {"dms_error_mean_mm", xyOrNull(s.dmsErrorMeanM * 1e3)},
+      {"dms_error_std_mm", xyOrNull(s.dmsErrorStdM * 1e3)},
       {"ending", e.sitDown ? "sit-down" : "stop-before-sit-down"},
       {"frames", e.frames},
       {"seed", e.seed},
@@ -119,19 +155,28 @@ std::string experimentText(const nlohmann::json& j) {
                    j["ok"].get<int>(), j["kicked"].get<int>(), j["falls"].get<int>(),
                    failures.empty() ? "" : "; failed: " + failures);
   t += fmt::format(
-      "  direction: mean {} deg ({} from theta), std {} deg; floor {} deg (sigma {:.1f} mm, rho "
+      "  direction: mean {} deg ({} from theta), std {} deg; floor {} deg (sigma {} mm{}, rho "
       "{} mm, r_B {} mm)\n",
       fixed(get(j, "mean_deg"), 2), fixed(get(j, "mean_error_deg"), 2, ""),
       fixed(get(j, "std_deg"), 2), fixed(get(j, "floor_std_deg"), 2),
-      j["placement_sigma_m"].get<double>() * 1e3, fixed(get(j, "rho_m") * 1e3, 1),
+      fixed(get(j, "floor_sigma_m") * 1e3, withDms(j) ? 2 : 1),
+      withDms(j) ? ": the DMS error across K" : "", fixed(get(j, "rho_m") * 1e3, 1),
       fixed(get(j, "ball_radius_m") * 1e3, 1));
+  if (withDms(j)) {
+    t += fmt::format(
+        "  dms: naokick planned for the ball the DMS placed in a rendered bottom camera frame "
+        "(head yaw {} deg, pitch {} deg; the target is given), {}/{} estimated; error (estimate "
+        "- placed) x / y: {} mm (mean ± std)\n",
+        fixed(at(j, "dms_head_deg", 0), 1), fixed(at(j, "dms_head_deg", 1), 1),
+        j["dms_estimates"].get<int>(), kicks, dmsErrorText(j));
+  }
   t += fmt::format("  success {}/{} ({} %) within ±{:.1f} deg; ball speed {} m/s, distance {} m\n",
                    j["successes"].get<int>(), kicks, fixed(get(j, "success_rate") * 100.0, 0),
                    kSuccessToleranceDeg, fixed(get(j, "ball_speed_mps"), 2),
                    fixed(get(j, "ball_distance_m"), 2));
   t += fmt::format(
-      "  direction per mm of placement error across K: {} deg measured, {} deg by the floor's "
-      "model\n",
+      "  direction per mm of {} across K: {} deg measured, {} deg by the floor's model\n",
+      withDms(j) ? "the DMS error" : "placement error",
       fixed(get(j, "lateral_slope_deg_per_mm"), 2), fixed(get(j, "floor_slope_deg_per_mm"), 2));
   t += fmt::format("  ending: {} ({} fakelola frames a trial)\n",
                    j["ending"].get<std::string>() == "sit-down"
@@ -140,10 +185,15 @@ std::string experimentText(const nlohmann::json& j) {
                    j["frames"].get<int>());
   for (const auto& tr : j["trials"]) {
     const double dir = get(tr, "direction_deg");
+    const double dmsX = at(tr, "dms_error_m", 0);
+    const std::string dms =
+        std::isfinite(dmsX)
+            ? fmt::format(" (dms {:+.1f},{:+.1f} mm)", dmsX * 1e3, at(tr, "dms_error_m", 1) * 1e3)
+            : std::string();
     t += fmt::format(
-        "  trial {:>3}: dx {:+5.1f} mm dy {:+5.1f} mm -> {:>7} deg ({:>6}), {} m/s, {} m, tilt "
+        "  trial {:>3}: dx {:+5.1f} mm dy {:+5.1f} mm{} -> {:>7} deg ({:>6}), {} m/s, {} m, tilt "
         "{} deg{}  {}{}\n",
-        tr["index"].get<int>(), tr["dx_m"].get<double>() * 1e3, tr["dy_m"].get<double>() * 1e3,
+        tr["index"].get<int>(), tr["dx_m"].get<double>() * 1e3, tr["dy_m"].get<double>() * 1e3, dms,
         fixed(dir, 2),
         std::isfinite(dir) && std::isfinite(theta) ? fmt::format("{:+.2f}", wrapDeg(dir - theta))
                                                    : std::string("–"),
@@ -166,25 +216,31 @@ nlohmann::json sweepJson(const std::string& sweep, const std::vector<nlohmann::j
 
 std::string sweepMarkdown(const std::string& sweep,
                           const std::vector<nlohmann::json>& experiments) {
+  const bool dms = !experiments.empty() && withDms(experiments.front());
   std::string t = fmt::format(
-      "# naokick-tool experiment --sweep {} ({})\n\n"
-      "| setting | θ (°) | mean (°) | std (°) | floor (°) | success | speed (m/s) | falls |\n"
-      "|---|---|---|---|---|---|---|---|\n",
-      sweep, kSimulatedNote);
+      "# naokick-tool experiment --sweep {} ({}{})\n\n"
+      "| setting | θ (°) | mean (°) | std (°) | floor (°) | success | speed (m/s) | falls |{}\n"
+      "|---|---|---|---|---|---|---|---|{}\n",
+      sweep, kSimulatedNote, dms ? "; the ball planned from the DMS" : "",
+      dms ? " DMS error x / y (mm) |" : "", dms ? "---|" : "");
   for (const auto& e : experiments) {
     t += fmt::format(
-        "| {} | {} | {} | {} | {} | {}/{} | {} | {}/{} |\n", e["label"].get<std::string>(),
+        "| {} | {} | {} | {} | {} | {}/{} | {} | {}/{} |{}\n", e["label"].get<std::string>(),
         fixed(get(e, "theta_deg"), 2), fixed(get(e, "mean_deg"), 2), fixed(get(e, "std_deg"), 2),
         fixed(get(e, "floor_std_deg"), 2), e["successes"].get<int>(), e["trials_run"].get<int>(),
-        fixed(get(e, "ball_speed_mps"), 2), e["falls"].get<int>(), e["trials_run"].get<int>());
+        fixed(get(e, "ball_speed_mps"), 2), e["falls"].get<int>(), e["trials_run"].get<int>(),
+        dms ? " " + dmsErrorText(e) + " |" : "");
   }
   if (!experiments.empty()) {
     const auto& e = experiments.front();
     t += fmt::format(
         "\n{} kicks a setting, placement sigma {:.1f} mm (seed {}); success: within ±{:.1f}° of "
-        "θ, failed trials counted as misses; floor: sigma·(180/π)/(r_B + ρ).\n",
+        "θ, failed trials counted as misses; floor: sigma·(180/π)/(r_B + ρ){}.\n",
         e["kicks"].get<int>(), e["placement_sigma_m"].get<double>() * 1e3,
-        e["seed"].get<std::uint64_t>(), kSuccessToleranceDeg);
+        e["seed"].get<std::uint64_t>(), kSuccessToleranceDeg,
+        dms ? ", sigma the measured std of the DMS error across K; DMS error: estimate − placed "
+              "ball, mean ± std; the target is given, not estimated"
+            : "");
   }
   return t;
 }

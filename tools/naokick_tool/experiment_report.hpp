@@ -27,7 +27,14 @@ struct ExperimentSetup {
   std::string leg;
   Eigen::Vector3d footContactInSoleM = Eigen::Vector3d::Constant(kExperimentNaN);
   double rhoM = kExperimentNaN;
+  // The σ the floor is computed from: the placement's, or with --dms the measured std of the
+  // ball's offset from the planned spot across K (the DMS error's).
+  double floorSigmaM = kExperimentNaN;
   double floorStdDeg = kExperimentNaN;
+  // --dms: naokick plans for the DMS's estimate from a rendered frame at this head pose.
+  bool dms = false;
+  double dmsHeadYawDeg = kExperimentNaN;
+  double dmsHeadPitchDeg = kExperimentNaN;
   bool sitDown = false;  // the trial's ending (experiment_trial.hpp)
   int frames = 900;
   std::string outDir;
@@ -49,7 +56,8 @@ std::string experimentText(const nlohmann::json& experiment);
 /// sweep.json: the sweep's settings, each its experiment.json without the trials.
 nlohmann::json sweepJson(const std::string& sweep, const std::vector<nlohmann::json>& experiments);
 
-/// | setting | θ | mean | std | floor | success | speed | falls |, one row per experiment.
+/// | setting | θ | mean | std | floor | success | speed | falls |, one row per experiment;
+/// with --dms also the DMS error's mean ± std in x and y.
 std::string sweepMarkdown(const std::string& sweep, const std::vector<nlohmann::json>& experiments);
 
 }  // namespace naokick::tool

@@ -14,6 +14,37 @@ double unitOpenBelow(std::mt19937_64& rng) {
   return (static_cast<double>(rng() >> 11) + 1.0) * 0x1.0p-53;
 }
 
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return kExperimentNaN;
+  double sum = 0.0;
+  for (const double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+/// Sample std (n − 1); NaN below two values.
+double sampleStd(const std::vector<double>& v) {
+  if (v.size() < 2) return kExperimentNaN;
+  const double m = mean(v);
+  double ss = 0.0;
+  for (const double x : v) ss += (x - m) * (x - m);
+  return std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+
+/// The DMS's part of the summary, over the trials with an estimate.
+void summarizeDms(const std::vector<TrialRecord>& trials, ExperimentSummary& s) {
+  std::vector<double> ex, ey, lateral;
+  for (const TrialRecord& t : trials) {
+    if (!t.dmsErrorM.allFinite()) continue;
+    ex.push_back(t.dmsErrorM.x());
+    ey.push_back(t.dmsErrorM.y());
+    lateral.push_back(t.lateralM);
+  }
+  s.dmsEstimates = static_cast<int>(ex.size());
+  s.dmsErrorMeanM = {mean(ex), mean(ey)};
+  s.dmsErrorStdM = {sampleStd(ex), sampleStd(ey)};
+  s.dmsLateralStdM = sampleStd(lateral);
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector2d> drawPlacementErrors(std::size_t n, double sigmaM, std::uint64_t seed) {
@@ -102,6 +133,7 @@ ExperimentSummary summarize(const std::vector<TrialRecord>& trials, double theta
   s.meanDeg = a.meanDeg;
   s.stdDeg = a.stdDeg;
   s.successRate = a.successRate;
+  summarizeDms(trials, s);
   return s;
 }
 

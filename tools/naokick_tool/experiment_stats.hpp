@@ -47,7 +47,12 @@ struct TrialRecord {
   int index = 0;  // 1-based
   Eigen::Vector2d placementErrorM = Eigen::Vector2d::Zero();
   Eigen::Vector2d ballPlacedM = Eigen::Vector2d::Zero();
+  // The ball's offset from the spot naokick planned for, across K (the placement error's part,
+  // or with --dms the DMS error's, reversed).
   double lateralM = 0.0;
+  // With --dms: the estimate naokick planned for and estimate − placed; NaN without one.
+  Eigen::Vector2d dmsBallM = Eigen::Vector2d::Constant(kExperimentNaN);
+  Eigen::Vector2d dmsErrorM = Eigen::Vector2d::Constant(kExperimentNaN);
   std::string reason = "not-run";
   std::string message;
   bool accepted = false;  // naokick planned it (kick.accepted)
@@ -86,6 +91,13 @@ struct ExperimentSummary {
   // (180/π)/(r_B + ρ) per metre.
   double lateralSlopeDegPerM = kExperimentNaN;
   std::map<std::string, int> failures;  // reason → count, "ok" left out
+  // With --dms, over every trial with an estimate (its kick's fate aside): the DMS error's
+  // mean and sample std per axis, and the sample std of the ball's offset from the plan
+  // across K (the floor's σ then).
+  int dmsEstimates = 0;
+  Eigen::Vector2d dmsErrorMeanM = Eigen::Vector2d::Constant(kExperimentNaN);
+  Eigen::Vector2d dmsErrorStdM = Eigen::Vector2d::Constant(kExperimentNaN);
+  double dmsLateralStdM = kExperimentNaN;
 };
 
 /// Direction statistics by fakelola::angleStats over every trial, a failed trial's direction

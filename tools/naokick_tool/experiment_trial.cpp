@@ -41,6 +41,21 @@ std::string stringOr(const nlohmann::json& j, const char* key, const std::string
   return j[key].get<std::string>();
 }
 
+/// What the spec alone says of a trial: the placement, the DMS's estimate, the folder.
+TrialRecord specRecord(const TrialSpec& spec) {
+  TrialRecord r;
+  r.index = spec.index;
+  r.placementErrorM = spec.placementErrorM;
+  r.ballPlacedM = spec.placedBallM();
+  r.lateralM = lateralOffsetM(spec.offsetFromPlanM(), spec.thetaDeg);
+  if (spec.dmsBallM) {
+    r.dmsBallM = *spec.dmsBallM;
+    r.dmsErrorM = *spec.dmsBallM - spec.placedBallM();
+  }
+  r.dir = spec.dir;
+  return r;
+}
+
 }  // namespace
 
 std::string trialSocketPath(const TrialSpec& spec) {
@@ -77,7 +92,7 @@ std::vector<std::string> naokickCommand(const TrialSpec& spec, const std::string
   std::vector<std::string> argv{spec.naokick,
                                 "--lola",
                                 socket,
-                                "--kick-ball=" + xy(spec.nominalBallM),
+                                "--kick-ball=" + xy(spec.plannedBallM()),
                                 "--kick-target=" + xy(spec.targetM),
                                 "--no-realtime",
                                 "--report",
@@ -88,17 +103,19 @@ std::vector<std::string> naokickCommand(const TrialSpec& spec, const std::string
   return argv;
 }
 
+TrialRecord notRunTrial(const TrialSpec& spec, std::string reason, std::string message) {
+  TrialRecord r = specRecord(spec);
+  r.reason = std::move(reason);
+  r.message = std::move(message);
+  return r;
+}
+
 TrialRecord judgeTrial(const TrialSpec& spec, const TrialRun& run, const nlohmann::json& outcome,
                        const nlohmann::json& report) {
-  TrialRecord r;
-  r.index = spec.index;
-  r.placementErrorM = spec.placementErrorM;
-  r.ballPlacedM = spec.placedBallM();
-  r.lateralM = lateralOffsetM(spec.placementErrorM, spec.thetaDeg);
+  TrialRecord r = specRecord(spec);
   r.naokickExit = run.naokickExit;
   r.fakelolaExit = run.fakelolaExit;
   r.durationS = run.durationS;
-  r.dir = spec.dir;
 
   // What the reports say, whatever else went wrong.
   const bool haveReport = report.is_object();

@@ -1,17 +1,19 @@
 #pragma once
 // naokick-tool experiment: one trial — fakelola --sim with the ball placed at the nominal spot
 // plus its placement error, naokick planning for the nominal spot (as in the paper: the planner
-// is given the ball, a person puts it there by hand), one kick, and the judgement of the two
-// programs' reports. Every program's output stays in the trial's folder.
+// is given the ball, a person puts it there by hand) or, with --dms, for the DMS's estimate of
+// the placed ball (experiment_dms.hpp), one kick, and the judgement of the two programs'
+// reports. Every program's output stays in the trial's folder.
 //
 // Two endings. The default stops fakelola after `frames` (900: stand-up, kick, the ball's roll
-// and 3 s of standing) and then naokick with SIGTERM, before the module's sit-down — which tips
-// the physics body over (docs/physics.md) and would count as a fall in every trial. With
-// sitDown, naokick --once sits down and exits and fakelola follows (--exit-on-disconnect).
+// and 3 s of standing) and then naokick with SIGTERM, before the module's sit-down (chosen when
+// the sit-down tipped the body over; kept so the figures stay comparable, docs/experiments.md).
+// With sitDown, naokick --once sits down and exits and fakelola follows (--exit-on-disconnect).
 
 #include <Eigen/Core>
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,8 @@ struct TrialSpec {
   Eigen::Vector2d nominalBallM = Eigen::Vector2d::Zero();
   Eigen::Vector2d targetM = Eigen::Vector2d::Zero();
   Eigen::Vector2d placementErrorM = Eigen::Vector2d::Zero();
+  // With --dms: the DMS's estimate of the placed ball. Unset: naokick plans for the nominal ball.
+  std::optional<Eigen::Vector2d> dmsBallM;
   double thetaDeg = 0.0;  // the planned θ, for the error's part across K
   std::string dir;        // the trial's folder (created)
   std::string fakelola;   // the programs' paths
@@ -33,6 +37,13 @@ struct TrialSpec {
   int frames = 900;                   // fakelola --frames
   std::chrono::seconds timeout{120};  // for each program
   Eigen::Vector2d placedBallM() const { return nominalBallM + placementErrorM; }
+  /// The ball naokick is given (--kick-ball): the DMS's estimate, or the nominal ball.
+  Eigen::Vector2d plannedBallM() const { return dmsBallM.value_or(nominalBallM); }
+  /// Where the ball lies off the spot naokick planned for: the placement error, or with the
+  /// DMS the estimate's error the other way round.
+  Eigen::Vector2d offsetFromPlanM() const {
+    return dmsBallM ? Eigen::Vector2d(placedBallM() - *dmsBallM) : placementErrorM;
+  }
 };
 
 /// What the programs did, as runTrial saw it; judgeTrial turns it into a TrialRecord.
@@ -55,8 +66,8 @@ std::string trialSocketPath(const TrialSpec& spec);
 /// fakelola --sim --lockstep … --ball PLACED --frames F --outcome DIR/outcome.json (see
 /// docs/experiments.md).
 std::vector<std::string> fakelolaCommand(const TrialSpec& spec, const std::string& socket);
-/// naokick --lola … --kick-ball NOMINAL --kick-target T [--once] --no-realtime --report
-/// DIR/naokick.json.
+/// naokick --lola … --kick-ball PLANNED --kick-target T [--once] --no-realtime --report
+/// DIR/naokick.json; PLANNED is plannedBallM() (the nominal ball without the DMS).
 std::vector<std::string> naokickCommand(const TrialSpec& spec, const std::string& socket);
 
 /// The trial's record from what ran and the two reports (null when missing or unreadable):
@@ -64,6 +75,10 @@ std::vector<std::string> naokickCommand(const TrialSpec& spec, const std::string
 /// say is recorded for a failed trial too (a ball kicked by a kick whose naokick then failed).
 TrialRecord judgeTrial(const TrialSpec& spec, const TrialRun& run, const nlohmann::json& outcome,
                        const nlohmann::json& naokickReport);
+
+/// A trial that failed before any program ran (e.g. the DMS found no ball): its reason and
+/// message, the placement, and nothing measured.
+TrialRecord notRunTrial(const TrialSpec& spec, std::string reason, std::string message);
 
 /// Runs the trial (about 3 s of wall time with --lockstep) and judges it. Never throws for what
 /// a program does; a program that cannot be started is a failed trial too.

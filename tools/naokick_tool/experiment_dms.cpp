@@ -1,0 +1,100 @@
+#include "experiment_dms.hpp"
+
+#include <fmt/format.h>
+
+#include <numbers>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "naokick/lola/joints.hpp"
+
+namespace naokick::tool {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// Where the robot stands on the field in the rendered scene: scripts/demo's pose, 2 m from the
+// centre facing the opponent goal. Only lines and the far goal depend on it; the bottom camera
+// sees the ground at the feet, and the experiments' targets are points, not that goal.
+constexpr double kFieldXM = 2.0;
+constexpr double kFieldYM = 0.0;
+constexpr double kFieldHeadingRad = 0.0;
+
+std::string headText(const HeadPose& h) {
+  return fmt::format("head yaw {:.1f} deg, pitch {:.1f} deg", h.yawRad * kRadToDeg,
+                     h.pitchRad * kRadToDeg);
+}
+
+DmsEstimate failed(std::string reason, std::string message, cv::Mat frame = {}) {
+  DmsEstimate e;
+  e.reason = std::move(reason);
+  e.message = std::move(message);
+  e.yuyv = std::move(frame);
+  return e;
+}
+
+}  // namespace
+
+HeadPose autoKickHeadPose(const vision::DmsConfig& dms, const vision::DmsGeometry& geometry) {
+  const vision::DmsTask& task = dms.network(dms.ballNetworks.front()).task;
+  if (!task.headPoseInput) return {task.headYawRad, task.headPitchRad};
+  return {geometry.standPosture[lola::index(lola::Joint::HeadYaw)],
+          geometry.standPosture[lola::index(lola::Joint::HeadPitch)]};
+}
+
+std::uint64_t dmsFrameSeed(std::uint64_t experimentSeed, int trialIndex) {
+  // splitmix64 of the pair: neighbouring seeds and indices give unrelated noise.
+  std::uint64_t z = experimentSeed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(trialIndex);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+DmsBallEstimator::DmsBallEstimator(const std::filesystem::path& configDir,
+                                   std::optional<HeadPose> head)
+    : geometry_(vision::loadDmsGeometry(configDir)),
+      dms_(vision::loadDmsConfig(configDir / "dms.yaml")),
+      head_(head ? *head : autoKickHeadPose(dms_, geometry_)),
+      placer_(dms_),
+      perception_(geometry_.cameras, placer_),
+      renderer_(geometry_.view(vision::Camera::Bottom, head_.yawRad, head_.pitchRad)) {}
+
+DmsEstimate DmsBallEstimator::estimate(const Eigen::Vector2d& ballR, std::uint64_t seed) const {
+  const vision::DmsNetworkConfig* network =
+      placer_.select(vision::DmsObject::Ball, vision::Camera::Bottom, head_.yawRad, head_.pitchRad);
+  if (network == nullptr)
+    return failed("dms-no-network", fmt::format("dms: no ball network of dms.yaml serves the "
+                                                "bottom camera at {}",
+                                                headText(head_)));
+  vision::RenderOptions noise;  // the renderer's own pixel noise
+  noise.seed = seed;
+  const vision::RenderedFrame frame =
+      renderer_.render(vision::splScene(kFieldXM, kFieldYM, kFieldHeadingRad, ballR), noise);
+  const vision::PlacedPoint p = perception_.ball(frame.yuyv, head_.yawRad, head_.pitchRad);
+  if (!p.seen)
+    return failed("dms-ball-not-found", "dms: ball not found in the rendered frame", frame.yuyv);
+  if (!p.placed) {
+    // The network serves the pose (checked above): Perception leaves a border ball unplaced.
+    return failed("dms-ball-at-border",
+                  fmt::format("dms: ball at ({:.1f}, {:.1f}) px is cut by the rendered frame's "
+                              "border, not placed",
+                              p.u, p.v),
+                  frame.yuyv);
+  }
+  DmsEstimate e;
+  e.ballM = {p.xM, p.yM};
+  e.pixel = {p.u, p.v};
+  e.network = network->name;
+  e.yuyv = frame.yuyv;
+  return e;
+}
+
+void writeDmsFramePng(const DmsEstimate& estimate, const std::string& path) {
+  if (estimate.yuyv.empty()) return;
+  cv::Mat bgr;
+  cv::cvtColor(estimate.yuyv, bgr, cv::COLOR_YUV2BGR_YUYV);
+  if (!cv::imwrite(path, bgr)) throw std::runtime_error(fmt::format("cannot write '{}'", path));
+}
+
+}  // namespace naokick::tool
