@@ -92,21 +92,26 @@ TEST(JointPath, EndsOnTheLastWaypointWithinEveryJointSpeedAndStartsAtRest) {
     EXPECT_DOUBLE_EQ(q[i], c.sit.postureRad[i]) << lola::kJointNames[i];
 }
 
-TEST(JointPath, OneWaypointIsTheMinimumJerkMove) {
+TEST(JointPath, OneWaypointIsTheMinimumJerkMoveAtTheSlowestJointsPace) {
   const MotionConfig& c = test::realConfig();
   JointStiffness zero{};
-  JointPath path;
-  JointMotion move;
-  const std::array<JointAngles, 1> to{c.sit.postureRad};
-  path.start(c.stand.postureRad, to, 2.0, zero, zero, 0.0, c.limits, 0.9);
-  move.start(c.stand.postureRad, c.sit.postureRad, 2.0, zero, zero, 0.0, c.limits, 0.9);
-  EXPECT_DOUBLE_EQ(path.durationS(), move.durationS());
-  JointAngles a{}, b{};
-  JointStiffness sa{}, sb{};
-  while (!move.done()) {
-    path.step(a, sa);
-    move.step(b, sb);
-    for (std::size_t i = 0; i < lola::kJointCount; ++i) ASSERT_NEAR(a[i], b[i], 1e-12);
+  JointMotion move;  // one waypoint
+  move.start(c.stand.postureRad, c.sit.postureRad, 0.5, zero, zero, 0.0, c.limits, 0.9);
+  double slowest = 0.5;
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    const double delta = std::abs(c.sit.postureRad[i] - c.stand.postureRad[i]);
+    slowest = std::max(slowest, kMinimumJerkPeakSlope * delta / (0.9 * c.limits[i].speedRadPerS));
+  }
+  EXPECT_DOUBLE_EQ(move.durationS(), std::ceil(slowest / kCycleS) * kCycleS);
+  JointAngles q{};
+  JointStiffness s{};
+  for (int k = 1; !move.done(); ++k) {
+    move.step(q, s);
+    const double b = minimumJerk(k * kCycleS / move.durationS());
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      ASSERT_NEAR(q[i], c.stand.postureRad[i] + b * (c.sit.postureRad[i] - c.stand.postureRad[i]),
+                  1e-12);
+    }
   }
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 // A whole-body joint move from one pose to another with a minimum-jerk profile (zero velocity
-// and acceleration at both ends), together with a linear stiffness ramp.
+// and acceleration at both ends), together with a linear stiffness ramp: a JointPath with its
+// one waypoint kept here.
 
 #include "naokick/config/joint_limits.hpp"
+#include "naokick/motion/joint_path.hpp"
 #include "naokick/motion/motion_config.hpp"
 
 namespace naokick::motion {
@@ -13,6 +15,11 @@ inline constexpr double kMinimumJerkPeakSlope = 1.875;
 
 class JointMotion {
  public:
+  JointMotion() = default;
+  // The path points into this object: a copy would point into the original.
+  JointMotion(const JointMotion&) = delete;
+  JointMotion& operator=(const JointMotion&) = delete;
+
   /// Real-time safe. Plans the move; it lasts at least `minDurationS`, longer where some joint
   /// would otherwise exceed `speedFraction` of its no-load speed.
   void start(const JointAngles& from, const JointAngles& to, double minDurationS,
@@ -22,19 +29,14 @@ class JointMotion {
   /// Real-time safe. Advances by one cycle and writes the pose and stiffness for the new time.
   void step(JointAngles& position, JointStiffness& stiffness);
 
-  bool done() const { return timeS_ >= durationS_ && timeS_ >= rampS_; }
-  double durationS() const { return durationS_; }
-  double timeS() const { return timeS_; }
+  bool done() const { return path_.done(); }
+  double durationS() const { return path_.durationS(); }
+  double timeS() const { return path_.timeS(); }
   const JointAngles& target() const { return to_; }
 
  private:
-  JointAngles from_;
-  JointAngles to_;
-  JointStiffness stiffnessFrom_;
-  JointStiffness stiffnessTo_;
-  double durationS_ = 0.0;
-  double rampS_ = 0.0;
-  double timeS_ = 0.0;
+  JointAngles to_{};
+  JointPath path_;
 };
 
 }  // namespace naokick::motion

@@ -26,6 +26,7 @@ class JointPath {
 
   bool done() const { return timeS_ >= durationS_ && timeS_ >= rampS_; }
   double durationS() const { return durationS_; }
+  double timeS() const { return timeS_; }
 
  private:
   const JointAngles& node(std::size_t k) const { return k == 0 ? from_ : waypoints_[k - 1]; }
