@@ -70,5 +70,34 @@ TEST(Experiment, OneKickRunsAndRecordsItsTrial) {
   std::cout << "trial 1: " << t.dump() << "\n";
 }
 
+// A naokick that ends before it ever connects (here /bin/false) leaves fakelola waiting for a
+// first client; the trial must end at once with naokick named, not after the 120 s timeout.
+TEST(Experiment, ANaokickThatEndsBeforeConnectingFailsTheTrialAtOnce) {
+  const fs::path out = fs::path(NAOKICK_EXPERIMENT_OUT).parent_path() / "naokick_false";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const fs::path stdoutPath = out.parent_path() / "naokick_false.stdout";
+  const fs::path stderrPath = out.parent_path() / "naokick_false.stderr";
+  const auto started = std::chrono::steady_clock::now();
+  std::optional<int> code;
+  {
+    ChildProcess tool({NAOKICK_TOOL, "experiment", "--ball", "0.15,-0.05", "--target", "2,0.6",
+                       "--kicks", "1", "--placement-sigma", "0", "--json", "--out", out.string(),
+                       "--naokick", "/bin/false", "--config", NAOKICK_CONFIG_DIR},
+                      stdoutPath.string(), stderrPath.string());
+    code = tool.waitFor(110s);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  ASSERT_TRUE(code.has_value()) << "the trial waited for the timeout\n" << readText(stderrPath);
+  EXPECT_LT(seconds, 60.0) << "it waited for fakelola instead of noticing naokick had ended";
+  const nlohmann::json written = nlohmann::json::parse(readText(out / "experiment.json"));
+  ASSERT_EQ(written["trials"].size(), 1u);
+  const nlohmann::json& t = written["trials"][0];
+  EXPECT_EQ(t["reason"], "no-naokick-report") << t.dump();
+  EXPECT_NE(t["message"].get<std::string>().find("naokick (exit 1)"), std::string::npos)
+      << t.dump();
+}
+
 }  // namespace
 }  // namespace naokick::tool

@@ -229,7 +229,8 @@ std::string sweepMarkdown(const std::string& sweep,
         fixed(get(e, "theta_deg"), 2), fixed(get(e, "mean_deg"), 2), fixed(get(e, "std_deg"), 2),
         fixed(get(e, "floor_std_deg"), 2), e["successes"].get<int>(), e["trials_run"].get<int>(),
         fixed(get(e, "ball_speed_mps"), 2), e["falls"].get<int>(), e["trials_run"].get<int>(),
-        dms ? " " + dmsErrorText(e) + " |" : "");
+        // fmt, not " " + string: GCC 12 at -O3 warns a false -Wrestrict on the operator+.
+        dms ? fmt::format(" {} |", dmsErrorText(e)) : std::string());
   }
   if (!experiments.empty()) {
     const auto& e = experiments.front();

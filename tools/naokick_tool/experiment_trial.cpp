@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "jitter_process.hpp"
@@ -21,7 +22,9 @@ using namespace std::chrono_literals;
 constexpr std::size_t kMaxSocketPath = 100;  // sun_path is 108 bytes with its terminator
 constexpr auto kSocketTimeout = 30s;         // loading the MuJoCo scene takes about a second
 constexpr int kChestPressFrame = 50;
-constexpr auto kStopGrace = 20s;  // naokick's own stop after SIGTERM
+constexpr auto kStopGrace = 20s;       // naokick's own stop after SIGTERM
+constexpr auto kPollInterval = 100ms;  // how often the wait looks at both programs
+constexpr auto kFollowGrace = 2s;      // for fakelola to follow a naokick that ended
 
 /// "x,y" with every digit a double has (shortest round trip).
 std::string xy(const Eigen::Vector2d& v) { return fmt::format("{},{}", v.x(), v.y()); }
@@ -250,14 +253,27 @@ TrialRecord runTrial(const TrialSpec& spec) {
     run.fakelolaTimedOut = !fakeCode;
     run.fakelolaExit = fakeCode ? *fakeCode : fake->stop(SIGTERM, 5s);
   } else {
-    // fakelola ends after its frames (or when naokick goes away); then naokick is stopped.
-    const auto fakeCode = fake->waitFor(spec.timeout);
-    run.fakelolaTimedOut = !fakeCode;
+    // fakelola ends after its frames (or when naokick goes away); then naokick is stopped. A
+    // naokick that ends before it ever connected (a crash, a config it refused) would leave
+    // fakelola waiting for its first client until the timeout: that ends the wait too.
+    const auto deadline = std::chrono::steady_clock::now() + spec.timeout;
+    std::optional<int> fakeCode;
+    std::optional<int> naoCode;
+    while (!fakeCode && !naoCode && std::chrono::steady_clock::now() < deadline) {
+      fakeCode = fake->waitFor(kPollInterval);
+      if (!fakeCode) naoCode = nao->waitFor(0ms);
+    }
+    if (naoCode && !fakeCode) fakeCode = fake->waitFor(kFollowGrace);  // its last frames
+    run.fakelolaTimedOut = !fakeCode && !naoCode;
     run.fakelolaExit = fakeCode ? *fakeCode : fake->stop(SIGTERM, 5s);
-    nao->signal(SIGTERM);
-    const auto code = nao->waitFor(kStopGrace);
-    run.naokickTimedOut = !code;
-    run.naokickExit = code ? *code : nao->stop(SIGKILL, 5s);
+    if (naoCode) {
+      run.naokickExit = *naoCode;
+    } else {
+      nao->signal(SIGTERM);
+      const auto code = nao->waitFor(kStopGrace);
+      run.naokickTimedOut = !code;
+      run.naokickExit = code ? *code : nao->stop(SIGKILL, 5s);
+    }
   }
   return finish();
 }
