@@ -151,10 +151,9 @@ int main(int argc, char** argv) {
     try {
       const vision::DmsConfig dms =
           vision::loadDmsConfig(std::filesystem::path(configDir) / "dms.yaml");
-      const vision::DmsTask& ballTask = dms.network(dms.ballNetworks.front()).task;
-      if (!ballTask.headPoseInput) {
-        cfg.stand.postureRad[lola::index(lola::Joint::HeadYaw)] = ballTask.headYawRad;
-        cfg.stand.postureRad[lola::index(lola::Joint::HeadPitch)] = ballTask.headPitchRad;
+      if (const auto head = dms.ballLookHeadPose()) {
+        cfg.stand.postureRad[lola::index(lola::Joint::HeadYaw)] = head->yawRad;
+        cfg.stand.postureRad[lola::index(lola::Joint::HeadPitch)] = head->pitchRad;
       }
       autoOptions.target.target = kickArgs.target;
       autoOptions.target.goal = kickArgs.goal;

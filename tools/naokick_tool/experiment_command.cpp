@@ -286,7 +286,7 @@ void addExperimentCommand(CLI::App& app, std::function<int()>& run) {
   sweep->excludes(ball)->excludes(target);
   cmd->add_flag("--sit-down", o->sitDown,
                 "end each trial with naokick --once's sit-down instead of stopping fakelola "
-                "after --frames (the sit-down tips the physics body over: docs/physics.md)");
+                "after --frames (a fall in the sit-down then counts: docs/experiments.md)");
   cmd->add_option("--frames", o->frames,
                   "fakelola's frames a trial (default 900; 3000 with --sit-down)");
   cmd->add_flag("--dms", o->dms,

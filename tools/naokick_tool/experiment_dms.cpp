@@ -37,8 +37,7 @@ DmsEstimate failed(std::string reason, std::string message, cv::Mat frame = {}) 
 }  // namespace
 
 HeadPose autoKickHeadPose(const vision::DmsConfig& dms, const vision::DmsGeometry& geometry) {
-  const vision::DmsTask& task = dms.network(dms.ballNetworks.front()).task;
-  if (!task.headPoseInput) return {task.headYawRad, task.headPitchRad};
+  if (const auto head = dms.ballLookHeadPose()) return {head->yawRad, head->pitchRad};
   return {geometry.standPosture[lola::index(lola::Joint::HeadYaw)],
           geometry.standPosture[lola::index(lola::Joint::HeadPitch)]};
 }

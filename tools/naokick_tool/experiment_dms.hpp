@@ -21,14 +21,10 @@
 
 namespace naokick::tool {
 
-struct HeadPose {
-  double yawRad = 0.0;
-  double pitchRad = 0.0;
-};
+using HeadPose = vision::HeadAngles;
 
-/// The head pose naokick --auto stands with (naokick_main.cpp): the fixed pose of the first
-/// network under dms.yaml `use: ball:`, or the stand posture's head (motion.yaml) when that
-/// network takes the head pose as an input.
+/// The head pose naokick --auto stands with: DmsConfig::ballLookHeadPose, or the stand
+/// posture's head (motion.yaml) when that network takes the head pose as an input.
 HeadPose autoKickHeadPose(const vision::DmsConfig& dms, const vision::DmsGeometry& geometry);
 
 /// The render noise's seed of one trial: a mix of the experiment's seed and the trial's index,

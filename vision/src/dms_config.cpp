@@ -116,6 +116,13 @@ const DmsNetworkConfig& DmsConfig::network(const std::string& name) const {
   throw config::ConfigError(fmt::format("dms.yaml: no network '{}' (known: {})", name, known));
 }
 
+std::optional<HeadAngles> DmsConfig::ballLookHeadPose() const {
+  if (ballNetworks.empty()) throw config::ConfigError("dms.yaml: use: no ball network");
+  const DmsTask& task = network(ballNetworks.front()).task;
+  if (task.headPoseInput) return std::nullopt;
+  return HeadAngles{task.headYawRad, task.headPitchRad};
+}
+
 DmsConfig loadDmsConfig(const std::filesystem::path& file) {
   const config::YamlNode root = config::YamlNode::load(file);
   const config::YamlNode nets = root.child("networks");

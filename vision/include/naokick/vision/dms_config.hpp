@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,11 @@ struct DmsNetworkConfig {
   dms::TrainOptions training;
 };
 
+struct HeadAngles {
+  double yawRad = 0.0;
+  double pitchRad = 0.0;
+};
+
 struct DmsConfig {
   std::vector<DmsNetworkConfig> networks;
   /// The networks the robot places the ball / the target with: the first whose head pose
@@ -40,6 +46,10 @@ struct DmsConfig {
   double fixedPoseToleranceRad = 0.0087;  // 0.5°
   /// Throws config::ConfigError naming the network if unknown.
   const DmsNetworkConfig& network(const std::string& name) const;
+  /// The head pose naokick --auto looks at the ball with: the fixed pose the first of
+  /// ballNetworks was trained at, or nullopt when that network takes the head pose as an input
+  /// (the stand's head then). Throws config::ConfigError if there is no ball network.
+  std::optional<HeadAngles> ballLookHeadPose() const;
 };
 
 /// Loads dms.yaml; every error is a config::ConfigError naming the file and the key.
