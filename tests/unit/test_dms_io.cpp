@@ -2,6 +2,7 @@
 // is a ConfigError that names the file and the key.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -32,8 +33,9 @@ Mlp trainedNet(const std::vector<int>& sizes = Mlp::paperSizes()) {
   return net;
 }
 
+// One name per process: ctest -j runs each test in its own process, side by side.
 std::filesystem::path tempFile(const std::string& name) {
-  return std::filesystem::temp_directory_path() / name;
+  return std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
 }
 
 TEST(DmsIo, RoundTripIsIdentical) {
