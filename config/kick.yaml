@@ -77,7 +77,11 @@ phases:
   wrap_up_s: 1.0              # back to the stand
 
 margins:
-  com_margin_m: 0.010         # CoM ground point at least this far inside the support sole
+  # CoM ground point at least this far inside the support sole. At 0.010 the support foot of
+  # the physics body rolled over its inner edge in single support (0.09 rad at the contact,
+  # Table II: the hip-roll servo's sag and the swing's push ate the margin); at 0.020 it stays
+  # flat (≤ 0.01 rad). docs/physics.md.
+  com_margin_m: 0.020
   foot_clearance_m: 0.010     # swing sole away from the support foot, seen from above
   # In the kick phase (the fast sweep to the ball) the swing sole's lowest corner at least this
   # high; elsewhere in the swing ≥ 0. A servo's sag takes millimetres off a planned clearance

@@ -39,6 +39,11 @@ ground:
   # onto its edge in single support (an inverted pendulum on a mattress); a carpet on a hard
   # floor is far stiffer. Two physics steps at least.
   sole_contact_time_constant_s: 0.004
+  # MuJoCo's friction is a soft constraint that trades slip for force: at its default
+  # impedance ratio (impratio) of 1 a loaded sole creeps below its friction limit, and the feet
+  # twisted 0.5° on the carpet in the kick's double-support incline. At 10 friction is ten
+  # times harder than the normal contact, and the twist is 0.03° (docs/physics.md).
+  friction_impedance_ratio: 10.0
   ball_rolling_friction_m: 0.003  # rolling resistance (lever arm): ≈ 0.6 m/s² deceleration
 ball:
   radius_m: 0.0325           # the paper's ball (Table I)
@@ -46,6 +51,12 @@ ball:
   # about 55 g. A thin-walled ball: I = 2/3 m r².
   mass_kg: 0.055
   sliding_friction: 0.6
+  # The kick's impact: hard plastic on a hard plastic ball is over in milliseconds. MuJoCo's
+  # default contact (0.02 s) let the foot push the ball along for 70 ms, slowing with the foot
+  # and steered by its sway (docs/physics.md). Two physics steps at least.
+  foot_contact_time_constant_s: 0.002
+  foot_contact_damping_ratio: 1.0   # 1: no bounce off the foot
+  foot_friction: 0.3                # plastic on plastic
 
 # The inertial unit in the torso frame: Aldebaran 2.8 documentation, "NAO V6 inertial unit".
 imu:

@@ -205,6 +205,7 @@ add_subdirectory(jitter)
 # fakelola's physics body: the generated MJCF against the kinematic model, the servos, the
 # sensors, and the body standing (physics/).
 add_executable(physics_tests
+  physics/test_physics_config.cpp
   physics/test_physics_model.cpp
   physics/test_physics_servo.cpp
   physics/test_physics_stand.cpp
@@ -222,9 +223,10 @@ target_compile_definitions(integration_sim_kick PRIVATE
   NAOKICK_BINARY="$<TARGET_FILE:naokick>"
   NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
 add_dependencies(integration_sim_kick naokick fakelola)
-add_test(NAME sim.table2_kick COMMAND integration_sim_kick --gtest_filter=SimKick.*)
+add_test(NAME sim.table2_kick COMMAND integration_sim_kick --gtest_filter=SimKick.TableTwo*)
+add_test(NAME sim.straight_kick COMMAND integration_sim_kick --gtest_filter=SimKick.Straight*)
 add_test(NAME sim.stand_sit COMMAND integration_sim_kick --gtest_filter=SimSitDown.*)
-set_tests_properties(sim.table2_kick sim.stand_sit PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
+set_tests_properties(sim.table2_kick sim.straight_kick sim.stand_sit PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
 # naokick-tool experiment (docs/experiments.md): its pure parts (placement draws, the floor
 # through the foot's curvature, judging a trial, aggregating trials), the --dms estimate of a

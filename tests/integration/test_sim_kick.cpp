@@ -2,9 +2,9 @@
 // is given, stands on the chest press and plays it against fakelola --sim in lockstep (one
 // 12 ms frame per reply: the same result on a busy machine). The robot must not fall and the
 // ball must roll within ±3° of the planned θ (the paper's real robot: 19.07° ± 1.16° against
-// 19.36°). fakelola stops after 900 frames (10.8 s: the kick, the ball's roll, standing), before
-// any sit-down; naokick is then stopped with SIGTERM. A second test stands and sits without a
-// kick.
+// 19.36°), and the same for a straight kick. fakelola stops after 900 frames (10.8 s: the kick,
+// the ball's roll, standing), before any sit-down; naokick is then stopped with SIGTERM. A last
+// test stands and sits without a kick.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -18,40 +18,69 @@ namespace {
 
 using namespace std::chrono_literals;
 
-TEST(SimKick, TableTwoStaysUpAndRollsTheBallAlongTheta) {
-  const fs::path dir = scratchDir("sim-kick");
+struct SimKickRun {
+  nlohmann::json outcome;  // fakelola's
+  nlohmann::json report;   // naokick's
+  nlohmann::json server;   // fakelola's report
+};
+
+/// One kick of `ball` toward `target` in the physics body, lockstep, 900 frames.
+SimKickRun kickInSim(const std::string& name, const std::string& ball, const std::string& target) {
+  const fs::path dir = scratchDir(name);
   const fs::path sock = dir / "lola.sock";
   ChildProcess fake(
-      {NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball", "0.15,-0.05",
+      {NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball", ball,
        "--press-chest-at", "50", "--frames", "900", "--outcome", (dir / "outcome.json").string(),
        "--report", (dir / "fake.json").string(), "--config", NAOKICK_CONFIG_DIR},
       (dir / "fake.txt").string());
-  ASSERT_TRUE(waitForSocket(sock, 10s)) << readText(dir / "fake.txt");
-  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--kick-ball", "0.15,-0.05",
-                    "--kick-target", "2,0.6", "--no-realtime", "--report",
-                    (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
-                   (dir / "nao.txt").string());
+  if (!waitForSocket(sock, 10s)) {
+    ADD_FAILURE() << readText(dir / "fake.txt");
+  }
+  ChildProcess nao(
+      {NAOKICK_BINARY, "--lola", sock.string(), "--kick-ball", ball, "--kick-target", target,
+       "--no-realtime", "--report", (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
+      (dir / "nao.txt").string());
   const auto fakeExit = fake.waitFor(100s);
-  ASSERT_TRUE(fakeExit.has_value()) << "fakelola did not finish 900 frames";
-  EXPECT_EQ(*fakeExit, 0) << readText(dir / "fake.txt");
+  EXPECT_TRUE(fakeExit.has_value()) << "fakelola did not finish 900 frames";
+  if (fakeExit) {
+    EXPECT_EQ(*fakeExit, 0) << readText(dir / "fake.txt");
+  }
   nao.signal(SIGTERM);
-  ASSERT_TRUE(nao.waitFor(20s).has_value()) << readText(dir / "nao.txt");
+  EXPECT_TRUE(nao.waitFor(20s).has_value()) << readText(dir / "nao.txt");
+  SimKickRun run{readJsonFile(dir / "outcome.json"), readJsonFile(dir / "nao.json"),
+                 readJsonFile(dir / "fake.json")};
+  std::cout << name << " outcome: " << run.outcome.dump() << "\n";
+  return run;
+}
 
-  const auto out = readJsonFile(dir / "outcome.json");
-  const auto nrep = readJsonFile(dir / "nao.json");
-  std::cout << "outcome: " << out.dump() << "\n";
-  ASSERT_TRUE(nrep["kick"]["accepted"].get<bool>()) << nrep["kick"].dump();
-  const double theta = nrep["kick"]["theta_deg"].get<double>();
-  EXPECT_NEAR(theta, 19.36, 0.01);
-  EXPECT_EQ(nrep["kicks_played"].get<int>(), 1);
+/// The checks every kick must pass: planned, played once, standing, the ball rolled within
+/// `toleranceDeg` of θ at least `minSpeedMps`. Returns θ.
+double expectKickAlongTheta(const SimKickRun& run, double toleranceDeg, double minSpeedMps) {
+  const auto& out = run.outcome;
+  const auto& kick = run.report["kick"];
+  EXPECT_TRUE(kick["accepted"].get<bool>()) << kick.dump();
+  const double theta = kick.value("theta_deg", 0.0);
+  EXPECT_EQ(run.report["kicks_played"].get<int>(), 1);
   EXPECT_TRUE(out["released"].get<bool>());
   EXPECT_FALSE(out["fell"].get<bool>()) << "max tilt " << out["max_tilt_deg"];
-  ASSERT_TRUE(out["ball"]["kicked"].get<bool>());
-  const double direction = out["ball"]["direction_deg"].get<double>();
-  EXPECT_NEAR(direction, theta, 3.0);
-  EXPECT_GT(out["ball"]["speed_mps"].get<double>(), 0.1);
-  const auto rep = readJsonFile(dir / "fake.json");
-  EXPECT_EQ(rep["missed_cycles"].get<int>(), 0) << "lockstep waits for every reply";
+  EXPECT_TRUE(out["ball"]["kicked"].get<bool>());
+  EXPECT_NEAR(out["ball"]["direction_deg"].get<double>(), theta, toleranceDeg);
+  EXPECT_GT(out["ball"]["speed_mps"].get<double>(), minSpeedMps);
+  EXPECT_EQ(run.server["missed_cycles"].get<int>(), 0) << "lockstep waits for every reply";
+  return theta;
+}
+
+TEST(SimKick, TableTwoStaysUpAndRollsTheBallAlongTheta) {
+  const SimKickRun run = kickInSim("sim-kick", "0.15,-0.05", "2,0.6");
+  EXPECT_NEAR(expectKickAlongTheta(run, 3.0, 0.3), 19.36, 0.01);
+}
+
+// Straight ahead (θ = 0): the ball is met by the tip of the foot, where the contour is
+// flattest. With MuJoCo's default soft contact the foot pushed the ball along for 70 ms and it
+// rolled off at 8° and 0.27 m/s; the impact is hard now (physics.yaml ball.foot_contact_*).
+TEST(SimKick, StraightAheadIsMetByTheTipAndRollsStraight) {
+  const SimKickRun run = kickInSim("sim-kick-straight", "0.15,-0.05", "2,-0.05");
+  EXPECT_NEAR(expectKickAlongTheta(run, 3.0, 0.4), 0.0, 0.01);
 }
 
 // The whole life of the module without a kick: stand on the chest press, then (--once) sit down

@@ -24,7 +24,7 @@ TEST(KickConfig, TheShippedFileLoadsAndItsContourIsEquationEight) {
   EXPECT_DOUBLE_EQ(c.toContactS, 0.10);
   EXPECT_DOUBLE_EQ(c.afterContactS, 0.10);
   EXPECT_DOUBLE_EQ(c.goalTargetInsetFraction, 0.25);
-  EXPECT_DOUBLE_EQ(c.comMarginM, 0.010);
+  EXPECT_DOUBLE_EQ(c.comMarginM, 0.020);
   EXPECT_DOUBLE_EQ(c.footClearanceM, 0.010);
   EXPECT_GT(c.inclineS, 0.0);
   EXPECT_GT(c.tractionS, 0.0);
@@ -128,7 +128,7 @@ TEST_F(BrokenKickConfig, InsetPastTheMiddle) {
 }
 
 TEST_F(BrokenKickConfig, MissingComMargin) {
-  replace("com_margin_m: 0.010", "com_margin: 0.010");
+  replace("com_margin_m: 0.020", "com_margin: 0.020");
   expectError("margins.com_margin_m", "missing");
 }
 

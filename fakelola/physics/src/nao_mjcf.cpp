@@ -36,9 +36,9 @@ class Writer {
   <compiler angle="radian" autolimits="true"/>
 )";
     out_ += fmt::format(
-        R"(  <option timestep="{:.6g}" gravity="0 0 -9.81" integrator="implicit" cone="elliptic"/>
+        R"(  <option timestep="{:.6g}" gravity="0 0 -9.81" integrator="implicit" cone="elliptic" impratio="{:.6g}"/>
 )",
-        in_.physics.timestepS);
+        in_.physics.timestepS, in_.physics.frictionImpedanceRatio);
     out_ += "  <asset>\n";
     footMesh(Side::Left);
     footMesh(Side::Right);
@@ -50,6 +50,7 @@ class Writer {
     ball();
     robot();
     out_ += "  </worldbody>\n";
+    footBallContacts();
     equality();
     actuators();
     sensors();
@@ -99,8 +100,8 @@ class Writer {
     line(
         3,
         fmt::format(
-            R"(<geom name="ball" type="sphere" size="{:.6g}" contype="3" conaffinity="7" condim="6" friction="{:.6g} {:.6g} {:.6g}" rgba="0.9 0.1 0.1 1"/>)",
-            r, in_.physics.ballSlidingFriction, in_.physics.ballRollingFrictionM,
+            R"(<geom name="{}" type="sphere" size="{:.6g}" contype="3" conaffinity="7" condim="6" friction="{:.6g} {:.6g} {:.6g}" rgba="0.9 0.1 0.1 1"/>)",
+            kBallGeom, r, in_.physics.ballSlidingFriction, in_.physics.ballRollingFrictionM,
             in_.physics.ballRollingFrictionM));
     line(2, "</body>");
   }
@@ -224,7 +225,7 @@ class Writer {
     line(
         depth,
         fmt::format(
-            R"(<geom name="{}Front" type="mesh" mesh="{}FootFront" contype="2" conaffinity="2" condim="3" mass="0" rgba="0.9 0.9 0.9 1"/>)",
+            R"(<geom name="{}Front" type="mesh" mesh="{}FootFront" contype="0" conaffinity="0" mass="0" rgba="0.9 0.9 0.9 1"/>)",
             side == Side::Left ? "L" : "R", side == Side::Left ? "L" : "R"));
   }
 
@@ -252,6 +253,22 @@ class Writer {
     out_ += fmt::format(R"(    <mesh name="{}FootFront" vertex="{}"/>
 )",
                         side == Side::Left ? "L" : "R", vertices);
+  }
+
+  /// The foot fronts touch only the ball, through explicit pairs: a kick is an impact of hard
+  /// plastic on a hard plastic ball, milliseconds long, where MuJoCo's default 0.02 s contact
+  /// would let the foot push the ball along for tens of milliseconds (and steer it as it goes).
+  void footBallContacts() {
+    const auto& p = in_.physics;
+    out_ += "  <contact>\n";
+    for (const char* front : {"LFront", "RFront"}) {
+      out_ += fmt::format(
+          R"(    <pair geom1="{}" geom2="{}" condim="3" friction="{:.6g} {:.6g} 0.005 0.0001 0.0001" solref="{:.6g} {:.6g}"/>
+)",
+          kBallGeom, front, p.footBallFriction, p.footBallFriction, p.footBallContactTimeConstS,
+          p.footBallDampingRatio);
+    }
+    out_ += "  </contact>\n";
   }
 
   void equality() {

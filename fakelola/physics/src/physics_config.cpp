@@ -94,11 +94,18 @@ PhysicsConfig loadPhysicsConfig(const std::filesystem::path& file) {
   if (c.contactTimeConstS < 2.0 * c.timestepS)
     ground.child("sole_contact_time_constant_s")
         .fail(fmt::format("must be at least two physics steps ({} s)", 2.0 * c.timestepS));
+  c.frictionImpedanceRatio = ground.number("friction_impedance_ratio", 1.0, 100.0);
   c.ballRollingFrictionM = ground.number("ball_rolling_friction_m", 0.0, 0.1);
   const config::YamlNode ball = root.child("ball");
   c.ballRadiusM = ball.number("radius_m", 0.01, 0.2);
   c.ballMassKg = ball.number("mass_kg", 0.001, 2.0);
   c.ballSlidingFriction = ball.number("sliding_friction", 0.0, 5.0);
+  c.footBallContactTimeConstS = ball.number("foot_contact_time_constant_s", 0.0005, 0.05);
+  if (c.footBallContactTimeConstS < 2.0 * c.timestepS)
+    ball.child("foot_contact_time_constant_s")
+        .fail(fmt::format("must be at least two physics steps ({} s)", 2.0 * c.timestepS));
+  c.footBallDampingRatio = ball.number("foot_contact_damping_ratio", 0.05, 2.0);
+  c.footBallFriction = ball.number("foot_friction", 0.0, 5.0);
 
   const config::YamlNode imu = root.child("imu");
   c.accelerometerInTorsoM = torsoPoint(imu, "accelerometer_m");

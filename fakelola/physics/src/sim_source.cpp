@@ -132,11 +132,26 @@ void SimSource::addTraceRow(double timeS, const Eigen::Vector3d& ball,
   Eigen::Isometry3d lSole = body_.footInWorld(true);
   lSole = lSole * Eigen::Translation3d(0.0, 0.0, -robot_.footHeightM);
   const Eigen::Vector3d simCom = lSole.inverse() * body_.comInWorldM();
+  // Where the kicking (right) sole is against the support (left) sole: what the joints ask
+  // for against what the body does, so a swing's miss can be told from a support foot's tip.
+  namespace kin = motion::kinematics;
+  const auto xyzYaw = [](const Eigen::Isometry3d& t) {
+    return Eigen::Vector4d(t.translation().x(), t.translation().y(), t.translation().z(),
+                           std::atan2(t.linear()(1, 0), t.linear()(0, 0)));
+  };
+  const Eigen::Isometry3d planRInL =
+      kin::soleInTorso(robot_, kin::Side::Left, kin::legAngles(q, kin::Side::Left)).inverse() *
+      kin::soleInTorso(robot_, kin::Side::Right, kin::legAngles(q, kin::Side::Right));
+  Eigen::Isometry3d rSole = body_.footInWorld(false);
+  rSole = rSole * Eigen::Translation3d(0.0, 0.0, -robot_.footHeightM);
+  const Eigen::Isometry3d simRInL = lSole.inverse() * rSole;
+  const Eigen::Matrix3d lRot = body_.footInWorld(true).linear();
   trace_.push_back({timeS, body_.torsoInWorld().translation(), Eigen::Vector3d(a.x(), a.y(), 0.0),
                     body_.footInWorld(true).translation(), body_.footInWorld(false).translation(),
                     ball, body_.comInWorldM(), body_.torsoTiltRad(), f[0] + f[1] + f[2] + f[3],
                     f[4] + f[5] + f[6] + f[7], err, tilt(body_.footInWorld(true)),
-                    tilt(body_.footInWorld(false)), planCom, simCom});
+                    tilt(body_.footInWorld(false)), planCom, simCom, xyzYaw(planRInL),
+                    xyzYaw(simRInL), std::atan2(lRot(1, 0), lRot(0, 0))});
 }
 
 void SimSource::command(const lola::ActuatorFrame& reply, std::uint16_t keyMask) {
@@ -163,7 +178,8 @@ bool SimSource::writeTrace(const std::string& path) const {
                      .c_str());
   std::fputs(
       ",lfoot_roll,lfoot_pitch,rfoot_roll,rfoot_pitch,plan_com_lsole_x,plan_com_lsole_y,"
-      "plan_com_lsole_z,sim_com_lsole_x,sim_com_lsole_y,sim_com_lsole_z\n",
+      "plan_com_lsole_z,sim_com_lsole_x,sim_com_lsole_y,sim_com_lsole_z,plan_rsole_x,plan_rsole_y,"
+      "plan_rsole_z,plan_rsole_yaw,sim_rsole_x,sim_rsole_y,sim_rsole_z,sim_rsole_yaw,lfoot_yaw\n",
       f);
   const auto v = [f](const Eigen::Vector3d& p) {
     std::fprintf(f, ",%.5f,%.5f,%.5f", p.x(), p.y(), p.z());
@@ -182,7 +198,9 @@ bool SimSource::writeTrace(const std::string& path) const {
                  r.rFootTilt.y());
     v(r.planComInLSole);
     v(r.simComInLSole);
-    std::fputs("\n", f);
+    for (const auto* p : {&r.planRSoleInLSole, &r.simRSoleInLSole})
+      std::fprintf(f, ",%.5f,%.5f,%.5f,%.5f", p->x(), p->y(), p->z(), p->w());
+    std::fprintf(f, ",%.5f\n", r.lFootYaw);
   }
   return std::fclose(f) == 0;
 }

@@ -26,6 +26,7 @@ namespace naokick::physics {
 inline constexpr const char* kRightHipYawPitchJoint = "RHipYawPitch";
 inline constexpr const char* kTorsoBody = "torso";
 inline constexpr const char* kBallBody = "ball";
+inline constexpr const char* kBallGeom = "ball";
 inline constexpr const char* kLeftSoleGeom = "LSole";
 inline constexpr const char* kRightSoleGeom = "RSole";
 inline constexpr const char* kFloorGeom = "floor";

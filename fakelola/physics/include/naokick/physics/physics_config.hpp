@@ -31,11 +31,15 @@ struct PhysicsConfig {
   double jointDampingNms = 0.05;
   std::array<MotorClass, kMotorCount> motors{};
   double groundFriction = 1.0;
-  double contactTimeConstS = 0.004;  // MuJoCo solref of the soles on the floor
+  double contactTimeConstS = 0.004;      // MuJoCo solref of the soles on the floor
+  double frictionImpedanceRatio = 10.0;  // MuJoCo impratio: how much harder friction is
   double ballRollingFrictionM = 0.003;
   double ballRadiusM = 0.0325;
   double ballMassKg = 0.055;
   double ballSlidingFriction = 0.6;
+  double footBallContactTimeConstS = 0.002;  // MuJoCo solref of a foot front on the ball
+  double footBallDampingRatio = 1.0;
+  double footBallFriction = 0.3;
   Eigen::Vector3d accelerometerInTorsoM = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyrometerInTorsoM = Eigen::Vector3d::Zero();
 

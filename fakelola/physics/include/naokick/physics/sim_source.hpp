@@ -79,6 +79,9 @@ class SimSource final : public fakelola::SensorSource {
     Eigen::Vector2d lFootTilt, rFootTilt;  // roll, pitch of each AnkleRoll frame
     Eigen::Vector3d planComInLSole;        // of the commanded joints, by the kinematics
     Eigen::Vector3d simComInLSole;         // of the body
+    Eigen::Vector4d planRSoleInLSole;      // x, y, z, yaw of the right sole: commanded joints
+    Eigen::Vector4d simRSoleInLSole;       // the same, of the body
+    double lFootYaw;                       // the left AnkleRoll frame's yaw in the world
   };
   std::vector<TraceRow> trace_;
   std::size_t traceCapacity_ = 0;
