@@ -8,6 +8,7 @@
 #include "../unit/temp_config_dir.hpp"
 #include "naokick/config/config_error.hpp"
 #include "naokick/physics/physics_config.hpp"
+#include "naokick/physics/sim_body.hpp"
 #include "naokick/physics/sim_scene.hpp"
 
 namespace naokick::physics {
@@ -37,6 +38,23 @@ TEST(PhysicsConfig, TheSceneMeetsTheBallOnlyThroughTheFootPairs) {
         << front;
   }
   EXPECT_NE(xml.find(R"(impratio="10")"), std::string::npos);
+}
+
+// The paper's grid has ball (0.12, −0.05), 14 mm inside this foot's front: MuJoCo would fire
+// it out at 2.3 m/s. fakelola refuses it, naming the part.
+TEST(PhysicsScene, ABallInsideTheFootIsRefusedByName) {
+  const SimScene scene = loadSimScene(NAOKICK_CONFIG_DIR);
+  SimBody body(scene.mjcf, scene.physics, scene.limits);
+  try {
+    body.reset(scene.stand, {0.12, -0.05});
+    ADD_FAILURE() << "no error for a ball inside the right foot";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("(0.120, -0.050)"), std::string::npos) << m;
+    EXPECT_NE(m.find("14.0 mm inside the robot's RFront"), std::string::npos) << m;
+  }
+  EXPECT_NO_THROW(body.reset(scene.stand, {0.15, -0.05})) << "Table II's ball is clear";
+  EXPECT_NO_THROW(body.reset(scene.stand, {1.0, 0.0}));
 }
 
 class BrokenPhysicsConfig : public ::testing::Test {

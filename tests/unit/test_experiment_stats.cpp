@@ -245,6 +245,10 @@ TEST(ExperimentTrial, AFailedProgramFailsTheTrialButWhatWasMeasuredIsKept) {
   noSocket.fakelolaStarted = true;
   noSocket.fakelolaExit = 2;
   EXPECT_EQ(judgeTrial(spec(), noSocket, nullptr, nullptr).reason, "fakelola-no-socket");
+  noSocket.fakelolaError = "fakelola: --sim: the ball at (0.120, -0.050) is 14.0 mm inside";
+  EXPECT_NE(judgeTrial(spec(), noSocket, nullptr, nullptr).message.find("14.0 mm inside"),
+            std::string::npos)
+      << "fakelola's own reason reaches the trial";
 }
 
 TEST(ExperimentTrial, AProgramThatCannotStartIsAFailedTrialNotAnException) {

@@ -154,9 +154,9 @@ TrialRecord judgeTrial(const TrialSpec& spec, const TrialRun& run, const nlohman
   };
   if (!run.fakelolaStarted) return verdict("fakelola-start-failed", run.startError);
   if (!run.socketUp)
-    return verdict("fakelola-no-socket", fmt::format("fakelola (exit {}) opened no socket: see "
-                                                     "fakelola.txt",
-                                                     run.fakelolaExit));
+    return verdict("fakelola-no-socket",
+                   fmt::format("fakelola (exit {}) opened no socket: {}", run.fakelolaExit,
+                               run.fakelolaError.empty() ? "see fakelola.txt" : run.fakelolaError));
   if (!run.naokickStarted) return verdict("naokick-start-failed", run.startError);
   if (run.fakelolaTimedOut)
     return verdict("fakelola-timeout", fmt::format("fakelola did not end within {} s: see "
@@ -233,6 +233,10 @@ TrialRecord runTrial(const TrialSpec& spec) {
   run.socketUp = waitForSocket(socket, *fake, kSocketTimeout);
   if (!run.socketUp) {
     run.fakelolaExit = fake->stop(SIGTERM, 5s);
+    // Its refusal, e.g. a ball placed inside the robot's foot.
+    std::ifstream log(fakeLog);
+    for (std::string line; std::getline(log, line);)
+      if (!line.empty()) run.fakelolaError = line;
     return finish();
   }
   std::unique_ptr<ChildProcess> nao;

@@ -55,7 +55,8 @@ struct TrialRun {
   bool fakelolaTimedOut = false;
   int naokickExit = -1;
   int fakelolaExit = -1;
-  std::string startError;  // a program that could not be started
+  std::string startError;     // a program that could not be started
+  std::string fakelolaError;  // fakelola's last output line when it opened no socket
   double durationS = 0.0;
 };
 

@@ -72,6 +72,8 @@ SimBody::SimBody(const std::string& mjcf, const PhysicsConfig& physics,
   rootQpos_ = model_->jnt_qposadr[model_->body_jntadr[torsoBody_]];
   accelAdr_ = model_->sensor_adr[idOf(model_, mjOBJ_SENSOR, kAccelerometerSensor)];
   gyroAdr_ = model_->sensor_adr[idOf(model_, mjOBJ_SENSOR, kGyroSensor)];
+  ballGeom_ = idOf(model_, mjOBJ_GEOM, kBallGeom);
+  floorGeom_ = idOf(model_, mjOBJ_GEOM, kFloorGeom);
   leftSoleGeom_ = idOf(model_, mjOBJ_GEOM, kLeftSoleGeom);
   rightSoleGeom_ = idOf(model_, mjOBJ_GEOM, kRightSoleGeom);
   leftFootBody_ = model_->geom_bodyid[leftSoleGeom_];
@@ -108,6 +110,19 @@ void SimBody::reset(const BodyPose& pose, const Eigen::Vector2d& ballXyM) {
   ball[3] = 1.0;
   ball[4] = ball[5] = ball[6] = 0.0;
   mj_forward(model_, data_);
+  // A ball placed inside a foot (the paper's grid has one: (0.12, −0.05) is 14 mm into the
+  // right foot's front) is not a kick: the contact solver fires it out.
+  constexpr double kOverlapToleranceM = 0.0005;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const int other = c.geom1 == ballGeom_ ? c.geom2 : c.geom2 == ballGeom_ ? c.geom1 : -1;
+    if (other < 0 || other == floorGeom_ || c.dist > -kOverlapToleranceM) continue;
+    const char* name = mj_id2name(model_, mjOBJ_GEOM, other);
+    throw std::invalid_argument(fmt::format(
+        "the ball at ({:.3f}, {:.3f}) is {:.1f} mm inside the robot's {}: place it clear of "
+        "the feet",
+        ballXyM.x(), ballXyM.y(), -c.dist * 1000.0, name != nullptr ? name : "body"));
+  }
 }
 
 void SimBody::setServoCommand(const lola::JointArray<float>& positionRad,

@@ -33,7 +33,9 @@ class SimBody {
   SimBody(const SimBody&) = delete;
   SimBody& operator=(const SimBody&) = delete;
 
-  /// Puts the body at `pose` at rest and the ball at (x, y) on the ground, time 0.
+  /// Puts the body at `pose` at rest and the ball at (x, y) on the ground, time 0. Throws
+  /// std::invalid_argument when the ball would be inside the robot (a foot), naming the part
+  /// and by how much: MuJoCo would fire it out of the foot at metres a second.
   void reset(const BodyPose& pose, const Eigen::Vector2d& ballXyM);
 
   /// The servo targets and stiffness now in force (after LoLA's delay).
@@ -88,6 +90,8 @@ class SimBody {
   int rootQpos_ = 0;
   int accelAdr_ = 0;
   int gyroAdr_ = 0;
+  int ballGeom_ = 0;
+  int floorGeom_ = 0;
   int leftSoleGeom_ = 0;
   int rightSoleGeom_ = 0;
   int leftFootBody_ = 0;
