@@ -8,6 +8,7 @@ add_library(naokick_kick
   src/kick_config.cpp
   src/plan_geometry.cpp
   src/sole_clearance.cpp
+  src/ball_clearance.cpp
   src/whole_body_kick.cpp
   src/kick_search.cpp
 )

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "naokick/kick/ball_clearance.hpp"
 #include "naokick/kick/sole_clearance.hpp"
 #include "naokick/motion/joint_motion.hpp"
 #include "naokick/motion/kinematics/center_of_mass.hpp"
@@ -56,6 +57,8 @@ std::string_view refusalName(KickRefusal r) {
       return "contact-miss";
     case KickRefusal::TooLong:
       return "too-long";
+    case KickRefusal::BallInFoot:
+      return "ball-in-foot";
   }
   return "?";
 }
@@ -510,6 +513,19 @@ KickPlanResult evaluateKick(const motion::MotionConfig& motion, const KickConfig
   }
   out.kick.geometry = geometry.plan;
   out.kick.supportLeg = kin::otherSide(swing);
+
+  // A ball the robot stands in is not kicked from here; the step search may find a stance.
+  constexpr double kBallInFootToleranceM = 0.0005;
+  const BallInFoot inFoot = ballInStandingFeet(config, m, request.ballInRobotM.head<2>());
+  if (inFoot.depthM > kBallInFootToleranceM) {
+    out.reason = KickRefusal::BallInFoot;
+    out.message =
+        fmt::format("the ball at ({:.3f}, {:.3f}) is {:.1f} mm inside the standing {} foot",
+                    request.ballInRobotM.x(), request.ballInRobotM.y(), inFoot.depthM * 1000.0,
+                    inFoot.foot == Side::Right ? "right" : "left");
+    out.kick.diagnostics.score = -10.0;
+    return out;
+  }
 
   const JointAngles& stand = motion.stand.postureRad;
   const Isometry3d torsoAtStand = kin::robotFrameInTorso(m, stand).inverse(Eigen::Isometry);

@@ -149,6 +149,18 @@ TEST(WholeBodyKick, ABallFarAwayIsRefusedAsUnreachableWithAStepSuggested) {
   EXPECT_TRUE(planKick(motionConfig(), kickConfig(), there).ok());
 }
 
+// The paper's grid ball (0.12, −0.05) lies 14 mm inside the standing right foot's front.
+TEST(WholeBodyKick, ABallInsideAStandingFootIsRefusedByName) {
+  const KickPlanResult r = planKick(motionConfig(), kickConfig(), request(0.12, -0.05, 1.7, 0.55));
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.reason, KickRefusal::BallInFoot);
+  EXPECT_EQ(refusalName(r.reason), "ball-in-foot");
+  EXPECT_NE(r.message.find("the ball at (0.120, -0.050) is 14.0 mm inside the standing right foot"),
+            std::string::npos)
+      << r.message;
+  EXPECT_EQ(r.kick.trajectory, nullptr);
+}
+
 TEST(WholeBodyKick, ATargetAtTheBallIsRefusedAsGeometry) {
   const KickPlanResult r =
       planKick(motionConfig(), kickConfig(), request(0.15, -0.05, 0.15, -0.05));

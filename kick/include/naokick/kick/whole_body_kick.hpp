@@ -51,6 +51,7 @@ enum class KickRefusal : std::uint8_t {
   JointSpeed,     // a joint would have to move faster than safety.speed_fraction × its speed
   ContactMiss,    // the contact point or its normal misses p_Bc / K (model mismatch)
   TooLong,        // more ticks than a JointTrajectory holds
+  BallInFoot,     // the ball lies inside a standing foot's outline (ball_clearance.hpp)
 };
 std::string_view refusalName(KickRefusal r);
 
