@@ -5,23 +5,19 @@
 
 #include <filesystem>
 
+#include "motion_fixture.hpp"
 #include "naokick/kick/ball_clearance.hpp"
-#include "naokick/motion/motion_config.hpp"
 
 namespace naokick::kick {
 namespace {
 
-const motion::MotionConfig& motionConfig() {
-  static const motion::MotionConfig c = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
-  return c;
-}
 const KickConfig& kickConfig() {
   static const KickConfig c =
       loadKickConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "kick.yaml");
   return c;
 }
 BallInFoot at(double x, double y) {
-  return ballInStandingFeet(kickConfig(), motionConfig().model, {x, y});
+  return ballInStandingFeet(kickConfig(), test::realConfig().model, {x, y});
 }
 
 TEST(BallClearance, TheGridBallsAtTwelveCentimetresAreInsideTheRightFoot) {

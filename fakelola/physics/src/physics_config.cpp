@@ -88,22 +88,24 @@ PhysicsConfig loadPhysicsConfig(const std::filesystem::path& file) {
     c.motors[i].armatureKgM2 = m.number("armature_kgm2", 0.0, 1.0);
   }
 
+  // A contact's time constant: MuJoCo needs at least two physics steps to resolve it.
+  const auto timeConstant = [&c](const config::YamlNode& node, const char* key) {
+    const double t = node.number(key, 0.0005, 0.05);
+    if (t < 2.0 * c.timestepS)
+      node.child(key).fail(
+          fmt::format("must be at least two physics steps ({} s)", 2.0 * c.timestepS));
+    return t;
+  };
   const config::YamlNode ground = root.child("ground");
   c.groundFriction = ground.number("friction", 0.05, 5.0);
-  c.contactTimeConstS = ground.number("sole_contact_time_constant_s", 0.0005, 0.05);
-  if (c.contactTimeConstS < 2.0 * c.timestepS)
-    ground.child("sole_contact_time_constant_s")
-        .fail(fmt::format("must be at least two physics steps ({} s)", 2.0 * c.timestepS));
+  c.contactTimeConstS = timeConstant(ground, "sole_contact_time_constant_s");
   c.frictionImpedanceRatio = ground.number("friction_impedance_ratio", 1.0, 100.0);
   c.ballRollingFrictionM = ground.number("ball_rolling_friction_m", 0.0, 0.1);
   const config::YamlNode ball = root.child("ball");
   c.ballRadiusM = ball.number("radius_m", 0.01, 0.2);
   c.ballMassKg = ball.number("mass_kg", 0.001, 2.0);
   c.ballSlidingFriction = ball.number("sliding_friction", 0.0, 5.0);
-  c.footBallContactTimeConstS = ball.number("foot_contact_time_constant_s", 0.0005, 0.05);
-  if (c.footBallContactTimeConstS < 2.0 * c.timestepS)
-    ball.child("foot_contact_time_constant_s")
-        .fail(fmt::format("must be at least two physics steps ({} s)", 2.0 * c.timestepS));
+  c.footBallContactTimeConstS = timeConstant(ball, "foot_contact_time_constant_s");
   c.footBallDampingRatio = ball.number("foot_contact_damping_ratio", 0.05, 2.0);
   c.footBallFriction = ball.number("foot_friction", 0.0, 5.0);
 
