@@ -2,8 +2,14 @@
 // falling, and its sensors must say what a standing NAO's say.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "naokick/lola/decode.hpp"
 #include "naokick/motion/kinematics/robot_model.hpp"
@@ -80,6 +86,42 @@ TEST(PhysicsStand, StandsSixtySecondsWithoutFalling) {
         << lola::name(static_cast<lola::Joint>(i));
   // The ball 0.5 m ahead was not touched.
   EXPECT_FALSE(o.ball.kicked);
+}
+
+// The trace (--trace) as the kick's diagnosis reads it: standing, the right sole is 0.100 m to
+// the right of the left one, flat and straight, both as commanded and in the body.
+TEST(PhysicsStand, TraceHasTheKickingSoleAgainstTheSupportSole) {
+  SimSource sim(scene(), {0.5, 0.0}, fakelola::ChestPresses{});
+  sim.keepTrace(200);
+  sim.command(standCommand(1.0F), kPositionAndStiffness);
+  for (std::uint64_t f = 0; f < 200; ++f) (void)sim.nextFrame(f);
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("naokick-trace-" + std::to_string(::getpid()) + ".csv"))
+                               .string();
+  ASSERT_TRUE(sim.writeTrace(path));
+  std::ifstream in(path);
+  std::string header, row, line;
+  std::getline(in, header);
+  while (std::getline(in, line)) row = line;  // the last frame
+  std::filesystem::remove(path);
+  std::vector<std::string> names, values;
+  for (std::stringstream h(header); std::getline(h, line, ',');) names.push_back(line);
+  for (std::stringstream r(row); std::getline(r, line, ',');) values.push_back(line);
+  ASSERT_EQ(names.size(), values.size());
+  const auto column = [&](const std::string& name) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return std::stod(values[i]);
+    ADD_FAILURE() << "no column " << name;
+    return 0.0;
+  };
+  for (const char* who : {"plan", "sim"}) {
+    const std::string p(who);
+    EXPECT_NEAR(column(p + "_rsole_x"), 0.0, 0.002) << who;
+    EXPECT_NEAR(column(p + "_rsole_y"), -0.100, 0.002) << who;
+    EXPECT_NEAR(column(p + "_rsole_z"), 0.0, 0.002) << who;
+    EXPECT_NEAR(column(p + "_rsole_yaw"), 0.0, 0.005) << who;
+  }
+  EXPECT_NEAR(column("lfoot_yaw"), 0.0, 0.005);
 }
 
 TEST(PhysicsStand, LimpBodyFalls) {
