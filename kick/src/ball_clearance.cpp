@@ -4,19 +4,13 @@
 #include <cmath>
 
 #include "naokick/kick/foot_contour.hpp"
+#include "naokick/kick/sole_clearance.hpp"
 
 namespace naokick::kick {
 
 namespace {
 
 namespace kin = motion::kinematics;
-
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
-  return (a + t * ab - p).norm();
-}
 
 /// Depth of a disc of radius r at p (right sole frame) into the right foot's outline.
 double depthInRightFoot(const KickConfig& config, const kin::SoleOutline& sole,
@@ -30,13 +24,13 @@ double depthInRightFoot(const KickConfig& config, const kin::SoleOutline& sole,
   // The outline's boundary: the back edge, the two sides and the front curve (sampled).
   constexpr int kSamples = 64;
   Eigen::Vector2d previous(front(yOuter), yOuter);
-  double d = distanceToSegment(p, {-sole.backM, yOuter}, {-sole.backM, yInner});
-  d = std::min(d, distanceToSegment(p, {-sole.backM, yOuter}, previous));
-  d = std::min(d, distanceToSegment(p, {-sole.backM, yInner}, {front(yInner), yInner}));
+  double d = pointSegmentDistance(p, {-sole.backM, yOuter}, {-sole.backM, yInner});
+  d = std::min(d, pointSegmentDistance(p, {-sole.backM, yOuter}, previous));
+  d = std::min(d, pointSegmentDistance(p, {-sole.backM, yInner}, {front(yInner), yInner}));
   for (int i = 1; i <= kSamples; ++i) {
     const double y = yOuter + (yInner - yOuter) * i / kSamples;
     const Eigen::Vector2d next(front(y), y);
-    d = std::min(d, distanceToSegment(p, previous, next));
+    d = std::min(d, pointSegmentDistance(p, previous, next));
     previous = next;
   }
   const bool inside =

@@ -14,13 +14,6 @@ Polygon projected(const std::array<Eigen::Vector3d, 4>& corners) {
   return p;
 }
 
-double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                            const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
-  return (a + t * ab - p).norm();
-}
-
 /// Separating-axis test on the edge normals of two convex quadrilaterals.
 bool overlap(const Polygon& a, const Polygon& b) {
   for (const Polygon* poly : {&a, &b}) {
@@ -43,6 +36,13 @@ bool overlap(const Polygon& a, const Polygon& b) {
 }
 
 }  // namespace
+
+double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                            const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
 
 std::array<Eigen::Vector3d, 4> soleCorners(const SoleOutline& sole, Side side,
                                            const Eigen::Isometry3d& soleInWorld) {

@@ -145,7 +145,7 @@ void SimSource::addTraceRow(double timeS, const Eigen::Vector3d& ball,
   Eigen::Isometry3d rSole = body_.footInWorld(false);
   rSole = rSole * Eigen::Translation3d(0.0, 0.0, -robot_.footHeightM);
   const Eigen::Isometry3d simRInL = lSole.inverse() * rSole;
-  const Eigen::Matrix3d lRot = body_.footInWorld(true).linear();
+  const Eigen::Matrix3d lRot = lSole.linear();
   trace_.push_back({timeS, body_.torsoInWorld().translation(), Eigen::Vector3d(a.x(), a.y(), 0.0),
                     body_.footInWorld(true).translation(), body_.footInWorld(false).translation(),
                     ball, body_.comInWorldM(), body_.torsoTiltRad(), f[0] + f[1] + f[2] + f[3],

@@ -12,6 +12,10 @@ namespace naokick::kick {
 using motion::kinematics::Side;
 using motion::kinematics::SoleOutline;
 
+/// The distance from p to the segment a–b (seen from above). Real-time safe.
+double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                            const Eigen::Vector2d& b);
+
 /// The four corners of a sole outline in the world frame (the sole's pose in it).
 std::array<Eigen::Vector3d, 4> soleCorners(const SoleOutline& sole, Side side,
                                            const Eigen::Isometry3d& soleInWorld);
