@@ -56,11 +56,14 @@ kick_path:
   # point shortens the hip-to-ankle distance there, the small end lift keeps the sole clear.
   start_offset_along_k_up_m: [-0.05, 0.02]
   end_offset_along_k_up_m: [0.04, 0.01]
-  # t_k (p_Rc,0 → contact) and t_f (contact → p_Rc,f). With the offsets above they give
-  # |q1′(t_k)| ≈ 0.68 m/s at contact (0.73 m/s peak, just after it): under the ≈ 0.8 m/s a
-  # flat foot reaches with the torso still (kick-feasibility.md); ≈ 20 m/s² at the start.
-  to_contact_s: 0.10
-  after_contact_s: 0.10
+  # t_k (p_Rc,0 → contact) and t_f (contact → p_Rc,f). 0.15 s each, not the 0.10 s that gives
+  # the fastest flat-foot kick (≈ 0.68 m/s at contact, kick-feasibility.md): in the physics body
+  # the faster phase's push pitches the support foot onto an edge and turns it by ≈ 2.5° before
+  # the contact, and the ball leaves off its planned direction. The slower phase, measured over
+  # every paper setting (docs/experiments.md), hits 2x as many kicks within ±1.5° of θ; the
+  # ball rolls about half as far (≈ 0.45 m/s at contact).
+  to_contact_s: 0.15
+  after_contact_s: 0.15
 
 goal:
   # The paper kicks with the right leg to the goal's left side (and mirrored). The target is the

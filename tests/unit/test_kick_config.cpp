@@ -21,8 +21,8 @@ TEST(KickConfig, TheShippedFileLoadsAndItsContourIsEquationEight) {
   EXPECT_DOUBLE_EQ(c.contactHeightAboveSoleM, 0.0225);
   EXPECT_DOUBLE_EQ(c.startOffsetAlongKUpM.x(), -0.05);
   EXPECT_DOUBLE_EQ(c.endOffsetAlongKUpM.x(), 0.04);
-  EXPECT_DOUBLE_EQ(c.toContactS, 0.10);
-  EXPECT_DOUBLE_EQ(c.afterContactS, 0.10);
+  EXPECT_DOUBLE_EQ(c.toContactS, 0.15);
+  EXPECT_DOUBLE_EQ(c.afterContactS, 0.15);
   EXPECT_DOUBLE_EQ(c.goalTargetInsetFraction, 0.25);
   EXPECT_DOUBLE_EQ(c.comMarginM, 0.020);
   EXPECT_DOUBLE_EQ(c.footClearanceM, 0.010);
@@ -118,7 +118,7 @@ TEST_F(BrokenKickConfig, OffsetWithThreeNumbers) {
 }
 
 TEST_F(BrokenKickConfig, TimeNotANumber) {
-  replace("to_contact_s: 0.10", "to_contact_s: fast");
+  replace("to_contact_s: 0.15", "to_contact_s: fast");
   expectError("kick_path.to_contact_s", "not a number");
 }
 
