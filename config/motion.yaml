@@ -78,10 +78,16 @@ balance:
   # gyro, fed back into the support leg's ankle and hip. Tuned in the physics body (fakelola
   # --sim, docs/physics.md); inert while the gyro reads exactly zero (fakelola --echo).
   enabled: true
-  roll_gain: 1.0            # rad of correction per rad of torso roll error
-  roll_rate_gain_s: 0.05    # rad per rad/s of gyro x
-  pitch_gain: 1.0
-  pitch_rate_gain_s: 0.05
+  # A hip (ankle) correction turns the torso one for one while the sole is flat, and the IMU
+  # sees it 3 frames later: the error includes the loop's own correction. At gains of 1.0 and
+  # 0.05 s that loop rang at ≈ 11 Hz in the physics body and swung the kicking foot −5…+11 mm
+  # sideways before the contact (p_Ty +0.35: rolled 8.1° for θ 14.5°); at 0.7 and 0.02 s it is
+  # smooth (+1.5…+3.2 mm, 13.9°), and over the paper's settings the mean |error| of one kick
+  # each halved (docs/physics.md, "The balance rang").
+  roll_gain: 0.7            # rad of correction per rad of torso roll error
+  roll_rate_gain_s: 0.02    # rad per rad/s of gyro x
+  pitch_gain: 0.7
+  pitch_rate_gain_s: 0.02
   roll_hip_share: 1.0       # of the roll correction at the hip: at the ankle it tips the sole
   pitch_hip_share: 0.0      # of the pitch correction at the hip; the rest at the ankle
   max_correction_rad: 0.15

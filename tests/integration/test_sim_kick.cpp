@@ -84,6 +84,14 @@ TEST(SimKick, StraightAheadIsMetByTheTipAndRollsStraight) {
   EXPECT_NEAR(expectKickAlongTheta(run, 3.0, 0.3), 0.0, 0.01);
 }
 
+// The paper's p_Ty = +0.35 (θ 14.47°). With the balance's gains at 1.0 and 0.05 s its loop (the
+// torso tilt against the planned pose, seen 3 frames late) rang at 11 Hz and swung the kicking
+// foot 5–11 mm sideways before the contact: the ball rolled at 8.1°. Smooth at 0.7 and 0.02 s.
+TEST(SimKick, ToTheLeftThroughTheBalanceRollsAlongTheta) {
+  const SimKickRun run = kickInSim("sim-kick-left", "0.15,-0.05", "1.7,0.35");
+  EXPECT_NEAR(expectKickAlongTheta(run, 3.0, 0.3), 14.47, 0.01);
+}
+
 // The whole life of the module without a kick: stand on the chest press, then (--once) sit down
 // through the crouch and ramp the stiffness to 0. The physics body must stay on its feet
 // throughout: a straight joint-space move to the real robot's sitting pose tipped it over
