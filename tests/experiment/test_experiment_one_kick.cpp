@@ -28,6 +28,19 @@ std::string readText(const fs::path& p) {
   return s.str();
 }
 
+// A fakelola that refuses its scene (a ball inside the foot) exits at once. The wait for its
+// socket used to test a cached exit code that nothing updated, so each such trial took the full
+// 30 s socket timeout (a whole Fig. 13 sweep 30 min longer).
+TEST(Experiment, AServerThatDiesIsSeenAtOnce) {
+  const fs::path dir = fs::path(NAOKICK_EXPERIMENT_OUT).parent_path();
+  fs::create_directories(dir);
+  ChildProcess dead({"false"}, (dir / "dead.txt").string(), (dir / "dead.txt").string());
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(waitForSocket((dir / "never.sock").string(), dead, 30s));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
+  EXPECT_FALSE(dead.running());
+}
+
 TEST(Experiment, OneKickRunsAndRecordsItsTrial) {
   const fs::path out(NAOKICK_EXPERIMENT_OUT);
   fs::remove_all(out);

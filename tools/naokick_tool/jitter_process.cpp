@@ -116,7 +116,7 @@ std::optional<int> runToEnd(const std::vector<std::string>& argv, const std::str
   }
 }
 
-bool waitForSocket(const std::string& socket, const ChildProcess& server,
+bool waitForSocket(const std::string& socket, ChildProcess& server,
                    std::chrono::milliseconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end && server.running()) {

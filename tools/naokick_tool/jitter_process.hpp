@@ -37,7 +37,8 @@ class ChildProcess {
   void signal(int sig);
   /// SIGTERM, then SIGKILL after `grace`; returns the exit code.
   int stop(int sig, std::chrono::milliseconds grace);
-  bool running() const { return !exitCode_; }
+  /// Reaps it if it has ended: a child that died is not running (a zombie is not).
+  bool running() { return !reap(false); }
   const std::string& name() const { return name_; }
 
  private:
@@ -48,7 +49,8 @@ class ChildProcess {
 };
 
 /// Waits until `socket` exists as a socket, while `server` runs, at most `timeout`.
-bool waitForSocket(const std::string& socket, const ChildProcess& server,
+/// Returns at once when the server has died.
+bool waitForSocket(const std::string& socket, ChildProcess& server,
                    std::chrono::milliseconds timeout);
 
 /// A JSON file, or null when it is missing or not JSON (a child that died before writing it).
