@@ -74,7 +74,7 @@ goal:
 phases:
   # For the whole-body kick (kick/src/whole_body_kick.cpp, docs/kick.md). Unchanged by the
   # feasibility search: with them the joints stay under 100 % of their allowed speed in every
-  # paper case that fits (the fastest joints are in the 0.1 s kick phase, not in these).
+  # paper case that fits (the fastest joints are in the kick phase, not in these).
   incline_s: 1.0              # CoM over the support foot
   traction_s: 0.5             # swing foot back to p_Rc,0
   wrap_up_s: 1.0              # back to the stand
