@@ -78,7 +78,7 @@ TEST(SimKick, TableTwoStaysUpAndRollsTheBallAlongTheta) {
 // Straight ahead (θ = 0): the ball is met by the tip of the foot, where the contour is
 // flattest. With MuJoCo's default soft contact the foot pushed the ball along for 70 ms and it
 // rolled off at 8° and 0.27 m/s (with the 0.10 s kick phase that is now 0.15 s); the impact is
-// hard now (physics.yaml ball.foot_contact_*) and the ball leaves at about 0.38 m/s.
+// hard now (physics.yaml ball.foot_contact_*) and the ball leaves at about 0.35 m/s.
 TEST(SimKick, StraightAheadIsMetByTheTipAndRollsStraight) {
   const SimKickRun run = kickInSim("sim-kick-straight", "0.15,-0.05", "2,-0.05");
   EXPECT_NEAR(expectKickAlongTheta(run, 3.0, 0.3), 0.0, 0.01);
