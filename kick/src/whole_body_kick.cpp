@@ -82,6 +82,12 @@ constexpr double kGroundToleranceM = 0.0;
 /// The score's scales, to put every margin in metres: 5 cm per radian of joint slack, 2 cm per
 /// 100 % of the allowed joint speed. A tick's unreachable pose scores −(its miss).
 constexpr double kJointScoreMPerRad = 0.05;
+// The kicking sole's yaw drift from the kick phase's start to contact (the shared HipYawPitch
+// turns it as the hip pitches) is scored as a margin below 4°, at the joints' 5 cm per rad. The
+// body's sole lags a fast-turning command, and in the physics body a drift of 2–3° rolled the
+// ball 2–3.5° off θ (docs/physics.md).
+constexpr double kYawScoreMPerRad = 0.05;
+constexpr double kYawDriftLimitRad = 4.0 * 3.14159265358979 / 180.0;
 constexpr double kSpeedScoreM = 0.02;
 
 std::size_t ticksFor(double seconds) {
@@ -369,6 +375,8 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
   }
   // Kick: the contact point along q1 then q2; the sole keeps its orientation.
   d.phaseStart[static_cast<std::size_t>(Phase::Kick)] = b.tick;
+  double yawLow = std::numeric_limits<double>::max();
+  double yawHigh = -std::numeric_limits<double>::max();
   for (std::size_t i = 1; i <= nToContact + nAfter && !b.failed(); ++i) {
     const double t =
         i <= nToContact
@@ -379,6 +387,11 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
     Isometry3d sole = swingStart;
     sole.translation() = positionAt(g.segments, t) - offsetInRobot;
     const Pose p = balancedPose(f, sole, torsoXY, explain);
+    if (i <= nToContact) {
+      yawLow = std::min(yawLow, p.swingYawErrorRad);
+      yawHigh = std::max(yawHigh, p.swingYawErrorRad);
+      d.swingYawDriftRad = yawHigh - yawLow;
+    }
     if (i == nToContact) {
       d.contactTick = b.tick;
       d.swingYawErrorRad = p.swingYawErrorRad;
@@ -444,8 +457,9 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
       std::min(0.25 * (kContactToleranceM - d.contactErrorM),
                kJointScoreMPerRad * (kNormalToleranceRad - d.contactNormalErrorRad));
   d.worstMissM = b.worstMissM;
+  const double yawSlack = kYawScoreMPerRad * (kYawDriftLimitRad - d.swingYawDriftRad);
   d.score =
-      std::min({comSlack, gapSlack, speedSlack, b.reachScoreM,
+      std::min({comSlack, gapSlack, speedSlack, b.reachScoreM, yawSlack,
                 groundSlack < 0.0 ? groundSlack : 1.0, contactSlack < 0.0 ? contactSlack : 1.0});
   if (b.unreachable()) {
     out.reason = KickRefusal::Unreachable;

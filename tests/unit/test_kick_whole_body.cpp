@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "naokick/kick/sole_clearance.hpp"
@@ -130,6 +131,65 @@ TEST(WholeBodyKick, TableIIMeetsItsRequirementsByForwardKinematicsOfTheJoints) {
   const Vector3d contact = swingInRobot * r.kick.geometry.footContact.contactInSoleM;
   EXPECT_LE((contact - r.kick.geometry.ballContactInRobotM).norm(), 0.002);
   EXPECT_LE((r.kick.contactPointPathInRobot.at(k) - contact).norm(), 1e-9);
+}
+
+/// The kicking sole's yaw against the support sole's, by FK of the commanded joints.
+double swingYawInSupport(const WholeBodyKick& kick, std::size_t tick) {
+  const motion::JointAngles& q = (*kick.trajectory)[tick];
+  const kin::RobotModel& m = motionConfig().model;
+  const Side swing = kin::otherSide(kick.supportLeg);
+  const Isometry3d support =
+      kin::soleInTorso(m, kick.supportLeg, kin::legAngles(q, kick.supportLeg));
+  const Eigen::Matrix3d r =
+      support.linear().transpose() * kin::soleInTorso(m, swing, kin::legAngles(q, swing)).linear();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+// The shared HipYawPitch turns the kicking sole as the hip pitches; in the physics body the
+// sole lagged a drift of 2–3° and the ball rolled 2–3.5° off θ. The search scores the drift
+// up to contact, and the diagnostics report it as the joints give it.
+TEST(WholeBodyKick, TheKickingSolesYawDriftToContactIsReportedAndKeptSmall) {
+  for (const auto& [tx, ty] : {std::pair{2.0, 0.6}, std::pair{1.7, 0.45}}) {
+    const KickPlanResult r = planKick(motionConfig(), kickConfig(), request(0.15, -0.05, tx, ty));
+    ASSERT_TRUE(r.ok()) << refusalName(r.reason) << ": " << r.message;
+    const KickDiagnostics& d = r.kick.diagnostics;
+    double low = 1e9, high = -1e9;
+    for (std::size_t i = d.phaseStart[static_cast<std::size_t>(Phase::Kick)] + 1;
+         i <= d.contactTick; ++i) {
+      const double yaw = swingYawInSupport(r.kick, i);
+      low = std::min(low, yaw);
+      high = std::max(high, yaw);
+    }
+    std::printf("target (%.2f, %.2f): yaw drift %.3f deg (diagnostics %.3f deg)\n", tx, ty,
+                (high - low) * 180.0 / std::numbers::pi,
+                d.swingYawDriftRad * 180.0 / std::numbers::pi);
+    EXPECT_NEAR(high - low, d.swingYawDriftRad, 0.1 * std::numbers::pi / 180.0);
+    EXPECT_LT(d.swingYawDriftRad, 4.0 * std::numbers::pi / 180.0);
+  }
+}
+
+// The shape the search chose for p_Ty +0.45 before it scored the drift (session 7): its
+// torso pitched 0.18 rad forward and the sole's yaw drifted 1.9° to contact. The search now
+// finds a shape with less.
+TEST(WholeBodyKick, TheSearchPrefersLessYawDriftThanTheShapeItChoseWithout) {
+  KickShape before = defaultShape(kickConfig());
+  before.comForwardM = 0.0;
+  before.comInwardM = 0.01925;
+  before.torsoLeanRad = 0.16;
+  before.torsoPitchRad = 0.18;
+  before.hipDropM = 0.01;
+  before.swingRollRad = 0.15;
+  before.swingPitchRad = -0.04;
+  const KickPlanResult old =
+      evaluateKick(motionConfig(), kickConfig(), request(0.15, -0.05, 1.7, 0.45), before, 1);
+  ASSERT_TRUE(old.ok()) << refusalName(old.reason) << ": " << old.message;
+  const KickPlanResult now =
+      planKick(motionConfig(), kickConfig(), request(0.15, -0.05, 1.7, 0.45));
+  ASSERT_TRUE(now.ok());
+  std::printf("drift before %.3f deg, now %.3f deg\n",
+              old.kick.diagnostics.swingYawDriftRad * 180.0 / std::numbers::pi,
+              now.kick.diagnostics.swingYawDriftRad * 180.0 / std::numbers::pi);
+  EXPECT_LT(now.kick.diagnostics.swingYawDriftRad, 0.75 * old.kick.diagnostics.swingYawDriftRad);
 }
 
 TEST(WholeBodyKick, ABallFarAwayIsRefusedAsUnreachableWithAStepSuggested) {

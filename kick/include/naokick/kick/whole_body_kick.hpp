@@ -70,6 +70,7 @@ struct KickDiagnostics {
   double contactErrorM = 0.0;          // FK of the commanded joints at t_k: contact point to p_Bc
   double contactNormalErrorRad = 0.0;  // the contour's normal there to K
   double swingYawErrorRad = 0.0;       // the shared HipYawPitch's cost at contact
+  double swingYawDriftRad = 0.0;       // how far it turns from the kick phase's start to contact
   double contactSpeedMps = 0.0;
   std::size_t contactTick = 0;              // trajectory index at t_k
   std::array<std::size_t, 5> phaseStart{};  // trajectory index where each Phase begins
