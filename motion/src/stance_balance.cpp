@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "naokick/motion/kinematics/forward_kinematics.hpp"
+#include "naokick/motion/kinematics/rotation.hpp"
 
 namespace naokick::motion {
 
@@ -26,10 +27,9 @@ double StanceBalance::apply(JointAngles& q, Support support, const lola::SensorF
   // torso frame. Its roll and pitch are what the IMU should read.
   const Eigen::Matrix3d torsoInSole =
       kin::soleInTorso(model_, side, kin::legAngles(q, side)).linear().transpose();
-  const double plannedRoll = std::atan2(torsoInSole(2, 1), torsoInSole(2, 2));
-  const double plannedPitch = -std::asin(std::clamp(torsoInSole(2, 0), -1.0, 1.0));
-  const double rollError = static_cast<double>(sensors.angles[0]) - plannedRoll;
-  const double pitchError = static_cast<double>(sensors.angles[1]) - plannedPitch;
+  const Eigen::Vector3d planned = kin::rpyFromRotation(torsoInSole);
+  const double rollError = static_cast<double>(sensors.angles[0]) - planned.x();
+  const double pitchError = static_cast<double>(sensors.angles[1]) - planned.y();
   const double limit = config_.maxCorrectionRad;
   // A roll (pitch) of the leg's ankle or hip in the positive sense turns the body above it
   // the negative way, so the correction has the error's sign.

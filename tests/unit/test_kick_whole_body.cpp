@@ -11,6 +11,7 @@
 #include "naokick/kick/whole_body_kick.hpp"
 #include "naokick/motion/kinematics/center_of_mass.hpp"
 #include "naokick/motion/kinematics/forward_kinematics.hpp"
+#include "naokick/motion/kinematics/rotation.hpp"
 #include "naokick/motion/kinematics/support_polygon.hpp"
 
 namespace naokick::kick {
@@ -142,7 +143,7 @@ double swingYawInSupport(const WholeBodyKick& kick, std::size_t tick) {
       kin::soleInTorso(m, kick.supportLeg, kin::legAngles(q, kick.supportLeg));
   const Eigen::Matrix3d r =
       support.linear().transpose() * kin::soleInTorso(m, swing, kin::legAngles(q, swing)).linear();
-  return std::atan2(r(1, 0), r(0, 0));
+  return kin::rpyFromRotation(r).z();
 }
 
 // The shared HipYawPitch turns the kicking sole as the hip pitches; in the physics body the

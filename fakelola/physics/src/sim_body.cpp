@@ -7,6 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "naokick/motion/kinematics/rotation.hpp"
 #include "naokick/physics/nao_mjcf.hpp"
 
 namespace naokick::physics {
@@ -180,10 +181,8 @@ Eigen::Isometry3d SimBody::bodyInWorld(int body) const {
 }
 
 Eigen::Vector2f SimBody::torsoAngles() const {
-  const Eigen::Matrix3d r = torsoInWorld().linear();
-  const double roll = std::atan2(r(2, 1), r(2, 2));
-  const double pitch = -std::asin(std::clamp(r(2, 0), -1.0, 1.0));
-  return {static_cast<float>(roll), static_cast<float>(pitch)};
+  // LoLA's torso angle x, y, read here (as the balance does) as roll and pitch of Rz·Ry·Rx.
+  return motion::kinematics::rpyFromRotation(torsoInWorld().linear()).head<2>().cast<float>();
 }
 
 double SimBody::torsoTiltRad() const {

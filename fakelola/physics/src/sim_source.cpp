@@ -10,6 +10,7 @@
 #include "naokick/fakelola/sitting_pose.hpp"
 #include "naokick/motion/kinematics/center_of_mass.hpp"
 #include "naokick/motion/kinematics/forward_kinematics.hpp"
+#include "naokick/motion/kinematics/rotation.hpp"
 
 namespace naokick::physics {
 
@@ -121,9 +122,7 @@ void SimSource::addTraceRow(double timeS, const Eigen::Vector3d& ball,
   const Eigen::Vector2f a = body_.torsoAngles();
   const auto& f = frame_.fsr;
   const auto tilt = [](const Eigen::Isometry3d& t) {
-    const Eigen::Matrix3d r = t.linear();
-    return Eigen::Vector2d(std::atan2(r(2, 1), r(2, 2)),
-                           -std::asin(std::clamp(r(2, 0), -1.0, 1.0)));
+    return Eigen::Vector2d(motion::kinematics::rpyFromRotation(t.linear()).head<2>());
   };
   lola::JointArray<double> q{};
   for (std::size_t i = 0; i < q.size(); ++i) q[i] = cmd.position[i];
@@ -137,7 +136,7 @@ void SimSource::addTraceRow(double timeS, const Eigen::Vector3d& ball,
   namespace kin = motion::kinematics;
   const auto xyzYaw = [](const Eigen::Isometry3d& t) {
     return Eigen::Vector4d(t.translation().x(), t.translation().y(), t.translation().z(),
-                           std::atan2(t.linear()(1, 0), t.linear()(0, 0)));
+                           kin::rpyFromRotation(t.linear()).z());
   };
   const Eigen::Isometry3d planRInL =
       kin::soleInTorso(robot_, kin::Side::Left, kin::legAngles(q, kin::Side::Left)).inverse() *
@@ -145,13 +144,12 @@ void SimSource::addTraceRow(double timeS, const Eigen::Vector3d& ball,
   Eigen::Isometry3d rSole = body_.footInWorld(false);
   rSole = rSole * Eigen::Translation3d(0.0, 0.0, -robot_.footHeightM);
   const Eigen::Isometry3d simRInL = lSole.inverse() * rSole;
-  const Eigen::Matrix3d lRot = lSole.linear();
   trace_.push_back({timeS, body_.torsoInWorld().translation(), Eigen::Vector3d(a.x(), a.y(), 0.0),
                     body_.footInWorld(true).translation(), body_.footInWorld(false).translation(),
                     ball, body_.comInWorldM(), body_.torsoTiltRad(), f[0] + f[1] + f[2] + f[3],
                     f[4] + f[5] + f[6] + f[7], err, tilt(body_.footInWorld(true)),
                     tilt(body_.footInWorld(false)), planCom, simCom, xyzYaw(planRInL),
-                    xyzYaw(simRInL), std::atan2(lRot(1, 0), lRot(0, 0))});
+                    xyzYaw(simRInL), kin::rpyFromRotation(lSole.linear()).z()});
 }
 
 void SimSource::command(const lola::ActuatorFrame& reply, std::uint16_t keyMask) {
