@@ -137,6 +137,7 @@ gtest_discover_tests(kick_unit_tests)
 add_executable(kick_plan_tests
   unit/test_kick_whole_body.cpp
   unit/test_kick_experiments.cpp
+  unit/test_kick_search_stability.cpp
 )
 target_link_libraries(kick_plan_tests PRIVATE naokick::kick fmt::fmt GTest::gtest_main)
 target_compile_definitions(kick_plan_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")

@@ -1,7 +1,8 @@
 // The online choice of what the paper leaves free (kick-feasibility.md): a bounded pattern search
-// (coordinate steps that shrink when no step helps) from a few starting shapes, maximising the
-// kick's smallest normalised margin, then a check of the best shapes at every tick. A refused
-// kick is searched for a step of the robot that would let it fit.
+// (coordinate steps that shrink when no step helps) from a few starting shapes, maximising a
+// soft minimum of the kick's normalised margins, then a check of the best shapes at every tick
+// against the hard minimum. A refused kick is searched for a step of the robot that would let it
+// fit.
 
 #include <fmt/format.h>
 
@@ -75,14 +76,15 @@ struct Searcher {
   std::size_t stride = kSearchStride;
   int evaluations = 0;
 
-  /// The kick's score, and short of the nominal contact speed, how far short.
+  /// The kick's search score (the soft minimum of its margins), and short of the nominal
+  /// contact speed, how far short.
   double score(const KickShape& s) {
     ++evaluations;
     const KickPlanResult r = evaluateKick(motion, config, request, s, stride);
-    return std::min(r.kick.diagnostics.score, speedTerm(r));
+    return std::min(r.kick.diagnostics.searchScore, speedTerm(r));
   }
   double speedTerm(const KickPlanResult& r) const {
-    if (r.reason == KickRefusal::Geometry) return r.kick.diagnostics.score;
+    if (r.reason == KickRefusal::Geometry) return r.kick.diagnostics.searchScore;
     const double shortMps =
         nominalContactSpeedMps - kContactSpeedSlackMps - r.kick.geometry.contactSpeedMps;
     return shortMps > 0.0 ? -kContactSpeedScoreMPerMps * shortMps : 1.0;
@@ -170,9 +172,10 @@ KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& co
     return a.second > b.second + kImprovementM;
   });
 
-  // Verify at every tick, best first; the first one that passes is the kick.
+  // Verify at every tick, best first; the first one that passes is the kick. (The search score
+  // lies below the smallest margin, so a shape it rates just below 0 may still pass.)
   KickPlanResult result = evaluateKick(motion, config, request, found.front().first, 1);
-  for (std::size_t i = 1; i < found.size() && !result.ok() && found[i].second >= 0.0; ++i) {
+  for (std::size_t i = 1; i < found.size() && !result.ok(); ++i) {
     KickPlanResult other = evaluateKick(motion, config, request, found[i].first, 1);
     if (other.ok() || other.kick.diagnostics.score > result.kick.diagnostics.score) {
       result = std::move(other);
@@ -182,9 +185,12 @@ KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& co
     // Polish the best shape at every tick, on the request itself: the search's stride can hide
     // a short peak.
     Searcher polish{motion, config, request, search.nominalContactSpeedMps, 1};
-    const auto [polished, score] =
-        polish.climb(result.kick.shape, kPolishEvaluations, kPolishStepScale);
-    if (score >= 0.0) result = evaluateKick(motion, config, request, polished, 1);
+    const KickShape polished =
+        polish.climb(result.kick.shape, kPolishEvaluations, kPolishStepScale).first;
+    KickPlanResult other = evaluateKick(motion, config, request, polished, 1);
+    if (other.ok() || other.kick.diagnostics.score > result.kick.diagnostics.score) {
+      result = std::move(other);
+    }
   }
   if (result.ok() || result.reason == KickRefusal::Geometry) return result;
 
@@ -235,8 +241,8 @@ KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& co
     const KickRequest there = shifted(request, toNominal);
     Searcher again{motion, config, there, search.nominalContactSpeedMps};
     for (const KickShape& start : starts(config)) {
-      const auto [shape, score] = again.climb(start, kEvaluationsAtStep);
-      if (score >= 0.0 && evaluateKick(motion, config, there, shape, 1).ok()) {
+      const KickShape shape = again.climb(start, kEvaluationsAtStep).first;
+      if (evaluateKick(motion, config, there, shape, 1).ok()) {
         result.suggestedOffsetM = toNominal;
         result.offsetFound = true;
         break;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 #include "naokick/kick/ball_clearance.hpp"
@@ -89,6 +90,17 @@ constexpr double kJointScoreMPerRad = 0.05;
 constexpr double kYawScoreMPerRad = 0.05;
 constexpr double kYawDriftLimitRad = 4.0 * 3.14159265358979 / 180.0;
 constexpr double kSpeedScoreM = 0.02;
+
+/// The search's soft minimum: −τ·log Σ exp(−mᵢ/τ), which lies within τ·log n below the
+/// smallest margin and rises with every margin. τ = 1 mm: margins 5 mm above the smallest pull
+/// at under 1 % of its weight.
+constexpr double kSoftMinTauM = 0.001;
+double softMinM(std::initializer_list<double> margins) {
+  const double lowest = std::min(margins);
+  double sum = 0.0;
+  for (const double m : margins) sum += std::exp(-(m - lowest) / kSoftMinTauM);
+  return lowest - kSoftMinTauM * std::log(sum);
+}
 
 std::size_t ticksFor(double seconds) {
   return static_cast<std::size_t>(std::max(1.0, std::round(seconds / kCycleS)));
@@ -226,6 +238,7 @@ struct Builder {
     out.reason = r;
     out.message = std::move(text);
     out.kick.diagnostics.score = -1.0 - missM;
+    out.kick.diagnostics.searchScore = out.kick.diagnostics.score;
   }
 
   /// Records one tick's pose; `singleSupport` turns on the balance and clearance checks.
@@ -458,9 +471,15 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
                kJointScoreMPerRad * (kNormalToleranceRad - d.contactNormalErrorRad));
   d.worstMissM = b.worstMissM;
   const double yawSlack = kYawScoreMPerRad * (kYawDriftLimitRad - d.swingYawDriftRad);
-  d.score =
-      std::min({comSlack, gapSlack, speedSlack, b.reachScoreM, yawSlack,
-                groundSlack < 0.0 ? groundSlack : 1.0, contactSlack < 0.0 ? contactSlack : 1.0});
+  const std::initializer_list<double> margins = {comSlack,
+                                                 gapSlack,
+                                                 speedSlack,
+                                                 b.reachScoreM,
+                                                 yawSlack,
+                                                 groundSlack < 0.0 ? groundSlack : 1.0,
+                                                 contactSlack < 0.0 ? contactSlack : 1.0};
+  d.score = std::min(margins);
+  d.searchScore = softMinM(margins);
   if (b.unreachable()) {
     out.reason = KickRefusal::Unreachable;
     out.message = b.worstWhy;
@@ -523,6 +542,7 @@ KickPlanResult evaluateKick(const motion::MotionConfig& motion, const KickConfig
     out.reason = KickRefusal::Geometry;
     out.message = fmt::format("{}: {}", reasonName(geometry.reason), geometry.message);
     out.kick.diagnostics.score = -10.0;
+    out.kick.diagnostics.searchScore = -10.0;
     return out;
   }
   out.kick.geometry = geometry.plan;
@@ -538,6 +558,7 @@ KickPlanResult evaluateKick(const motion::MotionConfig& motion, const KickConfig
                     request.ballInRobotM.x(), request.ballInRobotM.y(), inFoot.depthM * 1000.0,
                     inFoot.foot == Side::Right ? "right" : "left");
     out.kick.diagnostics.score = -10.0;
+    out.kick.diagnostics.searchScore = -10.0;
     return out;
   }
 

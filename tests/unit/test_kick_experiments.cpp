@@ -57,7 +57,7 @@ const KickConfig& kickConfig() {
   return c;
 }
 
-constexpr int kExecutedAtLeast = 16;
+constexpr int kExecutedAtLeast = 22;  // 24 of 32 today (docs/kick.md)
 
 struct Case {
   std::string name;

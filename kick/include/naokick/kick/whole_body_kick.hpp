@@ -79,6 +79,10 @@ struct KickDiagnostics {
   /// every pose is reachable.
   double worstMissM = 0.0;
   double score = 0.0;  // the smallest margin, normalised (m); ≥ 0 passes
+  /// What the shape search climbs: a soft minimum of the same margins (τ = 1 mm, ≤ score). The
+  /// margins that do not bind still pull, so the search does not stop anywhere on a plateau of
+  /// equal smallest margins, and its result moves with the request instead of jumping.
+  double searchScore = 0.0;
 };
 
 struct WholeBodyKick {
@@ -108,9 +112,9 @@ struct [[nodiscard]] KickPlanResult {
                                           const KickShape& shape, std::size_t stride = 1);
 
 /// The kick planned online: searches the shape (a bounded pattern search from two starts over
-/// the free parameters, maximising the smallest margin, on the right-leg twin of the request so
-/// that mirrored requests get the same shape), then verifies the best one at every tick on the
-/// request itself. A refused kick says why, and where the robot would have to step for it to
+/// the free parameters, maximising a soft minimum of the margins, on the right-leg twin of the
+/// request so that mirrored requests get the same shape), then verifies the best one at every tick
+/// on the request itself. A refused kick says why, and where the robot would have to step for it to
 /// fit. Not real-time safe (≈ 0.3 s in a release build, 0.3–0.7 s RelWithDebInfo; docs/kick.md).
 [[nodiscard]] KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& config,
                                       const KickRequest& request);
