@@ -91,3 +91,16 @@ balance:
   roll_hip_share: 1.0       # of the roll correction at the hip: at the ankle it tips the sole
   pitch_hip_share: 0.0      # of the pitch correction at the hip; the rest at the ankle
   max_correction_rad: 0.15
+
+sag:
+  # Single support only: each support-leg joint's error (commanded latency_frames ago against
+  # measured now) is added up into its command, so the joint comes to where the plan and the
+  # balance put it. In the physics body the support hip's roll sagged 0.006 rad and put the
+  # kicking foot 1.2 mm beside its planned line at the contact (docs/physics.md). Let go in
+  # double support; inert while the gyro reads exactly zero (fakelola --echo).
+  enabled: true
+  gain_per_frame: 0.15      # stable below 2·sin(π/(2·(2·latency + 1))) = 0.445 at 3 frames
+  latency_frames: 3         # LoLA's command latency (nao-v6-facts.md)
+  max_correction_rad: 0.05  # per joint
+  release_per_frame: 0.1
+  joints: [HipRoll]

@@ -6,6 +6,7 @@ add_library(naokick_motion
   src/sit_down_path.cpp
   src/motion_module.cpp
   src/latency_histogram.cpp
+  src/sag_compensation.cpp
   src/stance_balance.cpp
   src/kinematics/robot_model.cpp
   src/kinematics/rotation.cpp

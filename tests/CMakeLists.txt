@@ -17,6 +17,7 @@ add_executable(motion_unit_tests
   unit/test_motion_config.cpp
   unit/test_number_list.cpp
   unit/test_stance_balance.cpp
+  unit/test_sag_compensation.cpp
   unit/test_sit_down.cpp
 )
 target_link_libraries(motion_unit_tests PRIVATE naokick::motion GTest::gtest_main)

@@ -2,6 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+
 #include "naokick/config/yaml_reader.hpp"
 #include "naokick/motion/kinematics/stand_posture.hpp"
 #include "naokick/motion/sit_down_path.hpp"
@@ -124,6 +130,37 @@ MotionConfig loadMotionConfig(const std::filesystem::path& dir) {
   c.balance.rollHipShare = bal.number("roll_hip_share", 0.0, 1.0);
   c.balance.pitchHipShare = bal.number("pitch_hip_share", 0.0, 1.0);
   c.balance.maxCorrectionRad = bal.number("max_correction_rad", 0.0, 0.3);
+  const YamlNode sag = root.child("sag");
+  c.sag.enabled = sag.boolean("enabled");
+  const double latency = sag.number("latency_frames", 1, 7);
+  if (latency != std::round(latency)) sag.child("latency_frames").fail("must be a whole number");
+  c.sag.latencyFrames = static_cast<int>(latency);
+  c.sag.gainPerFrame = sag.number("gain_per_frame", 0.0, 1.0);
+  // An integral that sees its own effect L frames late, c += g·(sag − c[L frames ago]), is
+  // stable only below g = 2·sin(π / (2·(2L + 1))): 0.445 at L = 3.
+  const double stableBelow = 2.0 * std::sin(std::numbers::pi / (2.0 * (2.0 * latency + 1.0)));
+  if (c.sag.gainPerFrame >= stableBelow) {
+    sag.child("gain_per_frame")
+        .fail(fmt::format("{} oscillates with latency_frames = {}: keep it below {:.3f}",
+                          c.sag.gainPerFrame, c.sag.latencyFrames, stableBelow));
+  }
+  c.sag.maxCorrectionRad = sag.number("max_correction_rad", 0.0, 0.1);
+  c.sag.releasePerFrame = sag.number("release_per_frame", 0.0, 1.0);
+  const YamlNode sagJoints = sag.child("joints");
+  if (!sagJoints.node().IsSequence()) sagJoints.fail("must be a list of joint names");
+  static constexpr std::array<const char*, 5> kSagJointNames{"HipRoll", "HipPitch", "KneePitch",
+                                                             "AnklePitch", "AnkleRoll"};
+  for (const YAML::Node& n : sagJoints.node()) {
+    const std::string name = n.IsScalar() ? n.as<std::string>() : std::string();
+    const auto it = std::find(kSagJointNames.begin(), kSagJointNames.end(), name);
+    if (it == kSagJointNames.end()) {
+      sagJoints.fail(
+          fmt::format("'{}' is not one of HipRoll, HipPitch, KneePitch, AnklePitch, "
+                      "AnkleRoll (HipYawPitch is shared by both legs)",
+                      name));
+    }
+    c.sag.joints[static_cast<std::size_t>(it - kSagJointNames.begin())] = true;
+  }
   // The stiffness ramps must be possible within the safety filter's stiffness rate.
   const double maxStiffness = *std::max_element(c.stand.stiffness.begin(), c.stand.stiffness.end());
   if (maxStiffness / c.stand.stiffnessRampS > c.safety.stiffnessRatePerS + 1e-9) {

@@ -37,7 +37,8 @@ void copyToDouble(const lola::JointArray<float>& in, lola::JointArray<T>& out) {
 MotionModule::MotionModule(const MotionConfig& config)
     : config_(config),
       safety_(config.limits, config.safety),
-      balance_(config.balance, config.model) {
+      balance_(config.balance, config.model),
+      sag_(config.sag) {
   // Even before the first frame the command is defined: limp, at the limits' safe centre.
   command_.stiffness.fill(0.0F);
   command_.position = safety_.lastPosition();
@@ -196,8 +197,10 @@ const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
     const Support support = state_ == State::Playing && playing_ != nullptr
                                 ? playing_->support(playIndex_)
                                 : Support::Both;
+    sag_.observe(sensors, support, balance_.imuLive());
     advance();
     balance_.apply(position_, support, sensors);
+    sag_.apply(position_, support);
   }
   finalise();
   return command_;
@@ -214,6 +217,7 @@ const lola::ActuatorFrame& MotionModule::tickWithoutSensors(const Requests& requ
   if (state_ == State::Limp && requests.stop) state_ = State::Done;
   if (state_ != State::Limp && state_ != State::Done) {
     advance();
+    sag_.apply(position_, Support::Both);  // nothing measured: let the correction go
   }
   finalise();
   return command_;

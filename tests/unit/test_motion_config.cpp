@@ -112,5 +112,27 @@ TEST_F(BrokenConfig, RealtimeSectionIsReadAndChecked) {
       << error();
 }
 
+TEST_F(BrokenConfig, SagSectionIsReadAndChecked) {
+  const MotionConfig ok = loadMotionConfig(dir.path());
+  EXPECT_TRUE(ok.sag.enabled);
+  EXPECT_EQ(ok.sag.latencyFrames, 3);
+  EXPECT_TRUE(ok.sag.joints[0]);   // HipRoll
+  EXPECT_FALSE(ok.sag.joints[2]);  // KneePitch
+
+  // Fed back 3 frames late, an integral at 0.45 a frame oscillates (the bound is 0.445).
+  dir.replace("motion.yaml", "gain_per_frame: 0.15", "gain_per_frame: 0.45");
+  EXPECT_NE(error().find("sag.gain_per_frame: 0.45 oscillates with latency_frames = 3: keep it "
+                         "below 0.445"),
+            std::string::npos)
+      << error();
+  dir.restore("motion.yaml");
+  dir.replace("motion.yaml", "latency_frames: 3", "latency_frames: 2.5");
+  EXPECT_NE(error().find("sag.latency_frames"), std::string::npos) << error();
+  EXPECT_NE(error().find("whole number"), std::string::npos) << error();
+  dir.restore("motion.yaml");
+  dir.replace("motion.yaml", "joints: [HipRoll]", "joints: [HipYawPitch]");
+  EXPECT_NE(error().find("'HipYawPitch' is not one of"), std::string::npos) << error();
+}
+
 }  // namespace
 }  // namespace naokick::motion

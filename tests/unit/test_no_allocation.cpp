@@ -39,13 +39,16 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
   for (auto& s : body.robotConfig) s.assign("P0000073A03S83I00011");
   lola::SensorFrame decoded;
   lola::ActuatorFrame echoed;
-  // A planned trajectory (a knee dip) to play once standing: the kick's path through the tick.
+  // A planned trajectory (a knee dip) to play once standing: the kick's path through the tick,
+  // its middle in single support so that the balance and the sag compensation run too (the
+  // gyro below is live).
   auto dip = std::make_unique<motion::JointTrajectory>();
   for (int k = 0; k < 300; ++k) {
     motion::JointAngles q = cfg.stand.postureRad;
     q[lola::Joint::RKneePitch] += 0.1 * std::sin(3.14159265358979 * k / 299.0);
-    dip->push(q);
+    dip->push(q, k >= 50 && k < 250 ? motion::Support::Left : motion::Support::Both);
   }
+  body.gyroscope = {1e-3F, 0.0F, 0.0F};
   const motion::Requests requests{.stand = false, .stop = false, .play = dip.get()};
 
   std::optional<test::CountAllocations> counting;  // stops counting on any early return
@@ -79,6 +82,8 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
   EXPECT_EQ(module.playsCompleted(), 1U) << "the trajectory was played in between";
   EXPECT_GT(frames, 500);
   EXPECT_EQ(allocations, 0U);
+  EXPECT_TRUE(module.balance().imuLive());
+  EXPECT_GT(module.sag().maxCorrectionRad(), 0.0) << "the sag compensation ran in the ticks";
 }
 
 }  // namespace

@@ -57,6 +57,17 @@ struct BalanceConfig {
   double maxCorrectionRad = 0.0;
 };
 
+/// The support leg's sag learnt from its joint errors (motion.yaml `sag`, SagCompensation).
+struct SagConfig {
+  bool enabled = false;
+  double gainPerFrame = 0.0;      // of a joint's error added to its correction each frame
+  int latencyFrames = 3;          // frames from a command to the joints answering to it
+  double maxCorrectionRad = 0.0;  // per joint
+  double releasePerFrame = 0.0;   // of the correction let go each frame in double support
+  /// Which support-leg joints learn: HipRoll, HipPitch, KneePitch, AnklePitch, AnkleRoll.
+  std::array<bool, 5> joints{};
+};
+
 struct MotionConfig {
   config::JointLimits limits;
   kinematics::RobotModel model;
@@ -65,6 +76,7 @@ struct MotionConfig {
   SafetyConfig safety;
   RealtimeConfig realtime;
   BalanceConfig balance;
+  SagConfig sag;
 };
 
 /// Loads joints.yaml, nao_v6.yaml and motion.yaml from `dir` and computes the stand posture's

@@ -19,6 +19,7 @@
 #include "naokick/motion/joint_trajectory.hpp"
 #include "naokick/motion/motion_config.hpp"
 #include "naokick/motion/safety_filter.hpp"
+#include "naokick/motion/sag_compensation.hpp"
 #include "naokick/motion/stance_balance.hpp"
 
 namespace naokick::motion {
@@ -67,6 +68,7 @@ class MotionModule {
   const lola::ActuatorFrame& lastCommand() const { return command_; }
   const SafetyFilter& safety() const { return safety_; }
   const StanceBalance& balance() const { return balance_; }
+  const SagCompensation& sag() const { return sag_; }
   std::uint64_t ticks() const { return ticks_; }
 
  private:
@@ -80,6 +82,7 @@ class MotionModule {
   const MotionConfig& config_;
   SafetyFilter safety_;
   StanceBalance balance_;
+  SagCompensation sag_;
   JointMotion motion_;
   JointPath sitPath_;  // the sit-down, through config.sit.waypointsRad
   State state_ = State::Limp;
