@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include "kick_fixture.hpp"
+#include "motion_fixture.hpp"
 #include "naokick/kick/whole_body_kick.hpp"
 
 namespace naokick::kick {
@@ -15,15 +17,8 @@ namespace {
 
 using Eigen::Vector3d;
 
-const motion::MotionConfig& motionConfig() {
-  static const motion::MotionConfig c = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
-  return c;
-}
-const KickConfig& kickConfig() {
-  static const KickConfig c =
-      loadKickConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "kick.yaml");
-  return c;
-}
+const motion::MotionConfig& motionConfig() { return test::realConfig(); }
+using test::kickConfig;
 KickPlanResult planTableII(double dxM, double dyM) {
   const double r = kickConfig().ballRadiusM;
   return planKick(motionConfig(), kickConfig(),

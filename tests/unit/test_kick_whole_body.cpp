@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include "kick_fixture.hpp"
+#include "motion_fixture.hpp"
 #include "naokick/kick/sole_clearance.hpp"
 #include "naokick/kick/whole_body_kick.hpp"
 #include "naokick/motion/kinematics/center_of_mass.hpp"
@@ -21,15 +23,8 @@ namespace kin = motion::kinematics;
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
-const motion::MotionConfig& motionConfig() {
-  static const motion::MotionConfig c = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
-  return c;
-}
-const KickConfig& kickConfig() {
-  static const KickConfig c =
-      loadKickConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "kick.yaml");
-  return c;
-}
+const motion::MotionConfig& motionConfig() { return test::realConfig(); }
+using test::kickConfig;
 KickRequest request(double bx, double by, double tx, double ty) {
   const double r = kickConfig().ballRadiusM;
   return {Vector3d(bx, by, r), Vector3d(tx, ty, r)};
