@@ -37,7 +37,12 @@ class SagCompensation {
 
  private:
   static constexpr std::size_t kHistory = 8;  // > any latency_frames the config allows
+  /// The joints learning in this support: null in double support or when not live.
+  const lola::JointArray<bool>* learning(Support support) const;
+
   SagConfig config_;
+  lola::JointArray<bool> learnsOnLeft_{};   // config.joints on the left leg
+  lola::JointArray<bool> learnsOnRight_{};  // … and on the right
   std::array<JointAngles, kHistory> commanded_{};
   std::size_t ticks_ = 0;  // commands remembered so far
   bool live_ = false;      // enabled and the IMU alive at the last observe
