@@ -76,7 +76,7 @@ namespace {
 constexpr double kCycleS = motion::kCycleS;
 /// Requirements the issue sets on an executed kick.
 constexpr double kContactToleranceM = 0.002;
-constexpr double kNormalToleranceRad = 0.5 * 3.14159265358979 / 180.0;
+constexpr double kNormalToleranceRad = 0.5 * std::numbers::pi / 180.0;
 /// The swing sole may not go below the ground at any judged tick (the touch-down tick itself is
 /// not judged). An earlier 0.1 mm allowance is gone: the search rode it in mid-kick.
 constexpr double kGroundToleranceM = 0.0;
@@ -88,7 +88,7 @@ constexpr double kJointScoreMPerRad = 0.05;
 // body's sole lags a fast-turning command, and in the physics body a drift of 2–3° rolled the
 // ball 2–3.5° off θ (docs/physics.md).
 constexpr double kYawScoreMPerRad = 0.05;
-constexpr double kYawDriftLimitRad = 4.0 * 3.14159265358979 / 180.0;
+constexpr double kYawDriftLimitRad = 4.0 * std::numbers::pi / 180.0;
 constexpr double kSpeedScoreM = 0.02;
 
 /// The search's soft minimum: −τ·log Σ exp(−mᵢ/τ), which lies within τ·log n below the
@@ -417,7 +417,7 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
         d.contactNormalErrorRad = fc.normalToKickRad;
       } else {
         d.contactErrorM = 1.0;
-        d.contactNormalErrorRad = 3.14159265358979;
+        d.contactNormalErrorRad = std::numbers::pi;
       }
     }
     b.add(p, Phase::Kick, true, true);
@@ -509,7 +509,7 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
     out.reason = KickRefusal::ContactMiss;
     out.message =
         fmt::format("the foot meets the ball {:.2f} mm from p_Bc with its normal {:.2f}° off K",
-                    d.contactErrorM * 1e3, d.contactNormalErrorRad * 180.0 / 3.14159265358979);
+                    d.contactErrorM * 1e3, d.contactNormalErrorRad * 180.0 / std::numbers::pi);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <numbers>
 #include <vector>
 
 #include "naokick/config/number_list.hpp"
@@ -45,7 +46,7 @@ PlannedKick planKickRequest(const kick::KickRequest& request, const motion::Moti
       {"reason", kick::refusalName(plan.reason)},
       {"message", plan.message},
       {"leg", g.kickingLeg == kick::Side::Left ? "left" : "right"},
-      {"theta_deg", g.thetaRad * 180.0 / 3.14159265358979},
+      {"theta_deg", g.thetaRad * 180.0 / std::numbers::pi},
       {"ball", vec(request.ballInRobotM)},
       {"target", vec(request.targetInRobotM)},
       {"ball_contact", vec(g.ballContactInRobotM)},
@@ -65,7 +66,7 @@ PlannedKick planKickRequest(const kick::KickRequest& request, const motion::Moti
       "({:.4f}, {:.4f}, "
       "{:.4f}), contact speed {:.2f} m/s — {}",
       request.ballInRobotM.x(), request.ballInRobotM.y(), request.targetInRobotM.x(),
-      request.targetInRobotM.y(), g.thetaRad * 180.0 / 3.14159265358979,
+      request.targetInRobotM.y(), g.thetaRad * 180.0 / std::numbers::pi,
       g.kickingLeg == kick::Side::Left ? "left" : "right", g.ballContactInRobotM.x(),
       g.ballContactInRobotM.y(), g.ballContactInRobotM.z(), g.contactSpeedMps,
       plan.ok()

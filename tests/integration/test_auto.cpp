@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -16,7 +17,7 @@ namespace naokick::test {
 namespace {
 
 using namespace std::chrono_literals;
-constexpr double kDeg = 3.14159265358979 / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 /// Renders one camera's frame at the DMS head pose (0°, 25°) and writes it as PNG.
 vision::GroundTruth renderTo(const fs::path& png, vision::Camera camera,

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "loop_run.hpp"
 #include "naokick/kick/sole_clearance.hpp"
@@ -17,7 +18,7 @@ namespace {
 
 using namespace std::chrono_literals;
 namespace kin = motion::kinematics;
-constexpr double kDeg = 3.14159265358979 / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 motion::JointAngles toDouble(const lola::JointArray<float>& f) {
   motion::JointAngles q;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ namespace naokick::test {
 namespace {
 
 using namespace std::chrono_literals;
-constexpr double kOneDegree = 3.14159265358979 / 180.0;
+constexpr double kOneDegree = std::numbers::pi / 180.0;
 
 const motion::MotionConfig& config() {
   static const motion::MotionConfig c = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 
 #include "motion_fixture.hpp"
 #include "naokick/motion/motion_module.hpp"
@@ -150,7 +151,7 @@ std::unique_ptr<JointTrajectory> kneeDip(const MotionConfig& cfg, std::size_t ti
   for (std::size_t k = 0; k < ticks; ++k) {
     JointAngles q = cfg.stand.postureRad;
     const double s =
-        std::sin(3.14159265358979 * static_cast<double>(k) / static_cast<double>(ticks - 1));
+        std::sin(std::numbers::pi * static_cast<double>(k) / static_cast<double>(ticks - 1));
     q[lola::Joint::LKneePitch] += 0.2 * s * s;
     t->push(q);
   }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <optional>
 
 #include "allocation_counter.hpp"
@@ -45,7 +46,7 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
   auto dip = std::make_unique<motion::JointTrajectory>();
   for (int k = 0; k < 300; ++k) {
     motion::JointAngles q = cfg.stand.postureRad;
-    q[lola::Joint::RKneePitch] += 0.1 * std::sin(3.14159265358979 * k / 299.0);
+    q[lola::Joint::RKneePitch] += 0.1 * std::sin(std::numbers::pi * k / 299.0);
     dip->push(q, k >= 50 && k < 250 ? motion::Support::Left : motion::Support::Both);
   }
   body.gyroscope = {1e-3F, 0.0F, 0.0F};

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -20,7 +21,7 @@ namespace nv = naokick::vision;
 namespace {
 
 const std::filesystem::path kConfigDir = NAOKICK_CONFIG_DIR;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 const nv::CameraCalibration& trueCamera() {
   static const nv::CameraCalibration cal = nv::loadCameraConfig(kConfigDir / "camera.yaml").bottom;

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "naokick/config/joint_limits.hpp"
 #include "naokick/kick/kick_geometry.hpp"
@@ -56,7 +57,7 @@ int runPlanKick(const KickOptions& o) {
   nlohmann::json j = {
       {"leg", g.kickingLeg == kick::Side::Left ? "left" : "right"},
       {"theta", g.thetaRad},
-      {"theta_deg", g.thetaRad * 180.0 / 3.14159265358979},
+      {"theta_deg", g.thetaRad * 180.0 / std::numbers::pi},
       {"ball", vec(request.ballInRobotM)},
       {"target", vec(request.targetInRobotM)},
       {"ball_contact", vec(g.ballContactInRobotM)},
@@ -82,7 +83,7 @@ int runPlanKick(const KickOptions& o) {
       {"max_speed_ratio", d.maxSpeedRatio},
       {"fastest_joint", lola::name(d.fastestJoint)},
       {"contact_error_m", d.contactErrorM},
-      {"contact_normal_error_deg", d.contactNormalErrorRad * 180.0 / 3.14159265358979},
+      {"contact_normal_error_deg", d.contactNormalErrorRad * 180.0 / std::numbers::pi},
       {"ticks", d.ticks},
       {"score", d.score},
       {"shape",
