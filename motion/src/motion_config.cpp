@@ -148,8 +148,6 @@ MotionConfig loadMotionConfig(const std::filesystem::path& dir) {
   c.sag.releasePerFrame = sag.number("release_per_frame", 0.0, 1.0);
   const YamlNode sagJoints = sag.child("joints");
   if (!sagJoints.node().IsSequence()) sagJoints.fail("must be a list of joint names");
-  static constexpr std::array<const char*, 5> kSagJointNames{"HipRoll", "HipPitch", "KneePitch",
-                                                             "AnklePitch", "AnkleRoll"};
   for (const YAML::Node& n : sagJoints.node()) {
     const std::string name = n.IsScalar() ? n.as<std::string>() : std::string();
     const auto it = std::find(kSagJointNames.begin(), kSagJointNames.end(), name);

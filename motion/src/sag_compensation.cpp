@@ -8,13 +8,23 @@ namespace {
 
 using lola::Joint;
 
-/// The support leg's joints the correction may act on, in SagConfig::joints' order. Not
+/// The support leg's joints the correction may act on, in kSagJointNames' order. Not
 /// HipYawPitch: both legs share its motor, and the kicking leg's IK has already spent the rest of
 /// it.
 constexpr std::array<Joint, 5> kLeft{Joint::LHipRoll, Joint::LHipPitch, Joint::LKneePitch,
                                      Joint::LAnklePitch, Joint::LAnkleRoll};
 constexpr std::array<Joint, 5> kRight{Joint::RHipRoll, Joint::RHipPitch, Joint::RKneePitch,
                                       Joint::RAnklePitch, Joint::RAnkleRoll};
+
+constexpr bool namedAsTheConfig(const std::array<Joint, 5>& joints, char side) {
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const std::string_view n = lola::name(joints[k]);
+    if (n.front() != side || n.substr(1) != kSagJointNames[k]) return false;
+  }
+  return true;
+}
+static_assert(namedAsTheConfig(kLeft, 'L') && namedAsTheConfig(kRight, 'R'),
+              "kLeft and kRight must follow kSagJointNames, which the config's list is read by");
 
 }  // namespace
 

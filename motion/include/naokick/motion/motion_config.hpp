@@ -2,7 +2,9 @@
 // Stand, sit and safety settings from config/motion.yaml, checked against the joint limits
 // before the module ever sets a stiffness.
 
+#include <array>
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 #include "naokick/config/joint_limits.hpp"
@@ -58,13 +60,18 @@ struct BalanceConfig {
 };
 
 /// The support leg's sag learnt from its joint errors (motion.yaml `sag`, SagCompensation).
+/// The support-leg joints the sag compensation may learn, in SagConfig::joints' order: a joint's
+/// LoLA name is "L" or "R" and this. Not HipYawPitch: both legs share its motor.
+inline constexpr std::array<std::string_view, 5> kSagJointNames{"HipRoll", "HipPitch", "KneePitch",
+                                                                "AnklePitch", "AnkleRoll"};
+
 struct SagConfig {
   bool enabled = false;
   double gainPerFrame = 0.0;      // of a joint's error added to its correction each frame
   int latencyFrames = 3;          // frames from a command to the joints answering to it
   double maxCorrectionRad = 0.0;  // per joint
   double releasePerFrame = 0.0;   // of the correction let go each frame in double support
-  /// Which support-leg joints learn: HipRoll, HipPitch, KneePitch, AnklePitch, AnkleRoll.
+  /// Which support-leg joints learn, one per kSagJointNames.
   std::array<bool, 5> joints{};
 };
 
