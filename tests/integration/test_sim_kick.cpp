@@ -66,6 +66,17 @@ double expectKickAlongTheta(const SimKickRun& run, double toleranceDeg, double m
   EXPECT_TRUE(out["ball"]["kicked"].get<bool>());
   EXPECT_NEAR(out["ball"]["direction_deg"].get<double>(), theta, toleranceDeg);
   EXPECT_GT(out["ball"]["speed_mps"].get<double>(), minSpeedMps);
+  // The foot's impulse on the ball is what sets it rolling: it must point the way the ball
+  // went (the roll after it turns the ball by a few tenths at most), and carry the ball's
+  // momentum (0.055 kg; friction with the floor takes a little of it before the fit).
+  const auto& impact = out["impact"];
+  EXPECT_TRUE(impact.is_object()) << "no contact of the feet with the ball was recorded";
+  if (impact.is_object()) {
+    EXPECT_NEAR(impact["impulse_deg"].get<double>(), out["ball"]["direction_deg"].get<double>(),
+                1.5);
+    EXPECT_GT(impact["impulse_ns"].get<double>(),
+              0.055 * out["ball"]["speed_mps"].get<double>());
+  }
   EXPECT_EQ(run.server["missed_cycles"].get<int>(), 0) << "lockstep waits for every reply";
   return theta;
 }

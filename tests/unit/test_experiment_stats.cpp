@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -188,6 +189,17 @@ TEST(ExperimentTrial, AMeasuredKickIsOkWithWhatTheReportsSay) {
   EXPECT_FALSE(r.fell);
 }
 
+TEST(ExperimentTrial, TheFeetsImpulseIsReadWhenFakelolaReportsOne) {
+  nlohmann::json o = outcome(true, 19.8);
+  const TrialRecord none = judgeTrial(spec(), cleanRun(), o, report(true));
+  EXPECT_TRUE(std::isnan(none.normalDeg));  // an older fakelola, or the echo body
+  EXPECT_TRUE(std::isnan(none.impulseDeg));
+  o["impact"] = {{"normal_deg", 19.1}, {"impulse_deg", 19.6}, {"impulse_ns", 0.03}};
+  const TrialRecord r = judgeTrial(spec(), cleanRun(), o, report(true));
+  EXPECT_DOUBLE_EQ(r.normalDeg, 19.1);
+  EXPECT_DOUBLE_EQ(r.impulseDeg, 19.6);
+}
+
 TEST(ExperimentTrial, AFallAfterTheKickIsStillAMeasuredKickAndRecorded) {
   const TrialRecord r = judgeTrial(spec(), cleanRun(), outcome(true, 19.8, true), report(true));
   EXPECT_EQ(r.reason, "ok");
@@ -359,6 +371,30 @@ TEST(ExperimentSummary, TheSlopeOfTheDirectionAgainstTheLateralErrorIsFitted) {
   trials.back().lateralM = 0.01;
   EXPECT_NEAR(summarize(trials, 10.0).lateralSlopeDegPerM, 500.0, 1e-9);
   EXPECT_TRUE(std::isnan(summarize({trials[0]}, 10.0).lateralSlopeDegPerM));
+}
+
+TEST(ExperimentSummary, TheErrorIsSplitIntoTheNormalTheFrictionAndTheRoll) {
+  const double theta = 20.0;
+  std::vector<TrialRecord> trials{trial(1, "ok", kNaN), trial(2, "ok", kNaN),
+                                  trial(3, "naokick-exit-1", kNaN), trial(4, "ok", kNaN)};
+  // normal − θ: −1, 0, (left out), +0.5; impulse − normal: +0.4, +0.2, +0.9; roll: +0.1 each.
+  const std::array<double, 4> normal{19.0, 20.0, 25.0, 20.5};
+  const std::array<double, 4> impulse{19.4, 20.2, 29.0, 21.4};
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    trials[i].normalDeg = normal[i];
+    trials[i].impulseDeg = impulse[i];
+    trials[i].directionDeg = impulse[i] + 0.1;
+  }
+  const ExperimentSummary s = summarize(trials, theta);
+  EXPECT_NEAR(s.normalErrorDeg, (-1.0 + 0.0 + 0.5) / 3.0, 1e-12);
+  EXPECT_NEAR(s.frictionTurnDeg, (0.4 + 0.2 + 0.9) / 3.0, 1e-12);
+  EXPECT_NEAR(s.rollTurnDeg, 0.1, 1e-12);
+  // The parts add up to the mean error.
+  EXPECT_NEAR(s.normalErrorDeg + s.frictionTurnDeg + s.rollTurnDeg, s.meanDeg - theta, 1e-9);
+  // Without an impact (the echo body) there are no parts.
+  const ExperimentSummary none = summarize({trial(1, "ok", 19.0)}, theta);
+  EXPECT_TRUE(std::isnan(none.normalErrorDeg));
+  EXPECT_TRUE(std::isnan(none.frictionTurnDeg));
 }
 
 TEST(ExperimentSummary, NothingMeasuredIsNoMeanAndNoSuccess) {

@@ -34,6 +34,12 @@ std::string fixed(double v, int digits, const char* unit = "") {
   return fmt::format("{:.{}f}{}", v, digits, unit);
 }
 
+/// "+1.23" or "–".
+std::string signedFixed(double v) {
+  if (!std::isfinite(v)) return "–";
+  return fmt::format("{:+.2f}", v);
+}
+
 /// Element i of a JSON [x, y] (null: NaN).
 double at(const nlohmann::json& j, const char* key, std::size_t i) {
   if (!j.contains(key) || !j[key].is_array() || j[key].size() <= i || !j[key][i].is_number())
@@ -75,6 +81,8 @@ nlohmann::json trialJson(const TrialRecord& t) {
       {"direction_deg", num(t.directionDeg)},
       {"speed_mps", num(t.speedMps)},
       {"distance_m", num(t.distanceM)},
+      {"normal_deg", num(t.normalDeg)},
+      {"impulse_deg", num(t.impulseDeg)},
       {"outcome", t.outcome},
       {"fell", t.fell},
       {"max_tilt_deg", num(t.maxTiltDeg)},
@@ -121,6 +129,9 @@ nlohmann::json experimentJson(const ExperimentSetup& e, const ExperimentSummary&
       {"falls", s.falls},
       {"ball_speed_mps", num(s.ballSpeedMps)},
       {"ball_distance_m", num(s.ballDistanceM)},
+      {"normal_error_deg", num(s.normalErrorDeg)},
+      {"friction_turn_deg", num(s.frictionTurnDeg)},
+      {"roll_turn_deg", num(s.rollTurnDeg)},
       {"failures", failures},
       {"placement_sigma_m", e.placementSigmaM},
       {"dms", e.dms},
@@ -178,6 +189,11 @@ std::string experimentText(const nlohmann::json& j) {
       "  direction per mm of {} across K: {} deg measured, {} deg by the floor's model\n",
       withDms(j) ? "the DMS error" : "placement error",
       fixed(get(j, "lateral_slope_deg_per_mm"), 2), fixed(get(j, "floor_slope_deg_per_mm"), 2));
+  t += fmt::format(
+      "  the error's parts (mean): the foot's normal {} deg off θ, friction turns it {} deg, the "
+      "roll {} deg\n",
+      signedFixed(get(j, "normal_error_deg")), signedFixed(get(j, "friction_turn_deg")),
+      signedFixed(get(j, "roll_turn_deg")));
   t += fmt::format("  ending: {} ({} fakelola frames a trial)\n",
                    j["ending"].get<std::string>() == "sit-down"
                        ? "naokick --once sits down (the sit-down tips the body: falls count it)"

@@ -113,6 +113,20 @@ ExperimentSummary summarize(const std::vector<TrialRecord>& trials, double theta
     s.ballSpeedMps = speed / s.ok;
     s.ballDistanceM = distance / s.ok;
   }
+  double normal = 0.0, friction = 0.0, roll = 0.0;
+  int impacts = 0;
+  for (const TrialRecord& t : trials) {
+    if (!t.ok() || !std::isfinite(t.normalDeg) || !std::isfinite(t.impulseDeg)) continue;
+    ++impacts;
+    normal += wrapDeg(t.normalDeg - thetaDeg);
+    friction += wrapDeg(t.impulseDeg - t.normalDeg);
+    roll += wrapDeg(t.directionDeg - t.impulseDeg);
+  }
+  if (impacts > 0) {
+    s.normalErrorDeg = normal / impacts;
+    s.frictionTurnDeg = friction / impacts;
+    s.rollTurnDeg = roll / impacts;
+  }
   double sl = 0.0, sd = 0.0;
   for (const TrialRecord& t : trials) {
     if (!t.ok()) continue;

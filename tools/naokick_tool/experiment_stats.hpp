@@ -64,6 +64,10 @@ struct TrialRecord {
   double directionDeg = kExperimentNaN;  // measured by fakelola, also for a failed trial
   double speedMps = kExperimentNaN;
   double distanceM = kExperimentNaN;
+  // fakelola's impact: the heading of the feet's normal impulse on the ball (where the foot met
+  // it), and of the whole impulse (with the sweep's friction). NaN without a contact.
+  double normalDeg = kExperimentNaN;
+  double impulseDeg = kExperimentNaN;
   bool outcome = false;  // fakelola wrote outcome.json
   bool fell = false;
   double maxTiltDeg = kExperimentNaN;
@@ -86,6 +90,11 @@ struct ExperimentSummary {
   int falls = 0;
   double ballSpeedMps = kExperimentNaN;  // mean over the "ok" trials
   double ballDistanceM = kExperimentNaN;
+  // Means over the "ok" trials with an impact, as errors from θ: where the foot met the ball,
+  // what friction added to that, and what the roll added to the impulse (NaN without one).
+  double normalErrorDeg = kExperimentNaN;
+  double frictionTurnDeg = kExperimentNaN;
+  double rollTurnDeg = kExperimentNaN;
   // Least-squares slope of the direction's deviation from θ against the placement error across
   // K, over the "ok" trials (NaN below 2 or without spread): the floor's model predicts
   // (180/π)/(r_B + ρ) per metre.

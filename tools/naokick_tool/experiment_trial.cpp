@@ -144,6 +144,9 @@ TrialRecord judgeTrial(const TrialSpec& spec, const TrialRun& run, const nlohman
     r.directionDeg = numberOr(ball, "direction_deg", kExperimentNaN);  // null: NaN
     r.speedMps = numberOr(ball, "speed_mps", kExperimentNaN);
     r.distanceM = numberOr(ball, "distance_m", kExperimentNaN);
+    const nlohmann::json impact = outcome.contains("impact") ? outcome["impact"] : nlohmann::json();
+    r.normalDeg = numberOr(impact, "normal_deg", kExperimentNaN);
+    r.impulseDeg = numberOr(impact, "impulse_deg", kExperimentNaN);
   }
 
   // The first thing that went wrong.

@@ -110,6 +110,7 @@ void SimBody::reset(const BodyPose& pose, const Eigen::Vector2d& ballXyM) {
   ball[2] = physics_.ballRadiusM;
   ball[3] = 1.0;
   ball[4] = ball[5] = ball[6] = 0.0;
+  impact_ = {};
   mj_forward(model_, data_);
   // A ball placed inside a foot (the paper's grid has one: (0.12, −0.05) is 14 mm into the
   // right foot's front) is not a kick: the contact solver fires it out.
@@ -141,6 +142,30 @@ void SimBody::stepFrame() {
                                               data_->qpos[qposAdr_[i]], data_->qvel[dofAdr_[i]]);
     }
     mj_step(model_, data_);
+    addBallImpact();
+  }
+}
+
+void SimBody::addBallImpact() {
+  // mj_step leaves the contacts and forces it integrated this step.
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    if (con.geom1 != ballGeom_ && con.geom2 != ballGeom_) continue;
+    if (con.geom1 == floorGeom_ || con.geom2 == floorGeom_) continue;
+    mjtNum f[6];
+    mj_contactForce(model_, data_, c, f);
+    // f is in the contact frame (rows of con.frame, the normal first, from geom1 to geom2), and
+    // it acts on geom2: on the ball it is the reverse when the ball is geom2.
+    const double sign = con.geom1 == ballGeom_ ? -1.0 : 1.0;
+    Eigen::Vector3d normal{con.frame[0], con.frame[1], con.frame[2]};
+    Eigen::Vector3d force = f[0] * normal;
+    for (int k = 1; k < 3; ++k)
+      force += f[k] * Eigen::Vector3d(con.frame[3 * k], con.frame[3 * k + 1], con.frame[3 * k + 2]);
+    const double dt = model_->opt.timestep;
+    impact_.impulseNs += sign * dt * force;
+    impact_.normalImpulseNs += sign * dt * f[0] * normal;
+    if (impact_.firstS < 0.0) impact_.firstS = data_->time;
+    impact_.lastS = data_->time;
   }
 }
 

@@ -25,6 +25,18 @@ fakelola::JointCommand limpAt(const lola::JointArray<double>& q) {
   return c;
 }
 
+double headingDeg(const Eigen::Vector3d& v) { return std::atan2(v.y(), v.x()) * kDeg; }
+
+nlohmann::json toJson(const BallImpact& i) {
+  if (i.firstS < 0.0) return nullptr;
+  // The horizontal parts: the ball rolls on the ground.
+  return {{"impulse_ns", i.impulseNs.head<2>().norm()},
+          {"impulse_deg", headingDeg(i.impulseNs)},
+          {"normal_deg", headingDeg(i.normalImpulseNs)},
+          {"start_s", i.firstS},
+          {"duration_s", i.lastS - i.firstS}};
+}
+
 }  // namespace
 
 nlohmann::json toJson(const SimOutcome& o) {
@@ -34,7 +46,8 @@ nlohmann::json toJson(const SimOutcome& o) {
           {"fell_at_s", o.fellAtS},
           {"max_tilt_deg", o.maxTiltDeg},
           {"simulated_s", o.simulatedS},
-          {"ball", fakelola::toJson(o.ball)}};
+          {"ball", fakelola::toJson(o.ball)},
+          {"impact", toJson(o.impact)}};
 }
 
 std::string toText(const SimOutcome& o) {
@@ -46,6 +59,14 @@ std::string toText(const SimOutcome& o) {
   t += fmt::format(" (max torso tilt {:.1f} deg)\n", o.maxTiltDeg);
   const auto& b = o.ball;
   if (!b.kicked) return t + "sim: ball not kicked\n";
+  const BallImpact& i = o.impact;
+  if (i.firstS >= 0.0) {
+    t += fmt::format(
+        "sim: the feet pushed the ball {:.1f} mN·s over {:.0f} ms from {:.3f} s: normal {:.2f} deg, "
+        "with friction {:.2f} deg\n",
+        1000.0 * i.impulseNs.head<2>().norm(), 1000.0 * (i.lastS - i.firstS), i.firstS,
+        headingDeg(i.normalImpulseNs), headingDeg(i.impulseNs));
+  }
   return t +
          fmt::format(
              "sim: ball kicked at {:.2f} s: direction {:.2f} deg ({}, {} points, rms {:.1f} mm), "
@@ -212,6 +233,7 @@ SimOutcome SimSource::outcome() const {
   o.maxTiltDeg = maxTiltRad_ * kDeg;
   o.simulatedS = body_.timeS();
   o.ball = ballTrack_.outcome();
+  o.impact = body_.ballImpact();
   return o;
 }
 

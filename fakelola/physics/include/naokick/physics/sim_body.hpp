@@ -25,6 +25,16 @@ struct BodyPose {
   Eigen::Isometry3d torsoInWorld = Eigen::Isometry3d::Identity();
 };
 
+/// What the robot's feet did to the ball: the impulse of every foot–ball contact, summed over
+/// the physics steps (world frame). It splits the ball's direction error into where the foot met
+/// the ball (the normal) and what the sweep's friction added (the rest of the impulse).
+struct BallImpact {
+  Eigen::Vector3d impulseNs = Eigen::Vector3d::Zero();        // normal and friction
+  Eigen::Vector3d normalImpulseNs = Eigen::Vector3d::Zero();  // the normal part alone
+  double firstS = -1.0;  // the first step with a foot–ball force; −1 if none
+  double lastS = -1.0;   // the last
+};
+
 class SimBody {
  public:
   /// Loads `mjcf`; throws std::runtime_error with MuJoCo's message if it does not compile.
@@ -58,6 +68,8 @@ class SimBody {
   std::array<float, 8> fsr() const;
   Eigen::Vector3d ballPositionM() const;
   Eigen::Vector3d ballVelocityMps() const;
+  /// Since the last reset().
+  const BallImpact& ballImpact() const { return impact_; }
   Eigen::Isometry3d torsoInWorld() const;
   /// The AnkleRoll frame of one foot (the kinematics' last leg frame), world frame.
   Eigen::Isometry3d footInWorld(bool left) const;
@@ -71,6 +83,7 @@ class SimBody {
 
  private:
   Eigen::Isometry3d bodyInWorld(int body) const;
+  void addBallImpact();
 
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
@@ -98,6 +111,7 @@ class SimBody {
   int rightFootBody_ = 0;
   lola::JointArray<float> target_{};
   lola::JointArray<float> stiffness_{};
+  BallImpact impact_;
 };
 
 }  // namespace naokick::physics

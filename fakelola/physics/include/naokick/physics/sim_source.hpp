@@ -31,6 +31,7 @@ struct SimOutcome {
   double maxTiltDeg = 0.0;
   double simulatedS = 0.0;
   fakelola::BallOutcome ball;
+  BallImpact impact;  // the feet's impulse on the ball
 };
 
 nlohmann::json toJson(const SimOutcome& o);
