@@ -74,8 +74,7 @@ double expectKickAlongTheta(const SimKickRun& run, double toleranceDeg, double m
   if (impact.is_object()) {
     EXPECT_NEAR(impact["impulse_deg"].get<double>(), out["ball"]["direction_deg"].get<double>(),
                 1.5);
-    EXPECT_GT(impact["impulse_ns"].get<double>(),
-              0.055 * out["ball"]["speed_mps"].get<double>());
+    EXPECT_GT(impact["impulse_ns"].get<double>(), 0.055 * out["ball"]["speed_mps"].get<double>());
   }
   EXPECT_EQ(run.server["missed_cycles"].get<int>(), 0) << "lockstep waits for every reply";
   return theta;

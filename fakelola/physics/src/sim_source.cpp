@@ -62,7 +62,8 @@ std::string toText(const SimOutcome& o) {
   const BallImpact& i = o.impact;
   if (i.firstS >= 0.0) {
     t += fmt::format(
-        "sim: the feet pushed the ball {:.1f} mN·s over {:.0f} ms from {:.3f} s: normal {:.2f} deg, "
+        "sim: the feet pushed the ball {:.1f} mN·s over {:.0f} ms from {:.3f} s: normal {:.2f} "
+        "deg, "
         "with friction {:.2f} deg\n",
         1000.0 * i.impulseNs.head<2>().norm(), 1000.0 * (i.lastS - i.firstS), i.firstS,
         headingDeg(i.normalImpulseNs), headingDeg(i.impulseNs));
