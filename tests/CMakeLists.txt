@@ -209,6 +209,7 @@ add_subdirectory(jitter)
 # sensors, and the body standing (physics/).
 add_executable(physics_tests
   physics/test_physics_config.cpp
+  physics/test_physics_foot_front.cpp
   physics/test_physics_model.cpp
   physics/test_physics_servo.cpp
   physics/test_physics_stand.cpp

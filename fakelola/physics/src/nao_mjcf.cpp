@@ -241,7 +241,10 @@ class Writer {
       for (const double z : {zSole + 0.002, zSole + in_.contourHeightM})
         vertices += fmt::format("{:.6g} {:.6g} {:.6g}  ", x, y, z);
     };
-    constexpr int kSamples = 24;
+    // The hull is flat between samples and a ball on a facet gets the facet's normal: 24
+    // samples (2.9 mm facets) turned the contact normal by up to 1.5° from the contour's, 240
+    // by 0.13° (MuJoCo's MPR collision is itself good to about 0.1°). PhysicsFootFront.
+    constexpr int kSamples = 240;
     for (int k = 0; k <= kSamples; ++k) {
       const double y = range.minM + (range.maxM - range.minM) * k / kSamples;
       add(kick::evaluateContour(in_.contour, side, y).xSoleM, y);

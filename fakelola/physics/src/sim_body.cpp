@@ -146,6 +146,22 @@ void SimBody::stepFrame() {
   }
 }
 
+std::optional<Eigen::Vector3d> SimBody::footBallNormal() const {
+  std::optional<Eigen::Vector3d> normal;
+  double deepest = 0.0;
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    if (con.geom1 != ballGeom_ && con.geom2 != ballGeom_) continue;
+    if (con.geom1 == floorGeom_ || con.geom2 == floorGeom_) continue;
+    if (normal && con.dist >= deepest) continue;
+    // con.frame's first row points from geom1 to geom2.
+    const double sign = con.geom1 == ballGeom_ ? -1.0 : 1.0;
+    normal = sign * Eigen::Vector3d(con.frame[0], con.frame[1], con.frame[2]);
+    deepest = con.dist;
+  }
+  return normal;
+}
+
 void SimBody::addBallImpact() {
   // mj_step leaves the contacts and forces it integrated this step.
   for (int c = 0; c < data_->ncon; ++c) {

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "naokick/config/joint_limits.hpp"
@@ -70,6 +71,10 @@ class SimBody {
   Eigen::Vector3d ballVelocityMps() const;
   /// Since the last reset().
   const BallImpact& ballImpact() const { return impact_; }
+  /// The contact normal of the deepest foot–ball contact now, from the foot into the ball
+  /// (world frame); none if no foot touches the ball. What MuJoCo's collision gives for the
+  /// foot's front mesh, to hold against the planner's contour.
+  std::optional<Eigen::Vector3d> footBallNormal() const;
   Eigen::Isometry3d torsoInWorld() const;
   /// The AnkleRoll frame of one foot (the kinematics' last leg frame), world frame.
   Eigen::Isometry3d footInWorld(bool left) const;
