@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   std::string scenarioPath;
   std::string outcomePath;
   std::string modelPath;
+  double afterClientS = 0.0;
   std::string tracePath;
   bool loop = false;
 
@@ -77,6 +78,11 @@ int main(int argc, char** argv) {
       ->needs(simOpt);
   app.add_option("--trace", tracePath,
                  "with --sim: write one CSV row a frame (torso, ankles, ball, CoM, tilt)")
+      ->needs(simOpt);
+  app.add_option("--after-client-s", afterClientS,
+                 "with --sim and --exit-on-disconnect: when the client has gone, go on "
+                 "simulating this long with its last command held, as LoLA holds it")
+      ->check(CLI::Range(0.0, 600.0))
       ->needs(simOpt);
   app.add_option("--write-model", modelPath,
                  "with --sim: write the generated MJCF scene to this file (for MuJoCo's viewer)")
@@ -158,6 +164,8 @@ int main(int argc, char** argv) {
   }
 
   std::cout << fl::toText(report) << std::flush;
+  if (simSource != nullptr && afterClientS > 0.0 && report.stopReason == "client_disconnected")
+    simSource->runWithoutClient(afterClientS);
   if (simSource != nullptr) {
     const ph::SimOutcome o = simSource->outcome();
     std::cout << ph::toText(o) << std::flush;

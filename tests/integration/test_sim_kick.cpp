@@ -105,15 +105,18 @@ TEST(SimKick, ToTheLeftThroughTheBalanceRollsAlongTheta) {
 // The whole life of the module without a kick: stand on the chest press, then (--once) sit down
 // through the crouch and ramp the stiffness to 0. The physics body must stay on its feet
 // throughout: a straight joint-space move to the real robot's sitting pose tipped it over
-// forward (5.5 s, docs/physics.md). What the limp body does after naokick has gone is not
-// simulated: fakelola steps the physics only while a client answers.
+// forward (5.5 s, docs/physics.md). Then naokick exits, and LoLA holds its last command: limp.
+// fakelola goes on simulating 3 s of that (--after-client-s). The limp body, left in the crouch,
+// tips over forward 1.5 s later in the physics body (docs/physics.md, "After the module has
+// gone"): an open fault of the sit-down, reported here, not yet asserted away.
 TEST(SimSitDown, StandThenSitStaysOnItsFeet) {
   const fs::path dir = scratchDir("sim-sit");
   const fs::path sock = dir / "lola.sock";
-  ChildProcess fake({NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball",
-                     "1.0,0", "--press-chest-at", "50", "--frames", "1500", "--exit-on-disconnect",
-                     "--outcome", (dir / "outcome.json").string(), "--config", NAOKICK_CONFIG_DIR},
-                    (dir / "fake.txt").string());
+  ChildProcess fake(
+      {NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball", "1.0,0",
+       "--press-chest-at", "50", "--frames", "1500", "--exit-on-disconnect", "--after-client-s",
+       "3", "--outcome", (dir / "outcome.json").string(), "--config", NAOKICK_CONFIG_DIR},
+      (dir / "fake.txt").string());
   ASSERT_TRUE(waitForSocket(sock, 10s)) << readText(dir / "fake.txt");
   ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--once", "--no-realtime", "--report",
                     (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
@@ -128,8 +131,13 @@ TEST(SimSitDown, StandThenSitStaysOnItsFeet) {
   std::cout << "outcome: " << out.dump() << "\n";
   EXPECT_EQ(nrep["final_state"].get<std::string>(), "done") << nrep.dump();
   EXPECT_TRUE(out["released"].get<bool>());
+  // While naokick ran; what the limp body did after it had gone is reported apart.
   EXPECT_FALSE(out["fell"].get<bool>()) << "fell at " << out["fell_at_s"];
   EXPECT_LT(out["max_tilt_deg"].get<double>(), 25.0) << "the crouch leans the torso 17 deg";
+  const auto& limp = out["without_client"];
+  ASSERT_TRUE(limp.is_object()) << "fakelola did not go on after naokick had gone";
+  EXPECT_NEAR(limp["simulated_s"].get<double>(), 3.0, 0.012);
+  std::cout << "limp after naokick: " << limp.dump() << "\n";
 }
 
 }  // namespace

@@ -47,7 +47,13 @@ nlohmann::json toJson(const SimOutcome& o) {
           {"max_tilt_deg", o.maxTiltDeg},
           {"simulated_s", o.simulatedS},
           {"ball", fakelola::toJson(o.ball)},
-          {"impact", toJson(o.impact)}};
+          {"impact", toJson(o.impact)},
+          {"without_client", o.withoutClientS > 0.0
+                                 ? nlohmann::json{{"simulated_s", o.withoutClientS},
+                                                  {"fell", o.fellWithoutClient},
+                                                  {"fell_at_s", o.fellWithoutClientAtS},
+                                                  {"max_tilt_deg", o.maxTiltWithoutClientDeg}}
+                                 : nlohmann::json()}};
 }
 
 std::string toText(const SimOutcome& o) {
@@ -57,6 +63,14 @@ std::string toText(const SimOutcome& o) {
            : std::string("never released (the legs were never stiff)");
   t += o.fell ? fmt::format("; FELL at {:.2f} s", o.fellAtS) : std::string("; stood");
   t += fmt::format(" (max torso tilt {:.1f} deg)\n", o.maxTiltDeg);
+  if (o.withoutClientS > 0.0)
+    t += fmt::format(
+        "sim: {:.2f} s simulated after the client went, its last command held: {} "
+        "(max torso tilt {:.1f} deg)\n",
+        o.withoutClientS,
+        o.fellWithoutClient ? fmt::format("FELL at {:.2f} s", o.fellWithoutClientAtS)
+                            : std::string("stayed"),
+        o.maxTiltWithoutClientDeg);
   const auto& b = o.ball;
   if (!b.kicked) return t + "sim: ball not kicked\n";
   const BallImpact& i = o.impact;
@@ -98,6 +112,7 @@ bool SimSource::legsStiff(const fakelola::JointCommand& c) const {
 }
 
 std::span<const char> SimSource::nextFrame(std::uint64_t frame) {
+  nextFrame_ = frame + 1;
   const fakelola::JointCommand& cmd = delay_.step();
   const double frameTimeS = static_cast<double>(frame) * fakelola::kCycleSeconds;
   if (!released_ && legsStiff(cmd)) {
@@ -108,10 +123,13 @@ std::span<const char> SimSource::nextFrame(std::uint64_t frame) {
     body_.setServoCommand(cmd.position, cmd.stiffness);
     body_.stepFrame();
     const double tilt = body_.torsoTiltRad();
-    maxTiltRad_ = std::max(maxTiltRad_, tilt);
-    if (!fell_ && tilt * kDeg > physics_.fallTiltDeg) {
-      fell_ = true;
-      fellAtS_ = frameTimeS;
+    double& maxTilt = withoutClient_ ? maxTiltWithoutClientRad_ : maxTiltRad_;
+    bool& fell = withoutClient_ ? fellWithoutClient_ : fell_;
+    double& fellAt = withoutClient_ ? fellWithoutClientAtS_ : fellAtS_;
+    maxTilt = std::max(maxTilt, tilt);
+    if (!fell && tilt * kDeg > physics_.fallTiltDeg) {
+      fell = true;
+      fellAt = frameTimeS;
     }
   }
   const Eigen::Vector3d ball = body_.ballPositionM();
@@ -225,6 +243,14 @@ bool SimSource::writeTrace(const std::string& path) const {
   return std::fclose(f) == 0;
 }
 
+void SimSource::runWithoutClient(double seconds) {
+  const auto frames = static_cast<std::uint64_t>(std::ceil(seconds / fakelola::kCycleSeconds));
+  withoutClient_ = true;
+  // The command delay repeats the last command it was given.
+  for (std::uint64_t k = 0; k < frames; ++k) (void)nextFrame(nextFrame_);
+  withoutClientS_ += static_cast<double>(frames) * fakelola::kCycleSeconds;
+}
+
 SimOutcome SimSource::outcome() const {
   SimOutcome o;
   o.released = released_;
@@ -235,6 +261,10 @@ SimOutcome SimSource::outcome() const {
   o.simulatedS = body_.timeS();
   o.ball = ballTrack_.outcome();
   o.impact = body_.ballImpact();
+  o.withoutClientS = withoutClientS_;
+  o.fellWithoutClient = fellWithoutClient_;
+  o.fellWithoutClientAtS = fellWithoutClientAtS_;
+  o.maxTiltWithoutClientDeg = maxTiltWithoutClientRad_ * kDeg;
   return o;
 }
 

@@ -32,6 +32,12 @@ struct SimOutcome {
   double simulatedS = 0.0;
   fakelola::BallOutcome ball;
   BallImpact impact;  // the feet's impulse on the ball
+  // After the client went away (runWithoutClient; fell, fellAtS and maxTiltDeg above are of
+  // the time before): how long, a fall, the largest tilt.
+  double withoutClientS = 0.0;
+  bool fellWithoutClient = false;
+  double fellWithoutClientAtS = -1.0;
+  double maxTiltWithoutClientDeg = 0.0;
 };
 
 nlohmann::json toJson(const SimOutcome& o);
@@ -47,6 +53,10 @@ class SimSource final : public fakelola::SensorSource {
   lola::JointArray<float> measuredPosition() const override { return frame_.position; }
 
   SimOutcome outcome() const;
+  /// Goes on simulating `seconds` after the client has gone, the last command held: LoLA
+  /// keeps a departed client's last positions and stiffnesses (it does not make the robot
+  /// safe itself), so what the body does then is what the module left it in.
+  void runWithoutClient(double seconds);
   /// Keeps one row a frame (time, torso, both ankles, ball, CoM, tilt) in a buffer reserved
   /// here for `maxFrames`, for writeTrace(). Call before the run.
   void keepTrace(std::size_t maxFrames);
@@ -69,6 +79,12 @@ class SimSource final : public fakelola::SensorSource {
   bool fell_ = false;
   double fellAtS_ = -1.0;
   double maxTiltRad_ = 0.0;
+  std::uint64_t nextFrame_ = 0;  // the frame after the last one made
+  bool withoutClient_ = false;   // runWithoutClient() has begun
+  double withoutClientS_ = 0.0;
+  bool fellWithoutClient_ = false;
+  double fellWithoutClientAtS_ = -1.0;
+  double maxTiltWithoutClientRad_ = 0.0;
   lola::SensorFrame frame_;
   lola::FrameBuffer buffer_;
   struct TraceRow {
