@@ -138,7 +138,8 @@ void writeTargetYPlot(const std::vector<SettingResult>& settings, const std::str
   }
   if (lo > hi) lo = 0.0, hi = 1.0;
   const double pad = 0.05 * (hi - lo) + 0.5;
-  const LinearAxis yCount{0.0, static_cast<double>(kicks), kTop1, kTop0};
+  // Headroom above a full bar for its "20/20" label, under the panel's title.
+  const LinearAxis yCount{0.0, 1.15 * kicks, kTop1, kTop0};
   const LinearAxis yDir{lo - pad, hi + pad, kBot1, kBot0};
   valueGrid(img, yCount, kL, kW - kR, 0, std::min(6, kicks));  // whole counts only
   valueGrid(img, yDir, kL, kW - kR, 1);
