@@ -471,9 +471,11 @@ TEST(ExperimentReport, TheSweepTableHasOneRowPerSetting) {
   const nlohmann::json j = experimentJson(setup(), summarize(trials, 19.36), trials, true);
   const std::string md = sweepMarkdown("table2", {j, j});
   EXPECT_NE(md.find("| setting | θ (°) | mean (°) | std (°) | floor (°) | success | speed (m/s) | "
-                    "falls |"),
+                    "falls | normal / friction / roll (°) |"),
             std::string::npos);
   EXPECT_NE(md.find("| Table II | 19.36 |"), std::string::npos);
+  // These trials have no impact report: the parts are shown as missing, not as zero.
+  EXPECT_NE(md.find("| 0/2 | – / – / – |"), std::string::npos) << md;
   EXPECT_NE(md.find("simulated (MuJoCo), not a robot"), std::string::npos);
   const nlohmann::json s = sweepJson("table2", {j});
   EXPECT_FALSE(s["settings"][0].contains("trials"));

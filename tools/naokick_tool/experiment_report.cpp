@@ -235,16 +235,19 @@ std::string sweepMarkdown(const std::string& sweep,
   const bool dms = !experiments.empty() && withDms(experiments.front());
   std::string t = fmt::format(
       "# naokick-tool experiment --sweep {} ({}{})\n\n"
-      "| setting | θ (°) | mean (°) | std (°) | floor (°) | success | speed (m/s) | falls |{}\n"
-      "|---|---|---|---|---|---|---|---|{}\n",
+      "| setting | θ (°) | mean (°) | std (°) | floor (°) | success | speed (m/s) | falls | "
+      "normal / friction / roll (°) |{}\n"
+      "|---|---|---|---|---|---|---|---|---|{}\n",
       sweep, kSimulatedNote, dms ? "; the ball planned from the DMS" : "",
       dms ? " DMS error x / y (mm) |" : "", dms ? "---|" : "");
   for (const auto& e : experiments) {
     t += fmt::format(
-        "| {} | {} | {} | {} | {} | {}/{} | {} | {}/{} |{}\n", e["label"].get<std::string>(),
-        fixed(get(e, "theta_deg"), 2), fixed(get(e, "mean_deg"), 2), fixed(get(e, "std_deg"), 2),
-        fixed(get(e, "floor_std_deg"), 2), e["successes"].get<int>(), e["trials_run"].get<int>(),
-        fixed(get(e, "ball_speed_mps"), 2), e["falls"].get<int>(), e["trials_run"].get<int>(),
+        "| {} | {} | {} | {} | {} | {}/{} | {} | {}/{} | {} / {} / {} |{}\n",
+        e["label"].get<std::string>(), fixed(get(e, "theta_deg"), 2), fixed(get(e, "mean_deg"), 2),
+        fixed(get(e, "std_deg"), 2), fixed(get(e, "floor_std_deg"), 2), e["successes"].get<int>(),
+        e["trials_run"].get<int>(), fixed(get(e, "ball_speed_mps"), 2), e["falls"].get<int>(),
+        e["trials_run"].get<int>(), signedFixed(get(e, "normal_error_deg")),
+        signedFixed(get(e, "friction_turn_deg")), signedFixed(get(e, "roll_turn_deg")),
         // fmt, not " " + string: GCC 12 at -O3 warns a false -Wrestrict on the operator+.
         dms ? fmt::format(" {} |", dmsErrorText(e)) : std::string());
   }
@@ -252,7 +255,9 @@ std::string sweepMarkdown(const std::string& sweep,
     const auto& e = experiments.front();
     t += fmt::format(
         "\n{} kicks a setting, placement sigma {:.1f} mm (seed {}); success: within ±{:.1f}° of "
-        "θ, failed trials counted as misses; floor: sigma·(180/π)/(r_B + ρ){}.\n",
+        "θ, failed trials counted as misses; floor: sigma·(180/π)/(r_B + ρ); normal / friction / "
+        "roll: the mean error's parts (the feet's normal impulse on the ball against θ, the "
+        "whole impulse against it, the direction against the impulse){}.\n",
         e["kicks"].get<int>(), e["placement_sigma_m"].get<double>() * 1e3,
         e["seed"].get<std::uint64_t>(), kSuccessToleranceDeg,
         dms ? ", sigma the measured std of the DMS error across K; DMS error: estimate − placed "
