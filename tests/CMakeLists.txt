@@ -230,8 +230,11 @@ add_dependencies(integration_sim_kick naokick fakelola)
 add_test(NAME sim.table2_kick COMMAND integration_sim_kick --gtest_filter=SimKick.TableTwo*)
 add_test(NAME sim.straight_kick COMMAND integration_sim_kick --gtest_filter=SimKick.Straight*)
 add_test(NAME sim.left_kick COMMAND integration_sim_kick --gtest_filter=SimKick.ToTheLeft*)
-add_test(NAME sim.stand_sit COMMAND integration_sim_kick --gtest_filter=SimSitDown.*)
-set_tests_properties(sim.table2_kick sim.straight_kick sim.left_kick sim.stand_sit PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
+add_test(NAME sim.stand_sit COMMAND integration_sim_kick --gtest_filter=SimSitDown.Stand*)
+add_test(NAME sim.after_client_option COMMAND integration_sim_kick
+         --gtest_filter=SimSitDown.AfterTheClient*)
+set_tests_properties(sim.table2_kick sim.straight_kick sim.left_kick sim.stand_sit
+                     sim.after_client_option PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
 # naokick-tool experiment (docs/experiments.md): its pure parts (placement draws, the floor
 # through the foot's curvature, judging a trial, aggregating trials), the --dms estimate of a

@@ -79,11 +79,12 @@ int main(int argc, char** argv) {
   app.add_option("--trace", tracePath,
                  "with --sim: write one CSV row a frame (torso, ankles, ball, CoM, tilt)")
       ->needs(simOpt);
-  app.add_option("--after-client-s", afterClientS,
-                 "with --sim and --exit-on-disconnect: when the client has gone, go on "
-                 "simulating this long with its last command held, as LoLA holds it")
-      ->check(CLI::Range(0.0, 600.0))
-      ->needs(simOpt);
+  auto* afterClientOpt =
+      app.add_option("--after-client-s", afterClientS,
+                     "with --sim and --exit-on-disconnect: when the client has gone, go on "
+                     "simulating this long with its last command held, as LoLA holds it")
+          ->check(CLI::Range(0.0, 600.0))
+          ->needs(simOpt);
   app.add_option("--write-model", modelPath,
                  "with --sim: write the generated MJCF scene to this file (for MuJoCo's viewer)")
       ->needs(simOpt);
@@ -96,7 +97,9 @@ int main(int argc, char** argv) {
   app.add_option("--record", server.recordPath,
                  "write every frame sent and received to this frame log");
   app.add_option("--frames", server.maxFrames, "stop after sending this many frames (0: never)");
-  app.add_flag("--exit-on-disconnect", server.exitOnDisconnect, "stop when the client goes away");
+  auto* exitOpt = app.add_flag("--exit-on-disconnect", server.exitOnDisconnect,
+                               "stop when the client goes away");
+  afterClientOpt->needs(exitOpt);  // without it fakelola waits for the next client instead
   auto* lockstepOpt = app.add_flag("--lockstep", server.lockstep,
                                    "send each frame as soon as the previous one was answered, not "
                                    "every 12 ms (for a simulator stepped once per reply)");

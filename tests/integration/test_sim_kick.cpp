@@ -140,5 +140,21 @@ TEST(SimSitDown, StandThenSitStaysOnItsFeet) {
   std::cout << "limp after naokick: " << limp.dump() << "\n";
 }
 
+// Without --exit-on-disconnect fakelola would wait for the next client and never simulate the
+// time after one: the option is refused by name instead of doing nothing.
+TEST(SimSitDown, AfterTheClientNeedsExitOnDisconnect) {
+  const fs::path dir = scratchDir("sim-after-client-alone");
+  ChildProcess fake(
+      {NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", (dir / "lola.sock").string(),
+       "--after-client-s", "3", "--config", NAOKICK_CONFIG_DIR},
+      (dir / "fake.txt").string());
+  const auto exit = fake.waitFor(10s);
+  ASSERT_TRUE(exit.has_value()) << "fakelola served instead of refusing";
+  EXPECT_NE(*exit, 0);
+  EXPECT_NE(readText(dir / "fake.txt").find("--after-client-s requires --exit-on-disconnect"),
+            std::string::npos)
+      << readText(dir / "fake.txt");
+}
+
 }  // namespace
 }  // namespace naokick::test
