@@ -62,3 +62,40 @@ TEST(VisionGoalPosts, NoGoalNoPosts) {
     EXPECT_TRUE(nv::detectGoalPosts(renderer.render(scene, {2.0, 77}).yuyv).empty()) << i;
   }
 }
+
+// A lone pole's base is its nearest foot: at the foot's column, not the middle of all the
+// columns the pole covers (off the image centre a pole leans, and its top pulls that middle
+// aside), and above a field line it stands behind (the line joins its white run from below).
+TEST(VisionGoalPosts, APolesBaseIsItsFootAboveALineInFront) {
+  const std::filesystem::path dir = NAOKICK_CONFIG_DIR;
+  const naokick::motion::MotionConfig mc = naokick::motion::loadMotionConfig(dir);
+  nv::CameraView view;
+  view.calibration = nv::loadCameraConfig(dir / "camera.yaml").top;
+  view.cameraInRobot =
+      nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Top, 0.0, 25.0 * M_PI / 180.0);
+  const nv::SceneRenderer renderer(view);
+  struct Case {
+    Eigen::Vector2d pole;
+    bool lineInFront;
+  };
+  for (const Case& c : {Case{{2.0, 0.6}, true}, Case{{1.7, 0.55}, false}, Case{{1.7, -0.05}, true},
+                        Case{{2.2, -0.5}, false}}) {
+    nv::Scene scene;
+    scene.poles.push_back({c.pole, 0.05, 0.8});
+    // A line 5 cm in front of the pole's foot, across the whole view.
+    if (c.lineInFront) scene.lines.push_back({{c.pole.x() - 0.1, -3.0}, {c.pole.x() - 0.1, 3.0}});
+    const nv::RenderedFrame frame = renderer.render(scene, {2.0, 3});
+    const auto posts = nv::detectGoalPosts(frame.yuyv);
+    ASSERT_EQ(posts.size(), 1u) << c.pole.transpose();
+    // The lowest image point of the base circle: an image row is a ground line along the
+    // camera's x axis ({R} y at head yaw 0), so the circle's point of least x.
+    const Eigen::Vector2d foot = c.pole - Eigen::Vector2d(0.05, 0.0);
+    const auto footPx = nv::projectToPixel(view, Eigen::Vector3d(foot.x(), foot.y(), 0.0));
+    ASSERT_TRUE(footPx);
+    std::printf("pole (%.2f, %.2f)%s: base (%.1f, %.1f), foot (%.1f, %.1f) px\n", c.pole.x(),
+                c.pole.y(), c.lineInFront ? " behind a line" : "", posts[0].base.u, posts[0].base.v,
+                footPx->u, footPx->v);
+    EXPECT_NEAR(posts[0].base.u, footPx->u, 2.0) << c.pole.transpose();
+    EXPECT_NEAR(posts[0].base.v, footPx->v, 1.5) << c.pole.transpose();
+  }
+}

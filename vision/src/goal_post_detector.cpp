@@ -13,6 +13,48 @@ struct ColumnHit {
   int top = 0;
 };
 
+/// The post's base: its lowest white pixel above any field line it stands behind or on, at the
+/// middle of the columns that reach down to it. Not the middle of all the post's columns: a
+/// post away from the image centre leans in the image, and its upper columns pull that middle
+/// towards the lean (5–10 px for a pole 1.7 m ahead and 0.55 m to the side).
+Pixel postBase(const cv::Mat& white, std::vector<ColumnHit>& hits, int first, int last, int bottom,
+               int top) {
+  const int cols = white.cols;
+  // A field line in front of (or under) the post joins its white run from below; its rows are
+  // white beside the post too. The base is above them.
+  const int margin = std::max(3, (last - first + 1) / 2);
+  const auto whiteBeside = [&](int r) {
+    const int l = first - margin, rr = last + margin;
+    return (l >= 0 && white.at<uchar>(r, l)) || (rr < cols && white.at<uchar>(r, rr));
+  };
+  int limit = bottom;
+  while (limit > top && whiteBeside(limit)) --limit;
+  int lowest = -1;
+  for (int c = first; c <= last; ++c) {
+    ColumnHit& h = hits[static_cast<std::size_t>(c)];
+    if (!h.ok) continue;
+    if (h.bottom > limit) {  // the column's run began in the line: its lowest white above it
+      int r = limit;
+      while (r >= h.top && !white.at<uchar>(r, c)) --r;
+      h.bottom = r >= h.top ? r : -1;
+    }
+    lowest = std::max(lowest, h.bottom);
+  }
+  if (lowest < 0) return {(first + last) / 2.0, static_cast<double>(bottom)};
+  // The columns whose run ends within this many rows of the lowest: the front of the base.
+  constexpr int kBaseRows = 2;
+  double sum = 0.0;
+  int n = 0;
+  for (int c = first; c <= last; ++c) {
+    const ColumnHit& h = hits[static_cast<std::size_t>(c)];
+    if (h.ok && h.bottom >= 0 && h.bottom >= lowest - kBaseRows) {
+      sum += c;
+      ++n;
+    }
+  }
+  return {sum / n, static_cast<double>(lowest)};
+}
+
 }  // namespace
 
 std::vector<GoalPostDetection> detectGoalPosts(const cv::Mat& yuyv, const GoalPostParams& p) {
@@ -73,7 +115,11 @@ std::vector<GoalPostDetection> detectGoalPosts(const cv::Mat& yuyv, const GoalPo
     int bottom = hits[static_cast<std::size_t>(c)].bottom;
     int top = hits[static_cast<std::size_t>(c)].top;
     int next = c + 1;
-    while (next < cols && next - last <= p.maxColumnGapPx + 1) {
+    // Off the image centre a post leans: at its lower edge columns whose run ends at the edge
+    // with green above are rightly refused, and leave a sliver of accepted ones beyond them.
+    // A gap of up to a third of the post's width so far is still the same post.
+    const auto gapAllowed = [&] { return std::max(p.maxColumnGapPx, (last - first + 1) / 3); };
+    while (next < cols && next - last <= gapAllowed() + 1) {
       const ColumnHit& h = hits[static_cast<std::size_t>(next)];
       if (h.ok) {
         last = next;
@@ -84,7 +130,7 @@ std::vector<GoalPostDetection> detectGoalPosts(const cv::Mat& yuyv, const GoalPo
     }
     if (last - first + 1 >= p.minWidthPx) {
       GoalPostDetection d;
-      d.base = {(first + last) / 2.0, static_cast<double>(bottom)};
+      d.base = postBase(white, hits, first, last, bottom, top);
       d.leftColumn = first;
       d.rightColumn = last;
       d.topRow = top;

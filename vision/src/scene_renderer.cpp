@@ -70,8 +70,12 @@ struct Cylinder {
   double r;
 };
 
-std::vector<Cylinder> goalCylinders(const Scene& scene) {
+/// The goal's posts and crossbar, and the poles: everything white that stands up.
+std::vector<Cylinder> solidCylinders(const Scene& scene) {
   std::vector<Cylinder> out;
+  for (const Pole& p : scene.poles)
+    out.push_back({Eigen::Vector3d(p.baseR.x(), p.baseR.y(), 0.0), Eigen::Vector3d::UnitZ(),
+                   p.heightM, p.radiusM});
   if (!scene.goal) return out;
   const Goal& g = *scene.goal;
   const double top = g.heightM + g.postRadiusM;
@@ -201,6 +205,8 @@ GroundTruth SceneRenderer::truth(const Scene& scene) const {
     t.postBaseR[1] = {scene.goal->rightPostR.x(), scene.goal->rightPostR.y(), 0.0};
     for (int i = 0; i < 2; ++i) t.postBasePx[i] = projectToPixel(view_, t.postBaseR[i]);
   }
+  for (const Pole& p : scene.poles)
+    t.poleBasePx.push_back(projectToPixel(view_, Eigen::Vector3d(p.baseR.x(), p.baseR.y(), 0.0)));
   if (!scene.ballR) return t;
   const double r = scene.ballRadiusM;
   t.ballCentreR = {scene.ballR->x(), scene.ballR->y(), r};
@@ -223,10 +229,10 @@ GroundTruth SceneRenderer::truth(const Scene& scene) const {
     const std::optional<Pixel> p = projectToPixel(view_, o + ray);
     inside = p && p->u >= 1.0 && p->u <= k.width - 2.0 && p->v >= 1.0 && p->v <= k.height - 2.0;
   }
-  // Unoccluded: no goal part in front of the ball along the centre ray.
+  // Unoccluded: no goal part or pole in front of the ball along the centre ray.
   if (inside) {
     const double tBall = hitSphere(o, axis, t.ballCentreR, r);
-    for (const Cylinder& c : goalCylinders(scene))
+    for (const Cylinder& c : solidCylinders(scene))
       if (hitCylinder(o, axis, c.p0, c.axis, c.len, c.r) < tBall) inside = false;
   }
   t.ballFullyVisible = inside;
@@ -237,7 +243,7 @@ RenderedFrame SceneRenderer::render(const Scene& scene, const RenderOptions& opt
   const Intrinsics& k = view_.calibration.intrinsics;
   const Eigen::Matrix3d rot = view_.cameraInRobot.linear() * openCvFromCameraRotation().transpose();
   const Eigen::Vector3d o = view_.cameraInRobot.translation();
-  const std::vector<Cylinder> cylinders = goalCylinders(scene);
+  const std::vector<Cylinder> cylinders = solidCylinders(scene);
   const bool hasBall = scene.ballR.has_value();
   const Eigen::Vector3d ballC =
       hasBall ? Eigen::Vector3d(scene.ballR->x(), scene.ballR->y(), scene.ballRadiusM)

@@ -1,7 +1,8 @@
 #pragma once
 // White goal-post bases on a YUYV 4:2:2 frame: columns holding a long vertical white run that
 // stands on green (below) and does not continue into green (above, unlike a field line); adjacent
-// such columns form one post; its base is the lowest white pixel of the post. Not real-time
+// such columns form one post; its base is the lowest white pixel of the post above any field
+// line it stands behind, at the middle of the columns reaching down there. Not real-time
 // safe (OpenCV allocates).
 
 #include <opencv2/core.hpp>
@@ -23,7 +24,7 @@ struct GoalPostParams {
 };
 
 struct GoalPostDetection {
-  Pixel base;  // the lowest white pixel of the post, u at the post's middle column
+  Pixel base;  // the post's lowest white pixel above a line, u the middle of the columns there
   int leftColumn = 0;
   int rightColumn = 0;
   int topRow = 0;  // the highest row of the post's runs

@@ -1,7 +1,7 @@
 #pragma once
-// A synthetic scene (field, lines, goal, red ball) ray-cast through the distorted camera into a
-// 640×480 YUYV 4:2:2 frame with seeded Gaussian sensor noise, with exact ground truth. For tools
-// and tests, not for the robot binary. Not real-time safe (allocates the image).
+// A synthetic scene (field, lines, goal, poles, red ball) ray-cast through the distorted camera
+// into a 640×480 YUYV 4:2:2 frame with seeded Gaussian sensor noise, with exact ground truth. For
+// tools and tests, not for the robot binary. Not real-time safe (allocates the image).
 
 #include <Eigen/Core>
 #include <array>
@@ -29,10 +29,18 @@ struct Goal {
   double heightM = 0.8;  // crossbar axis height
 };
 
+/// A lone white pole on the ground: a goal post without its goal, as a target marker.
+struct Pole {
+  Eigen::Vector2d baseR = Eigen::Vector2d::Zero();  // its axis on the ground in {R}, m
+  double radiusM = 0.05;
+  double heightM = 0.8;
+};
+
 struct Scene {
   std::vector<LineSegment> lines;
   double lineWidthM = 0.05;
   std::optional<Goal> goal;
+  std::vector<Pole> poles;
   std::optional<Eigen::Vector2d> ballR;  // ball centre's ground point in {R}; centre z = radius
   double ballRadiusM = kBallRadiusM;
 };
@@ -57,6 +65,7 @@ struct GroundTruth {
   bool hasGoal = false;
   std::array<Eigen::Vector3d, 2> postBaseR{};        // [left, right]: post axis at z = 0
   std::array<std::optional<Pixel>, 2> postBasePx{};  // projected through the distorted camera
+  std::vector<std::optional<Pixel>> poleBasePx;      // Scene::poles' axes at z = 0, projected
 };
 
 struct RenderedFrame {
