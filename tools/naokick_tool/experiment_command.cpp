@@ -50,6 +50,7 @@ struct ExperimentOptions {
   bool sitDown = false;
   int frames = 0;  // 0: 900, or 3000 with --sit-down
   bool dms = false;
+  bool givenTarget = false;  // with --dms: the target given, only the ball from the camera
 };
 
 /// The options checked and resolved: the programs, the config, the kick geometry.
@@ -59,7 +60,7 @@ struct Resolved {
   std::string naokick;
   std::string configDir;
   kick::KickConfig kick;
-  std::unique_ptr<DmsBallEstimator> dms;  // with --dms
+  std::unique_ptr<DmsEstimator> dms;  // with --dms
 };
 
 std::string program(const std::string& given, const char* name, const char* option) {
@@ -84,25 +85,35 @@ void updateFloor(ExperimentSetup& e, const ExperimentSummary& s) {
   e.floorStdDeg = floorStdDeg(e.floorSigmaM, e.ballRadiusM, e.rhoM);
 }
 
-/// One trial; with --dms naokick is given the DMS's estimate of the placed ball from a rendered
-/// frame (kept as dms-bottom.png), and a ball the DMS does not place fails the trial unrun.
+/// One trial; with --dms naokick is given the DMS's estimates of the placed ball and of the
+/// target from rendered frames (kept as dms-bottom.png and dms-top.png), and one the DMS does
+/// not place fails the trial unrun.
 TrialRecord runOneTrial(const Resolved& r, TrialSpec spec) {
   if (!r.dms) return runTrial(spec);
   fs::create_directories(spec.dir);
-  const DmsEstimate estimate =
-      r.dms->estimate(spec.placedBallM(), dmsFrameSeed(r.o->seed, spec.index));
-  writeDmsFramePng(estimate, (fs::path(spec.dir) / "dms-bottom.png").string());
-  if (!estimate.ok()) return notRunTrial(spec, estimate.reason, estimate.message);
-  spec.dmsBallM = estimate.ballM;
+  const DmsEstimate ball = r.dms->ball(spec.placedBallM(), dmsFrameSeed(r.o->seed, spec.index));
+  writeDmsFramePng(ball, (fs::path(spec.dir) / "dms-bottom.png").string());
+  if (!ball.ok()) return notRunTrial(spec, ball.reason, ball.message);
+  spec.dmsBallM = ball.groundM;
+  if (!r.o->givenTarget) {
+    // Its own noise: the two cameras' frames are not the same draw.
+    const DmsEstimate target = r.dms->target(spec.targetM, dmsFrameSeed(~r.o->seed, spec.index));
+    writeDmsFramePng(target, (fs::path(spec.dir) / "dms-top.png").string());
+    if (!target.ok()) return notRunTrial(spec, target.reason, target.message);
+    spec.dmsTargetM = target.groundM;
+  }
   return runTrial(spec);
 }
 
 /// The trial's progress line: its reason, and what it measured.
 std::string progressLine(const ExperimentSetup& e, int kicks, const TrialRecord& t) {
-  const std::string dms = t.dmsErrorM.allFinite()
-                              ? fmt::format(", dms error {:+.1f},{:+.1f} mm", t.dmsErrorM.x() * 1e3,
-                                            t.dmsErrorM.y() * 1e3)
-                              : std::string();
+  std::string dms = t.dmsErrorM.allFinite()
+                        ? fmt::format(", dms error {:+.1f},{:+.1f} mm", t.dmsErrorM.x() * 1e3,
+                                      t.dmsErrorM.y() * 1e3)
+                        : std::string();
+  if (t.dmsTargetErrorM.allFinite())
+    dms += fmt::format(", target error {:+.0f},{:+.0f} mm", t.dmsTargetErrorM.x() * 1e3,
+                       t.dmsTargetErrorM.y() * 1e3);
   return fmt::format(
       "[{}] trial {}/{}: {}{}{}\n", e.setting.name, t.index, kicks, t.reason,
       std::isfinite(t.directionDeg)
@@ -135,6 +146,7 @@ SettingRun runSetting(const Resolved& r, const ExperimentSetting& setting, const
                180.0 / std::numbers::pi;
   e.ballRadiusM = r_B;
   e.dms = r.dms != nullptr;
+  e.dmsTarget = e.dms && !o.givenTarget;
   if (r.dms) {
     e.dmsHeadYawDeg = r.dms->head().yawRad * 180.0 / std::numbers::pi;
     e.dmsHeadPitchDeg = r.dms->head().pitchRad * 180.0 / std::numbers::pi;
@@ -201,7 +213,7 @@ int runExperimentCommand(const ExperimentOptions& o) {
   r.naokick = program(o.naokick, "naokick", "--naokick");
   r.configDir = fs::absolute(o.configDir).string();
   r.kick = kick::loadKickConfig(fs::path(r.configDir) / "kick.yaml");  // ConfigError: exit 2
-  if (o.dms) r.dms = std::make_unique<DmsBallEstimator>(r.configDir);  // ConfigError: exit 2
+  if (o.dms) r.dms = std::make_unique<DmsEstimator>(r.configDir);      // ConfigError: exit 2
 
   if (o.sweep.empty()) {
     const std::vector<double> b = parseNumberList(o.ball, 2, "--ball (x,y in m, {R})");
@@ -289,10 +301,14 @@ void addExperimentCommand(CLI::App& app, std::function<int()>& run) {
                 "after --frames (a fall in the sit-down then counts: docs/experiments.md)");
   cmd->add_option("--frames", o->frames,
                   "fakelola's frames a trial (default 900; 3000 with --sit-down)");
-  cmd->add_flag("--dms", o->dms,
-                "plan each kick for the ball the DMS places in a rendered bottom camera frame of "
-                "the placed ball (detector + DMS networks as naokick --auto), not for the nominal "
-                "ball; the target is still given");
+  auto* dms = cmd->add_flag(
+      "--dms", o->dms,
+      "plan each kick for the ball the DMS places in a rendered bottom camera frame of the "
+      "placed ball, and for the target it places in a rendered top camera frame of a pole "
+      "standing on it (detector + DMS networks as naokick --auto), not for the given ones");
+  cmd->add_flag("--given-target", o->givenTarget,
+                "with --dms: the target as given, only the ball from the camera")
+      ->needs(dms);
   cmd->add_flag("--json", o->json, "print experiment.json (sweep.json with --sweep)");
   cmd->add_option("--out", o->out, "output folder (default build/experiment/NAME)");
   cmd->add_option("--name", o->name,

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -50,16 +51,16 @@ std::uint64_t dmsFrameSeed(std::uint64_t experimentSeed, int trialIndex) {
   return z ^ (z >> 31);
 }
 
-DmsBallEstimator::DmsBallEstimator(const std::filesystem::path& configDir,
-                                   std::optional<HeadPose> head)
+DmsEstimator::DmsEstimator(const std::filesystem::path& configDir, std::optional<HeadPose> head)
     : geometry_(vision::loadDmsGeometry(configDir)),
       dms_(vision::loadDmsConfig(configDir / "dms.yaml")),
       head_(head ? *head : autoKickHeadPose(dms_, geometry_)),
       placer_(dms_),
       perception_(geometry_.cameras, placer_),
-      renderer_(geometry_.view(vision::Camera::Bottom, head_.yawRad, head_.pitchRad)) {}
+      bottomRenderer_(geometry_.view(vision::Camera::Bottom, head_.yawRad, head_.pitchRad)),
+      topRenderer_(geometry_.view(vision::Camera::Top, head_.yawRad, head_.pitchRad)) {}
 
-DmsEstimate DmsBallEstimator::estimate(const Eigen::Vector2d& ballR, std::uint64_t seed) const {
+DmsEstimate DmsEstimator::ball(const Eigen::Vector2d& ballR, std::uint64_t seed) const {
   const vision::DmsNetworkConfig* network =
       placer_.select(vision::DmsObject::Ball, vision::Camera::Bottom, head_.yawRad, head_.pitchRad);
   if (network == nullptr)
@@ -69,7 +70,7 @@ DmsEstimate DmsBallEstimator::estimate(const Eigen::Vector2d& ballR, std::uint64
   vision::RenderOptions noise;  // the renderer's own pixel noise
   noise.seed = seed;
   const vision::RenderedFrame frame =
-      renderer_.render(vision::splScene(kFieldXM, kFieldYM, kFieldHeadingRad, ballR), noise);
+      bottomRenderer_.render(vision::splScene(kFieldXM, kFieldYM, kFieldHeadingRad, ballR), noise);
   const vision::PlacedPoint p = perception_.ball(frame.yuyv, head_.yawRad, head_.pitchRad);
   if (!p.seen)
     return failed("dms-ball-not-found", "dms: ball not found in the rendered frame", frame.yuyv);
@@ -82,8 +83,54 @@ DmsEstimate DmsBallEstimator::estimate(const Eigen::Vector2d& ballR, std::uint64
                   frame.yuyv);
   }
   DmsEstimate e;
-  e.ballM = {p.xM, p.yM};
+  e.groundM = {p.xM, p.yM};
   e.pixel = {p.u, p.v};
+  e.network = network->name;
+  e.yuyv = frame.yuyv;
+  return e;
+}
+
+DmsEstimate DmsEstimator::target(const Eigen::Vector2d& targetR, std::uint64_t seed) const {
+  const vision::DmsNetworkConfig* network =
+      placer_.select(vision::DmsObject::Target, vision::Camera::Top, head_.yawRad, head_.pitchRad);
+  if (network == nullptr)
+    return failed("dms-no-target-network", fmt::format("dms: no target network of dms.yaml "
+                                                       "serves the top camera at {}",
+                                                       headText(head_)));
+  vision::Scene scene = vision::splScene(kFieldXM, kFieldYM, kFieldHeadingRad, std::nullopt);
+  scene.goal.reset();
+  scene.poles.push_back({targetR, kTargetPoleRadiusM, kTargetPoleHeightM});
+  vision::RenderOptions noise;
+  noise.seed = seed;
+  const vision::RenderedFrame frame = topRenderer_.render(scene, noise);
+  vision::PlacedPoint pole, second;
+  perception_.goalPosts(frame.yuyv, head_.yawRad, head_.pitchRad, pole, second);
+  if (!pole.seen)
+    return failed("dms-target-not-found",
+                  fmt::format("dms: no pole found in the rendered top camera frame (target at "
+                              "{:.3f}, {:.3f} m)",
+                              targetR.x(), targetR.y()),
+                  frame.yuyv);
+  if (second.seen)
+    return failed("dms-target-ambiguous",
+                  fmt::format("dms: more than one post in the rendered top camera frame, at "
+                              "({:.1f}, {:.1f}) and ({:.1f}, {:.1f}) px; one target pole expected",
+                              pole.u, pole.v, second.u, second.v),
+                  frame.yuyv);
+  if (!pole.placed)
+    return failed("dms-target-not-placed",
+                  fmt::format("dms: the pole's base at ({:.1f}, {:.1f}) px is outside what the "
+                              "target network '{}' places",
+                              pole.u, pole.v, network->name),
+                  frame.yuyv);
+  // An image row is a ground line across the camera's view direction, so the lowest pixel of
+  // the pole's base circle is its point nearest along that direction: the axis is one radius
+  // further along it (head yaw; not along the ray to the camera, 15 mm aside at 0.55 m left).
+  const Eigen::Vector2d foot(pole.xM, pole.yM);
+  const Eigen::Vector2d forward(std::cos(head_.yawRad), std::sin(head_.yawRad));
+  DmsEstimate e;
+  e.groundM = foot + kTargetPoleRadiusM * forward;
+  e.pixel = {pole.u, pole.v};
   e.network = network->name;
   e.yuyv = frame.yuyv;
   return e;

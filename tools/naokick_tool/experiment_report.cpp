@@ -52,12 +52,19 @@ bool withDms(const nlohmann::json& experiment) {
          experiment["dms"].get<bool>();
 }
 
-/// "+0.12 ± 0.34 / -0.56 ± 0.78" (x / y, mm) of an experiment's DMS error.
-std::string dmsErrorText(const nlohmann::json& j) {
-  const auto axis = [&j](std::size_t i) {
-    const double m = at(j, "dms_error_mean_mm", i);
+bool withDmsTarget(const nlohmann::json& experiment) {
+  return experiment.contains("dms_target") && experiment["dms_target"].is_boolean() &&
+         experiment["dms_target"].get<bool>();
+}
+
+/// "+0.12 ± 0.34 / -0.56 ± 0.78" (x / y, mm) of an experiment's DMS error of the ball, or with
+/// `prefix` "dms_target_error" of the target.
+std::string dmsErrorText(const nlohmann::json& j, const std::string& prefix = "dms_error") {
+  const std::string meanKey = prefix + "_mean_mm", stdKey = prefix + "_std_mm";
+  const auto axis = [&](std::size_t i) {
+    const double m = at(j, meanKey.c_str(), i);
     return (std::isfinite(m) ? fmt::format("{:+.2f}", m) : std::string("–")) + " ± " +
-           fixed(at(j, "dms_error_std_mm", i), 2);
+           fixed(at(j, stdKey.c_str(), i), 2);
   };
   return axis(0) + " / " + axis(1);
 }
@@ -75,6 +82,8 @@ nlohmann::json trialJson(const TrialRecord& t) {
       {"ball_placed", xy(t.ballPlacedM)},
       {"dms_ball_m", xyOrNull(t.dmsBallM)},
       {"dms_error_m", xyOrNull(t.dmsErrorM)},
+      {"dms_target_m", xyOrNull(t.dmsTargetM)},
+      {"dms_target_error_m", xyOrNull(t.dmsTargetErrorM)},
       {"accepted", t.accepted},
       {"plan_theta_deg", num(t.planThetaDeg)},
       {"kicked", t.kicked},
@@ -139,6 +148,12 @@ nlohmann::json experimentJson(const ExperimentSetup& e, const ExperimentSummary&
       {"dms_estimates", s.dmsEstimates},
       {"dms_error_mean_mm", xyOrNull(s.dmsErrorMeanM * 1e3)},
       {"dms_error_std_mm", xyOrNull(s.dmsErrorStdM * 1e3)},
+      {"dms_target", e.dmsTarget},
+      {"dms_target_estimates", s.dmsTargetEstimates},
+      {"dms_target_error_mean_mm", xyOrNull(s.dmsTargetErrorMeanM * 1e3)},
+      {"dms_target_error_std_mm", xyOrNull(s.dmsTargetErrorStdM * 1e3)},
+      {"plan_theta_error_mean_deg", num(s.planThetaErrorMeanDeg)},
+      {"plan_theta_error_std_deg", num(s.planThetaErrorStdDeg)},
       {"ending", e.sitDown ? "sit-down" : "stop-before-sit-down"},
       {"frames", e.frames},
       {"seed", e.seed},
@@ -176,10 +191,19 @@ std::string experimentText(const nlohmann::json& j) {
   if (withDms(j)) {
     t += fmt::format(
         "  dms: naokick planned for the ball the DMS placed in a rendered bottom camera frame "
-        "(head yaw {} deg, pitch {} deg; the target is given), {}/{} estimated; error (estimate "
-        "- placed) x / y: {} mm (mean ± std)\n",
+        "(head yaw {} deg, pitch {} deg), {}/{} estimated; error (estimate - placed) x / y: {} "
+        "mm (mean ± std)\n",
         fixed(at(j, "dms_head_deg", 0), 1), fixed(at(j, "dms_head_deg", 1), 1),
         j["dms_estimates"].get<int>(), kicks, dmsErrorText(j));
+    t += withDmsTarget(j)
+             ? fmt::format(
+                   "  dms target: the pole at the target placed from a rendered top camera "
+                   "frame, {}/{} estimated; error x / y: {} mm\n",
+                   j["dms_target_estimates"].get<int>(), kicks, dmsErrorText(j, "dms_target_error"))
+             : std::string("  dms target: given (--given-target), not estimated\n");
+    t += fmt::format("  the plan's theta against theta: {} ± {} deg (the estimates' part)\n",
+                     signedFixed(get(j, "plan_theta_error_mean_deg")),
+                     fixed(get(j, "plan_theta_error_std_deg"), 2));
   }
   t += fmt::format("  success {}/{} ({} %) within ±{:.1f} deg; ball speed {} m/s, distance {} m\n",
                    j["successes"].get<int>(), kicks, fixed(get(j, "success_rate") * 100.0, 0),
@@ -202,10 +226,13 @@ std::string experimentText(const nlohmann::json& j) {
   for (const auto& tr : j["trials"]) {
     const double dir = get(tr, "direction_deg");
     const double dmsX = at(tr, "dms_error_m", 0);
-    const std::string dms =
-        std::isfinite(dmsX)
-            ? fmt::format(" (dms {:+.1f},{:+.1f} mm)", dmsX * 1e3, at(tr, "dms_error_m", 1) * 1e3)
-            : std::string();
+    const double targetX = at(tr, "dms_target_error_m", 0);
+    std::string dms = std::isfinite(dmsX) ? fmt::format(" (dms {:+.1f},{:+.1f} mm)", dmsX * 1e3,
+                                                        at(tr, "dms_error_m", 1) * 1e3)
+                                          : std::string();
+    if (std::isfinite(targetX))
+      dms += fmt::format(" (target {:+.0f},{:+.0f} mm)", targetX * 1e3,
+                         at(tr, "dms_target_error_m", 1) * 1e3);
     t += fmt::format(
         "  trial {:>3}: dx {:+5.1f} mm dy {:+5.1f} mm{} -> {:>7} deg ({:>6}), {} m/s, {} m, tilt "
         "{} deg{}  {}{}\n",
@@ -233,13 +260,20 @@ nlohmann::json sweepJson(const std::string& sweep, const std::vector<nlohmann::j
 std::string sweepMarkdown(const std::string& sweep,
                           const std::vector<nlohmann::json>& experiments) {
   const bool dms = !experiments.empty() && withDms(experiments.front());
+  const bool dmsTarget = dms && withDmsTarget(experiments.front());
   std::string t = fmt::format(
       "# naokick-tool experiment --sweep {} ({}{})\n\n"
       "| setting | θ (°) | mean (°) | std (°) | floor (°) | success | speed (m/s) | falls | "
       "normal / friction / roll (°) |{}\n"
       "|---|---|---|---|---|---|---|---|---|{}\n",
-      sweep, kSimulatedNote, dms ? "; the ball planned from the DMS" : "",
-      dms ? " DMS error x / y (mm) |" : "", dms ? "---|" : "");
+      sweep, kSimulatedNote,
+      dms ? (dmsTarget ? "; ball and target planned from the DMS"
+                       : "; the ball planned from the DMS")
+          : "",
+      dms ? (dmsTarget ? " DMS error x / y (mm) | target error x / y (mm) | plan θ − θ (°) |"
+                       : " DMS error x / y (mm) |")
+          : "",
+      dms ? (dmsTarget ? "---|---|---|" : "---|") : "");
   for (const auto& e : experiments) {
     t += fmt::format(
         "| {} | {} | {} | {} | {} | {}/{} | {} | {}/{} | {} / {} / {} |{}\n",
@@ -249,7 +283,11 @@ std::string sweepMarkdown(const std::string& sweep,
         e["trials_run"].get<int>(), signedFixed(get(e, "normal_error_deg")),
         signedFixed(get(e, "friction_turn_deg")), signedFixed(get(e, "roll_turn_deg")),
         // fmt, not " " + string: GCC 12 at -O3 warns a false -Wrestrict on the operator+.
-        dms ? fmt::format(" {} |", dmsErrorText(e)) : std::string());
+        dms ? fmt::format(" {} |{}", dmsErrorText(e),
+                          dmsTarget ? fmt::format(" {} | {} |", dmsErrorText(e, "dms_target_error"),
+                                                  signedFixed(get(e, "plan_theta_error_mean_deg")))
+                                    : std::string())
+            : std::string());
   }
   if (!experiments.empty()) {
     const auto& e = experiments.front();
@@ -257,11 +295,15 @@ std::string sweepMarkdown(const std::string& sweep,
         "\n{} kicks a setting, placement sigma {:.1f} mm (seed {}); success: within ±{:.1f}° of "
         "θ, failed trials counted as misses; floor: sigma·(180/π)/(r_B + ρ); normal / friction / "
         "roll: the mean error's parts (the feet's normal impulse on the ball against θ, the "
-        "whole impulse against it, the direction against the impulse){}.\n",
+        "whole impulse against it, the direction against the impulse){}{}.\n",
         e["kicks"].get<int>(), e["placement_sigma_m"].get<double>() * 1e3,
         e["seed"].get<std::uint64_t>(), kSuccessToleranceDeg,
         dms ? ", sigma the measured std of the DMS error across K; DMS error: estimate − placed "
-              "ball, mean ± std; the target is given, not estimated"
+              "ball, mean ± std"
+            : "",
+        dms ? (dmsTarget ? "; the target: the pole at it placed from the top camera, its error "
+                           "estimate − true; plan θ − θ: the estimates' turn of the plan"
+                         : "; the target is given, not estimated")
             : "");
   }
   return t;

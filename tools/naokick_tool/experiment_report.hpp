@@ -33,6 +33,7 @@ struct ExperimentSetup {
   double floorStdDeg = kExperimentNaN;
   // --dms: naokick plans for the DMS's estimate from a rendered frame at this head pose.
   bool dms = false;
+  bool dmsTarget = false;  // --dms without --given-target: the target from the top camera too
   double dmsHeadYawDeg = kExperimentNaN;
   double dmsHeadPitchDeg = kExperimentNaN;
   bool sitDown = false;  // the trial's ending (experiment_trial.hpp)

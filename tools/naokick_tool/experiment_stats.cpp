@@ -43,6 +43,18 @@ void summarizeDms(const std::vector<TrialRecord>& trials, ExperimentSummary& s) 
   s.dmsErrorMeanM = {mean(ex), mean(ey)};
   s.dmsErrorStdM = {sampleStd(ex), sampleStd(ey)};
   s.dmsLateralStdM = sampleStd(lateral);
+  std::vector<double> tx, ty, plan;
+  for (const TrialRecord& t : trials) {
+    if (std::isfinite(t.planThetaDeg)) plan.push_back(wrapDeg(t.planThetaDeg - s.thetaDeg));
+    if (!t.dmsTargetErrorM.allFinite()) continue;
+    tx.push_back(t.dmsTargetErrorM.x());
+    ty.push_back(t.dmsTargetErrorM.y());
+  }
+  s.dmsTargetEstimates = static_cast<int>(tx.size());
+  s.dmsTargetErrorMeanM = {mean(tx), mean(ty)};
+  s.dmsTargetErrorStdM = {sampleStd(tx), sampleStd(ty)};
+  s.planThetaErrorMeanDeg = mean(plan);
+  s.planThetaErrorStdDeg = sampleStd(plan);
 }
 
 }  // namespace

@@ -53,6 +53,9 @@ struct TrialRecord {
   // With --dms: the estimate naokick planned for and estimate − placed; NaN without one.
   Eigen::Vector2d dmsBallM = Eigen::Vector2d::Constant(kExperimentNaN);
   Eigen::Vector2d dmsErrorM = Eigen::Vector2d::Constant(kExperimentNaN);
+  // With --dms (unless --given-target): the DMS's target naokick planned for, and its error.
+  Eigen::Vector2d dmsTargetM = Eigen::Vector2d::Constant(kExperimentNaN);
+  Eigen::Vector2d dmsTargetErrorM = Eigen::Vector2d::Constant(kExperimentNaN);
   std::string reason = "not-run";
   std::string message;
   bool accepted = false;  // naokick planned it (kick.accepted)
@@ -107,6 +110,15 @@ struct ExperimentSummary {
   Eigen::Vector2d dmsErrorMeanM = Eigen::Vector2d::Constant(kExperimentNaN);
   Eigen::Vector2d dmsErrorStdM = Eigen::Vector2d::Constant(kExperimentNaN);
   double dmsLateralStdM = kExperimentNaN;
+  // With the DMS's target: its error's mean and sample std per axis over the trials with one.
+  int dmsTargetEstimates = 0;
+  Eigen::Vector2d dmsTargetErrorMeanM = Eigen::Vector2d::Constant(kExperimentNaN);
+  Eigen::Vector2d dmsTargetErrorStdM = Eigen::Vector2d::Constant(kExperimentNaN);
+  // The planned θ naokick reported against the experiment's θ (nominal ball to target), mean
+  // and sample std over the trials that planned: 0 without the DMS; with it, the estimates'
+  // turn of the plan before any physics.
+  double planThetaErrorMeanDeg = kExperimentNaN;
+  double planThetaErrorStdDeg = kExperimentNaN;
 };
 
 /// Direction statistics by fakelola::angleStats over every trial, a failed trial's direction

@@ -55,6 +55,10 @@ TrialRecord specRecord(const TrialSpec& spec) {
     r.dmsBallM = *spec.dmsBallM;
     r.dmsErrorM = *spec.dmsBallM - spec.placedBallM();
   }
+  if (spec.dmsTargetM) {
+    r.dmsTargetM = *spec.dmsTargetM;
+    r.dmsTargetErrorM = *spec.dmsTargetM - spec.targetM;
+  }
   r.dir = spec.dir;
   return r;
 }
@@ -96,7 +100,7 @@ std::vector<std::string> naokickCommand(const TrialSpec& spec, const std::string
                                 "--lola",
                                 socket,
                                 "--kick-ball=" + xy(spec.plannedBallM()),
-                                "--kick-target=" + xy(spec.targetM),
+                                "--kick-target=" + xy(spec.plannedTargetM()),
                                 "--no-realtime",
                                 "--report",
                                 (dir / "naokick.json").string(),

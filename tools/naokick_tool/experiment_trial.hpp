@@ -28,6 +28,8 @@ struct TrialSpec {
   Eigen::Vector2d placementErrorM = Eigen::Vector2d::Zero();
   // With --dms: the DMS's estimate of the placed ball. Unset: naokick plans for the nominal ball.
   std::optional<Eigen::Vector2d> dmsBallM;
+  // With --dms (unless --given-target): the DMS's estimate of the target. Unset: the given one.
+  std::optional<Eigen::Vector2d> dmsTargetM;
   double thetaDeg = 0.0;  // the planned θ, for the error's part across K
   std::string dir;        // the trial's folder (created)
   std::string fakelola;   // the programs' paths
@@ -39,6 +41,8 @@ struct TrialSpec {
   Eigen::Vector2d placedBallM() const { return nominalBallM + placementErrorM; }
   /// The ball naokick is given (--kick-ball): the DMS's estimate, or the nominal ball.
   Eigen::Vector2d plannedBallM() const { return dmsBallM.value_or(nominalBallM); }
+  /// The target naokick is given (--kick-target): the DMS's estimate, or the given target.
+  Eigen::Vector2d plannedTargetM() const { return dmsTargetM.value_or(targetM); }
   /// Where the ball lies off the spot naokick planned for: the placement error, or with the
   /// DMS the estimate's error the other way round.
   Eigen::Vector2d offsetFromPlanM() const {
@@ -68,7 +72,8 @@ std::string trialSocketPath(const TrialSpec& spec);
 /// docs/experiments.md).
 std::vector<std::string> fakelolaCommand(const TrialSpec& spec, const std::string& socket);
 /// naokick --lola … --kick-ball PLANNED --kick-target T [--once] --no-realtime --report
-/// DIR/naokick.json; PLANNED is plannedBallM() (the nominal ball without the DMS).
+/// DIR/naokick.json; PLANNED is plannedBallM() (the nominal ball without the DMS), T
+/// plannedTargetM().
 std::vector<std::string> naokickCommand(const TrialSpec& spec, const std::string& socket);
 
 /// The trial's record from what ran and the two reports (null when missing or unreadable):
