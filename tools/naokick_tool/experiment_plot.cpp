@@ -98,7 +98,7 @@ void writeDirectionPlot(const ExperimentSetup& e, const ExperimentSummary& s,
                      e.setting.targetM.y()),
          fmt::format("{}; '{}', {} kicks, placement sigma {:.1f} mm, seed {}{}", kSimulatedNote,
                      e.setting.label, s.kicks, e.placementSigmaM * 1e3, e.seed,
-                     e.dms ? ", --dms" : ""));
+                     e.dms ? (e.dmsTarget ? ", --dms" : ", --dms --given-target") : ""));
   drawText(img, "trial number", {kL + (kW - kL - kR) / 2 - 40, kH - kB + 42});
   drawText(img, "rolling direction (deg, {R})", {kL, kT - 8});
   const int ly = kH - 40;
