@@ -57,7 +57,7 @@ networks:
     pixel_noise_px: 0.3
     layers: [2, 16, 16, 16, 2]
     weights: dms/top_wide.yaml
-    dataset: {train: 425, test: 20, eval: 2000, seed: 21}
+    dataset: {train: 4000, test: 20, eval: 2000, seed: 21}
     training: {optimizer: adam, learning_rate: 0.003, iterations: 100000, seed: 1}
   # Beyond the paper: head yaw and pitch as inputs, over the head's working range.
   bottom_head:

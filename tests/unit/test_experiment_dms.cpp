@@ -117,19 +117,20 @@ TEST_F(ExperimentDmsFrame, ARenderedBallAtTheTable2SpotIsPlacedWithinOneCentimet
   EXPECT_EQ(again.groundM, e.groundM);  // the same seed, the same frame
 }
 
-// The experiments' targets, 1.7–2.0 m ahead: the top camera's network (top_wide: 32 mm std over
-// its 6 m, docs/dms.md) places the pole's axis within 5 cm, and the plan's θ within 1.5°.
-TEST_F(ExperimentDmsFrame, APoleOnEachExperimentTargetIsPlacedWithinFiveCentimetres) {
+// The experiments' targets, 1.7–2.0 m ahead: the top camera's network (top_wide: [12.5, 7.0] mm
+// std over its 6 m, docs/dms.md) places the pole's axis within 2 cm (measured 5–10 mm; 40 mm with
+// the 425-pair weights of before), and the plan's θ within 0.5°.
+TEST_F(ExperimentDmsFrame, APoleOnEachExperimentTargetIsPlacedWithinTwoCentimetres) {
   for (const Eigen::Vector2d& target :
        {Eigen::Vector2d(2.0, 0.6), Eigen::Vector2d(1.7, -0.05), Eigen::Vector2d(1.7, 0.55)}) {
     const DmsEstimate e = estimator_->target(target, dmsFrameSeed(~1ull, 1));
     ASSERT_TRUE(e.ok()) << e.reason << ": " << e.message;
     EXPECT_EQ(e.network, "top_wide");
     EXPECT_FALSE(e.yuyv.empty());
-    EXPECT_LT((e.groundM - target).norm(), 0.05) << e.groundM.transpose();
+    EXPECT_LT((e.groundM - target).norm(), 0.02) << e.groundM.transpose();
     const Eigen::Vector2d ball(0.15, -0.05);
     const Eigen::Vector2d k = target - ball, kEst = e.groundM - ball;
-    EXPECT_LT(std::abs(std::atan2(k.x() * kEst.y() - k.y() * kEst.x(), k.dot(kEst))), 1.5 * kDeg);
+    EXPECT_LT(std::abs(std::atan2(k.x() * kEst.y() - k.y() * kEst.x(), k.dot(kEst))), 0.5 * kDeg);
     std::printf("target (%.2f, %.2f) px (%.1f, %.1f): placed (%.4f, %.4f), error %+.1f, %+.1f mm\n",
                 target.x(), target.y(), e.pixel.u, e.pixel.v, e.groundM.x(), e.groundM.y(),
                 (e.groundM - target).x() * 1e3, (e.groundM - target).y() * 1e3);
