@@ -35,6 +35,16 @@ DmsEstimate failed(std::string reason, std::string message, cv::Mat frame = {}) 
   return e;
 }
 
+DmsEstimate placedAt(const Eigen::Vector2d& groundM, const vision::Pixel& pixel,
+                     const vision::DmsNetworkConfig& network, cv::Mat frame) {
+  DmsEstimate e;
+  e.groundM = groundM;
+  e.pixel = pixel;
+  e.network = network.name;
+  e.yuyv = std::move(frame);
+  return e;
+}
+
 }  // namespace
 
 HeadPose autoKickHeadPose(const vision::DmsConfig& dms, const vision::DmsGeometry& geometry) {
@@ -82,12 +92,7 @@ DmsEstimate DmsEstimator::ball(const Eigen::Vector2d& ballR, std::uint64_t seed)
                               p.u, p.v),
                   frame.yuyv);
   }
-  DmsEstimate e;
-  e.groundM = {p.xM, p.yM};
-  e.pixel = {p.u, p.v};
-  e.network = network->name;
-  e.yuyv = frame.yuyv;
-  return e;
+  return placedAt({p.xM, p.yM}, {p.u, p.v}, *network, frame.yuyv);
 }
 
 DmsEstimate DmsEstimator::target(const Eigen::Vector2d& targetR, std::uint64_t seed) const {
@@ -128,12 +133,7 @@ DmsEstimate DmsEstimator::target(const Eigen::Vector2d& targetR, std::uint64_t s
   // further along it (head yaw; not along the ray to the camera, 15 mm aside at 0.55 m left).
   const Eigen::Vector2d foot(pole.xM, pole.yM);
   const Eigen::Vector2d forward(std::cos(head_.yawRad), std::sin(head_.yawRad));
-  DmsEstimate e;
-  e.groundM = foot + kTargetPoleRadiusM * forward;
-  e.pixel = {pole.u, pole.v};
-  e.network = network->name;
-  e.yuyv = frame.yuyv;
-  return e;
+  return placedAt(foot + kTargetPoleRadiusM * forward, {pole.u, pole.v}, *network, frame.yuyv);
 }
 
 void writeDmsFramePng(const DmsEstimate& estimate, const std::string& path) {
