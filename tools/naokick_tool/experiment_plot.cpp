@@ -11,6 +11,21 @@
 namespace naokick::tool {
 namespace {
 
+/// "1 kick", "20 kicks".
+std::string kicksText(int kicks) { return fmt::format("{} kick{}", kicks, kicks == 1 ? "" : "s"); }
+
+/// ", --dms" or ", --dms --given-target" for a run planned from the DMS, else "".
+std::string dmsNote(const ExperimentSetup& e) {
+  if (!e.dms) return "";
+  return e.dmsTarget ? ", --dms" : ", --dms --given-target";
+}
+
+/// A sweep figure's subtitle after the simulated note: its placement error, seed and DMS.
+std::string runNote(const ExperimentSetup& e) {
+  return fmt::format("; placement sigma {:.1f} mm, seed {}{}", e.placementSigmaM * 1e3, e.seed,
+                     dmsNote(e));
+}
+
 const cv::Scalar kWhite{255, 255, 255};
 const cv::Scalar kBlack{0, 0, 0};
 const cv::Scalar kFrame{150, 150, 150};
@@ -97,8 +112,7 @@ void writeDirectionPlot(const ExperimentSetup& e, const ExperimentSummary& s,
                      e.setting.ballM.x(), e.setting.ballM.y(), e.setting.targetM.x(),
                      e.setting.targetM.y()),
          fmt::format("{}; '{}', {} kicks, placement sigma {:.1f} mm, seed {}{}", kSimulatedNote,
-                     e.setting.label, s.kicks, e.placementSigmaM * 1e3, e.seed,
-                     e.dms ? (e.dmsTarget ? ", --dms" : ", --dms --given-target") : ""));
+                     e.setting.label, s.kicks, e.placementSigmaM * 1e3, e.seed, dmsNote(e)));
   drawText(img, "trial number", {kL + (kW - kL - kR) / 2 - 40, kH - kB + 42});
   drawText(img, "rolling direction (deg, {R})", {kL, kT - 8});
   const int ly = kH - 40;
@@ -175,15 +189,11 @@ void writeTargetYPlot(const std::vector<SettingResult>& settings, const std::str
   cv::rectangle(img, {kL, kTop0}, {kW - kR, kTop1}, kFrame, 1);
   cv::rectangle(img, {kL, kBot0}, {kW - kR, kBot1}, kFrame, 1);
   const SettingResult* first = settings.empty() ? nullptr : &settings.front();
-  header(
-      img,
-      fmt::format("Fig. 12 (simulated): target (1.7, p_Ty), ball ({:.2f}, {:.2f}), {} kicks each",
-                  first ? first->setup.setting.ballM.x() : 0.0,
-                  first ? first->setup.setting.ballM.y() : 0.0, kicks),
-      std::string(kSimulatedNote) +
-          (first ? fmt::format("; placement sigma {:.1f} mm, seed {}",
-                               first->setup.placementSigmaM * 1e3, first->setup.seed)
-                 : std::string()));
+  header(img,
+         fmt::format("Fig. 12 (simulated): target (1.7, p_Ty), ball ({:.2f}, {:.2f}), {} each",
+                     first ? first->setup.setting.ballM.x() : 0.0,
+                     first ? first->setup.setting.ballM.y() : 0.0, kicksText(kicks)),
+         std::string(kSimulatedNote) + (first ? runNote(first->setup) : std::string()));
   drawText(img, fmt::format("successes (within +/- {:.1f} deg of theta)", kSuccessToleranceDeg),
            {kL, kTop0 - 8});
   drawText(img, "rolling direction (deg, {R}): theta (blue) with its band, mean +/- std (red)",
@@ -253,13 +263,10 @@ void writeBallGridPlot(const std::vector<SettingResult>& settings, const std::st
   const SettingResult* first = settings.empty() ? nullptr : &settings.front();
   header(img,
          fmt::format("Fig. 13 (simulated): successes per ball position, target ({:.2f}, {:.2f}), "
-                     "{} kicks each",
+                     "{} each",
                      first ? first->setup.setting.targetM.x() : 0.0,
-                     first ? first->setup.setting.targetM.y() : 0.0, kicks),
-         std::string(kSimulatedNote) +
-             (first ? fmt::format("; placement sigma {:.1f} mm, seed {}",
-                                  first->setup.placementSigmaM * 1e3, first->setup.seed)
-                    : std::string()));
+                     first ? first->setup.setting.targetM.y() : 0.0, kicksText(kicks)),
+         std::string(kSimulatedNote) + (first ? runNote(first->setup) : std::string()));
   drawText(img, "ball y_R (m), seen from above: +y (left) to the left", {kL, kH - kB + 48});
   drawText(img, "ball x_R (m, forward)", {20, kT - 12});
   drawText(img,
