@@ -137,9 +137,9 @@ TEST_F(ExperimentDmsFrame, APoleOnEachExperimentTargetIsPlacedWithinTwoCentimetr
   }
 }
 
-// The detector's base is the pole's nearest foot: the estimate adds the radius along the ray, so
-// without that step it would be about 5 cm short. A pole right of the first must move the
-// estimate right (the estimate follows the pole, it is not one fixed answer).
+// The detector's base is the pole's foot nearest along the view direction: the estimate adds the
+// radius along it, so without that step it would be about 5 cm short. A pole right of the first
+// must move the estimate right (the estimate follows the pole, it is not one fixed answer).
 TEST_F(ExperimentDmsFrame, TheEstimateIsThePolesAxisAndFollowsThePole) {
   const DmsEstimate a = estimator_->target({2.0, 0.6}, 7);
   const DmsEstimate b = estimator_->target({2.0, 0.3}, 7);

@@ -47,15 +47,13 @@ double at(const nlohmann::json& j, const char* key, std::size_t i) {
   return j[key][i].get<double>();
 }
 
-bool withDms(const nlohmann::json& experiment) {
-  return experiment.contains("dms") && experiment["dms"].is_boolean() &&
-         experiment["dms"].get<bool>();
+/// A boolean of a JSON document, false for null or missing.
+bool flag(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_boolean() && j[key].get<bool>();
 }
 
-bool withDmsTarget(const nlohmann::json& experiment) {
-  return experiment.contains("dms_target") && experiment["dms_target"].is_boolean() &&
-         experiment["dms_target"].get<bool>();
-}
+bool withDms(const nlohmann::json& experiment) { return flag(experiment, "dms"); }
+bool withDmsTarget(const nlohmann::json& experiment) { return flag(experiment, "dms_target"); }
 
 /// "+0.12 ± 0.34 / -0.56 ± 0.78" (x / y, mm) of an experiment's DMS error of the ball, or with
 /// `prefix` "dms_target_error" of the target.

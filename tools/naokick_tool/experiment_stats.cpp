@@ -30,29 +30,44 @@ double sampleStd(const std::vector<double>& v) {
   return std::sqrt(ss / static_cast<double>(v.size() - 1));
 }
 
-/// The DMS's part of the summary, over the trials with an estimate.
+/// Count, per-axis mean and sample std of one [x, y] field over the trials where it is finite.
+struct XyStats {
+  int n = 0;
+  Eigen::Vector2d mean;
+  Eigen::Vector2d std;
+};
+XyStats xyStats(const std::vector<TrialRecord>& trials, Eigen::Vector2d TrialRecord::*field) {
+  std::vector<double> x, y;
+  for (const TrialRecord& t : trials) {
+    const Eigen::Vector2d& v = t.*field;
+    if (!v.allFinite()) continue;
+    x.push_back(v.x());
+    y.push_back(v.y());
+  }
+  return {static_cast<int>(x.size()), {mean(x), mean(y)}, {sampleStd(x), sampleStd(y)}};
+}
+
+/// The DMS's part of the summary, over the trials with an estimate of the ball (of the target).
 void summarizeDms(const std::vector<TrialRecord>& trials, ExperimentSummary& s) {
-  std::vector<double> ex, ey, lateral;
-  for (const TrialRecord& t : trials) {
-    if (!t.dmsErrorM.allFinite()) continue;
-    ex.push_back(t.dmsErrorM.x());
-    ey.push_back(t.dmsErrorM.y());
-    lateral.push_back(t.lateralM);
-  }
-  s.dmsEstimates = static_cast<int>(ex.size());
-  s.dmsErrorMeanM = {mean(ex), mean(ey)};
-  s.dmsErrorStdM = {sampleStd(ex), sampleStd(ey)};
+  const XyStats ball = xyStats(trials, &TrialRecord::dmsErrorM);
+  s.dmsEstimates = ball.n;
+  s.dmsErrorMeanM = ball.mean;
+  s.dmsErrorStdM = ball.std;
+  std::vector<double> lateral;
+  for (const TrialRecord& t : trials)
+    if (t.dmsErrorM.allFinite()) lateral.push_back(t.lateralM);
   s.dmsLateralStdM = sampleStd(lateral);
-  std::vector<double> tx, ty, plan;
-  for (const TrialRecord& t : trials) {
+  const XyStats target = xyStats(trials, &TrialRecord::dmsTargetErrorM);
+  s.dmsTargetEstimates = target.n;
+  s.dmsTargetErrorMeanM = target.mean;
+  s.dmsTargetErrorStdM = target.std;
+}
+
+/// The plan's θ against the experiment's, over the trials that planned.
+void summarizePlanTheta(const std::vector<TrialRecord>& trials, ExperimentSummary& s) {
+  std::vector<double> plan;
+  for (const TrialRecord& t : trials)
     if (std::isfinite(t.planThetaDeg)) plan.push_back(wrapDeg(t.planThetaDeg - s.thetaDeg));
-    if (!t.dmsTargetErrorM.allFinite()) continue;
-    tx.push_back(t.dmsTargetErrorM.x());
-    ty.push_back(t.dmsTargetErrorM.y());
-  }
-  s.dmsTargetEstimates = static_cast<int>(tx.size());
-  s.dmsTargetErrorMeanM = {mean(tx), mean(ty)};
-  s.dmsTargetErrorStdM = {sampleStd(tx), sampleStd(ty)};
   s.planThetaErrorMeanDeg = mean(plan);
   s.planThetaErrorStdDeg = sampleStd(plan);
 }
@@ -160,6 +175,7 @@ ExperimentSummary summarize(const std::vector<TrialRecord>& trials, double theta
   s.stdDeg = a.stdDeg;
   s.successRate = a.successRate;
   summarizeDms(trials, s);
+  summarizePlanTheta(trials, s);
   return s;
 }
 

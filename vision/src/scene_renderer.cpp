@@ -205,8 +205,6 @@ GroundTruth SceneRenderer::truth(const Scene& scene) const {
     t.postBaseR[1] = {scene.goal->rightPostR.x(), scene.goal->rightPostR.y(), 0.0};
     for (int i = 0; i < 2; ++i) t.postBasePx[i] = projectToPixel(view_, t.postBaseR[i]);
   }
-  for (const Pole& p : scene.poles)
-    t.poleBasePx.push_back(projectToPixel(view_, Eigen::Vector3d(p.baseR.x(), p.baseR.y(), 0.0)));
   if (!scene.ballR) return t;
   const double r = scene.ballRadiusM;
   t.ballCentreR = {scene.ballR->x(), scene.ballR->y(), r};

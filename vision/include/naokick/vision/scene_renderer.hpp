@@ -65,7 +65,6 @@ struct GroundTruth {
   bool hasGoal = false;
   std::array<Eigen::Vector3d, 2> postBaseR{};        // [left, right]: post axis at z = 0
   std::array<std::optional<Pixel>, 2> postBasePx{};  // projected through the distorted camera
-  std::vector<std::optional<Pixel>> poleBasePx;      // Scene::poles' axes at z = 0, projected
 };
 
 struct RenderedFrame {
