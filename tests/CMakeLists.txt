@@ -139,9 +139,11 @@ add_executable(kick_plan_tests
   unit/test_kick_whole_body.cpp
   unit/test_kick_experiments.cpp
   unit/test_kick_search_stability.cpp
+  unit/test_kick_golden.cpp
 )
 target_link_libraries(kick_plan_tests PRIVATE naokick::kick fmt::fmt GTest::gtest_main)
-target_compile_definitions(kick_plan_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+target_compile_definitions(kick_plan_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
+  NAOKICK_FIXTURES_DIR="${NAOKICK_FIXTURES_DIR}")
 gtest_discover_tests(kick_plan_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300 LABELS kick-plan)
 
 if(NAOKICK_BUILD_BENCHMARKS)
