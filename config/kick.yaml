@@ -1,4 +1,4 @@
-# The kick (the paper's KMGS, §III) for naokick: ball, foot contour, the naive plan's via points
+# The kick (the paper's KMGS, §III) for naokick: ball, contact height, the naive plan's via points
 # and timing, the goal-target rule, and placeholders for the whole-body kick. SI units: m, s.
 # Every field is required; a missing or malformed one stops start-up with its key path named.
 # Frames: {R} on the ground midway between the sole origins, x forward, y left, z up; a sole
@@ -7,48 +7,11 @@
 ball:
   radius_m: 0.0325            # Table I
 
-foot_contour:
-  # The front contour x = f(y) is fitted by least squares to these points; degree of f:
-  degree: 4
-  # Points [x_m, y_m] in the RIGHT foot's sole frame (the left foot is the mirror, y → −y).
-  # Sampled from the paper's fit (8), which is written in {R} for the standing right foot
-  # (sole origin at y_R = −0.05): x = f(y_R), y = y_R + 0.05, y_R from −0.085 to −0.015 (Fig. 5's
-  # range; the tip is at y_R ≈ −0.05, the inner side is y > 0 here). Replace with measured points
-  # when a foot is measured; the fit and the contact solve only use this range.
-  points_in_right_sole_m:
-    - [0.0781870626, -0.0350]   # y_R = -0.0850
-    - [0.0827351067, -0.0325]   # y_R = -0.0825
-    - [0.0865642240, -0.0300]   # y_R = -0.0800
-    - [0.0897625855, -0.0275]   # y_R = -0.0775
-    - [0.0924113086, -0.0250]   # y_R = -0.0750
-    - [0.0945844572, -0.0225]   # y_R = -0.0725
-    - [0.0963490415, -0.0200]   # y_R = -0.0700
-    - [0.0977650181, -0.0175]   # y_R = -0.0675
-    - [0.0988852901, -0.0150]   # y_R = -0.0650
-    - [0.0997557068, -0.0125]   # y_R = -0.0625
-    - [0.1004150640, -0.0100]   # y_R = -0.0600
-    - [0.1008951039, -0.0075]   # y_R = -0.0575
-    - [0.1012205151, -0.0050]   # y_R = -0.0550
-    - [0.1014089325, -0.0025]   # y_R = -0.0525
-    - [0.1014709375, +0.0000]   # y_R = -0.0500
-    - [0.1014100578, +0.0025]   # y_R = -0.0475
-    - [0.1012227676, +0.0050]   # y_R = -0.0450
-    - [0.1008984873, +0.0075]   # y_R = -0.0425
-    - [0.1004195840, +0.0100]   # y_R = -0.0400
-    - [0.0997613708, +0.0125]   # y_R = -0.0375
-    - [0.0988921076, +0.0150]   # y_R = -0.0350
-    - [0.0977730003, +0.0175]   # y_R = -0.0325
-    - [0.0963582015, +0.0200]   # y_R = -0.0300
-    - [0.0945948100, +0.0225]   # y_R = -0.0275
-    - [0.0924228711, +0.0250]   # y_R = -0.0250
-    - [0.0897753764, +0.0275]   # y_R = -0.0225
-    - [0.0865782640, +0.0300]   # y_R = -0.0200
-    - [0.0827504183, +0.0325]   # y_R = -0.0175
-    - [0.0782036701, +0.0350]   # y_R = -0.0150
+contact:
   # Height above the sole at which the contour meets the ball. The ball is met at its equator
   # (p_Bc has z = p_Boz = r_B), so this is r_B − 0.010: the sole then passes 10 mm above the
   # ground at contact instead of scraping it (the cubics dip ~0.3 mm below p_Bc after contact).
-  contact_height_above_sole_m: 0.0225
+  height_above_sole_m: 0.0225
 
 kick_path:
   # p_Rc,0 and p_Rc,f relative to p_Bc in the vertical plane of K: [along K, up], m.

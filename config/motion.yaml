@@ -1,24 +1,8 @@
-# Stand-up, sit-down and safety settings for the naokick module. Angles in rad, times in s.
+# The tick's settings: stand-up, sit-down, safety, balance and sag. Angles in rad, times in s.
+# The process's real-time set-up is in realtime.yaml.
 
 stand:
-  # The legs are not listed: they are computed by leg IK at start-up from the stand numbers in
-  # nao_v6.yaml (hip height, feet apart, torso pitch, CoM over the centre of the feet), with the
-  # arms and head below taken into the CoM.
-  upper_body_rad:
-    HeadYaw: 0.0
-    HeadPitch: 0.0
-    LShoulderPitch: 1.50
-    LShoulderRoll: 0.15
-    LElbowYaw: -1.20
-    LElbowRoll: -0.50
-    LWristYaw: 0.0
-    RShoulderPitch: 1.50
-    RShoulderRoll: -0.15
-    RElbowYaw: 1.20
-    RElbowRoll: 0.50
-    RWristYaw: 0.0
-    LHand: 0.0
-    RHand: 0.0
+  # The posture itself (the legs by IK, the upper body) is the robot's: nao_v6.yaml `stand`.
   duration_s: 3.0          # at least; longer where a joint would otherwise move too fast
   stiffness_ramp_s: 1.0    # 0 → full stiffness
   stiffness:               # per group, 0–1
@@ -61,16 +45,6 @@ safety:
   speed_fraction: 0.9       # commanded change per tick ≤ this × no-load speed × 12 ms
   stiffness_rate_per_s: 2.0 # no stiffness step faster than this, up or down
   lost_frames_limp: 25      # after this many frames without a valid sensor frame, go limp
-
-realtime:
-  # Done once before the loop, each step reported; where the system refuses (no privileges on
-  # a laptop) the step is warned about and skipped. See docs/timing.md.
-  motion_priority: 40       # SCHED_FIFO 1-99 for the motion thread (LoLA's answer); 0: SCHED_OTHER
-  vision_priority: 20       # SCHED_FIFO for the vision and planning thread, below motion; 0: OTHER
-  motion_cpu: -1            # pin the motion thread to this CPU (vision then avoids it); -1: any
-  lock_memory: true         # mlockall, so no page of the process is ever paged out or faulted in late
-  prefault_stack_kib: 256   # the motion thread's stack touched once before the first tick
-  overrun_budget_us: 1000   # a tick longer than this (frame in -> answer encoded) counts as an overrun
 
 balance:
   # Single support only (a kick's traction, kick and wrap-up): the torso's measured roll and

@@ -1,5 +1,5 @@
-# fakelola: a stand-in for the robot's LoLA socket server. The library knows lola/ and config/ only,
-# never motion/: it plays the robot, not the module.
+# fakelola: a stand-in for the robot's LoLA socket server. The library knows lola/, config/ and
+# model/ only, never motion/ or kick/: it plays the robot, not the module.
 add_library(naokick_fakelola
   src/sitting_pose.cpp
   src/joint_command.cpp
@@ -19,11 +19,11 @@ add_library(naokick_fakelola
 add_library(naokick::fakelola ALIAS naokick_fakelola)
 target_include_directories(naokick_fakelola PUBLIC include)
 target_link_libraries(naokick_fakelola
-  PUBLIC naokick::lola naokick::config nlohmann_json::nlohmann_json Eigen3::Eigen
+  PUBLIC naokick::lola naokick::config naokick::model nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE Boost::headers spdlog::spdlog fmt::fmt)
 
 # --sim: the MuJoCo body (fakelola/physics).
 add_subdirectory(physics)
 
-add_executable(fakelola app/main.cpp)
+add_executable(fakelola app/main.cpp app/options.cpp)
 target_link_libraries(fakelola PRIVATE naokick::fakelola naokick::physics CLI11::CLI11 spdlog::spdlog)

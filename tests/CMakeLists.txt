@@ -32,16 +32,15 @@ if(NOT NAOKICK_SANITIZE)  # ASan brings its own operator new
   gtest_discover_tests(no_allocation_tests)
 endif()
 
-# naokick's real-time set-up (motion/app, not a library: the file is compiled in here too).
-add_executable(realtime_setup_tests unit/test_realtime_setup.cpp ${CMAKE_SOURCE_DIR}/motion/app/realtime_setup.cpp)
-target_include_directories(realtime_setup_tests PRIVATE ${CMAKE_SOURCE_DIR}/motion/app)
-target_link_libraries(realtime_setup_tests PRIVATE naokick::motion GTest::gtest_main nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads)
+# naokick's real-time set-up and the tick's error boundary (app/naokick).
+add_executable(realtime_setup_tests unit/test_realtime_setup.cpp)
+target_link_libraries(realtime_setup_tests PRIVATE naokick::app GTest::gtest_main)
 gtest_discover_tests(realtime_setup_tests)
 
 # The real executables against each other over a real socket. Timing-sensitive: run serially.
 foreach(name stand_sit reconnect kick auto)
   add_executable(integration_${name} integration/test_${name}.cpp)
-  target_link_libraries(integration_${name} PRIVATE naokick::motion naokick::kick naokick::vision GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(integration_${name} PRIVATE naokick::motion naokick::kick naokick::vision naokick::vision_offline GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(integration_${name} PRIVATE
     NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
     NAOKICK_BINARY="$<TARGET_FILE:naokick>"
@@ -99,14 +98,16 @@ if(NAOKICK_BUILD_BENCHMARKS)
   target_compile_definitions(bench_tick PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 endif()
 
-# Issue 3: robot model, FK, analytic leg IK, centre of mass, stand posture.
+# The robot model (model/): FK, analytic leg IK, centre of mass, stand posture.
 add_executable(kinematics_unit_tests
   unit/test_kinematics_model.cpp
   unit/test_kinematics_fk.cpp
   unit/test_kinematics_ik.cpp
   unit/test_kinematics_com.cpp
+  unit/test_foot_contour.cpp
+  unit/test_foot_front.cpp
 )
-target_link_libraries(kinematics_unit_tests PRIVATE naokick::motion GTest::gtest_main)
+target_link_libraries(kinematics_unit_tests PRIVATE naokick::model GTest::gtest_main)
 target_compile_definitions(kinematics_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(kinematics_unit_tests)
 
@@ -115,14 +116,13 @@ if(NAOKICK_BUILD_BENCHMARKS)
   find_package(orocos_kdl REQUIRED)  # Debian's liborocos-kdl-dev: variables only, no imported target
   add_executable(bench_leg_ik bench/bench_leg_ik.cpp)
   target_include_directories(bench_leg_ik SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(bench_leg_ik PRIVATE naokick::motion benchmark::benchmark ${orocos_kdl_LIBRARIES})
+  target_link_libraries(bench_leg_ik PRIVATE naokick::model benchmark::benchmark ${orocos_kdl_LIBRARIES})
   target_compile_definitions(bench_leg_ik PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 endif()
 
 # The KMGS planning geometry: θ, p_Bc, foot contour fit and contact, the cubic segments, kick.yaml.
 add_executable(kick_unit_tests
   unit/test_kick_geometry.cpp
-  unit/test_kick_contour.cpp
   unit/test_kick_contact.cpp
   unit/test_kick_segments.cpp
   unit/test_kick_config.cpp
@@ -130,7 +130,7 @@ add_executable(kick_unit_tests
   unit/test_kick_whole_body_clearance.cpp
   unit/test_kick_ball_clearance.cpp
 )
-target_link_libraries(kick_unit_tests PRIVATE naokick::kick GTest::gtest_main)
+target_link_libraries(kick_unit_tests PRIVATE naokick::kick naokick::motion GTest::gtest_main)
 target_compile_definitions(kick_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(kick_unit_tests)
 
@@ -141,7 +141,7 @@ add_executable(kick_plan_tests
   unit/test_kick_search_stability.cpp
   unit/test_kick_golden.cpp
 )
-target_link_libraries(kick_plan_tests PRIVATE naokick::kick fmt::fmt GTest::gtest_main)
+target_link_libraries(kick_plan_tests PRIVATE naokick::kick naokick::motion fmt::fmt GTest::gtest_main)
 target_compile_definitions(kick_plan_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
   NAOKICK_FIXTURES_DIR="${NAOKICK_FIXTURES_DIR}")
 gtest_discover_tests(kick_plan_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300 LABELS kick-plan)
@@ -152,7 +152,7 @@ if(NAOKICK_BUILD_BENCHMARKS)
   target_link_libraries(bench_kick PRIVATE naokick::kick naokick::motion benchmark::benchmark)
   target_compile_definitions(bench_kick PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
   add_executable(bench_dms bench/bench_dms.cpp)
-  target_link_libraries(bench_dms PRIVATE naokick::vision benchmark::benchmark fmt::fmt)
+  target_link_libraries(bench_dms PRIVATE naokick::vision naokick::vision_offline benchmark::benchmark fmt::fmt)
   target_compile_definitions(bench_dms PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 endif()
 
@@ -167,13 +167,13 @@ gtest_discover_tests(dms_unit_tests)
 
 # Its own executable: it replaces the global operator new to count allocations in Mlp::infer.
 add_executable(dms_no_allocation_tests unit/test_dms_no_allocation.cpp unit/allocation_counter.cpp)
-target_link_libraries(dms_no_allocation_tests PRIVATE naokick::dms naokick::vision GTest::gtest_main)
+target_link_libraries(dms_no_allocation_tests PRIVATE naokick::dms naokick::vision naokick::vision_offline GTest::gtest_main)
 target_compile_definitions(dms_no_allocation_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 if(NOT NAOKICK_SANITIZE)  # ASan brings its own operator new
   gtest_discover_tests(dms_no_allocation_tests)
 endif()
 
-# Issue 5 (first part): camera model, projection, synthetic renderer, red-ball detector.
+# Camera model, projection, synthetic renderer, red-ball and goal-post detectors, the DMS placer.
 add_executable(vision_unit_tests
   unit/test_vision_camera.cpp
   unit/test_vision_projection.cpp
@@ -181,13 +181,13 @@ add_executable(vision_unit_tests
   unit/test_vision_goal_posts.cpp
   unit/test_vision_dms.cpp
 )
-target_link_libraries(vision_unit_tests PRIVATE naokick::vision GTest::gtest_main)
+target_link_libraries(vision_unit_tests PRIVATE naokick::vision naokick::vision_offline GTest::gtest_main)
 target_compile_definitions(vision_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(vision_unit_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
 
 # The calibrated-pinhole baseline: rendered checkerboards, their corners, cv::calibrateCamera.
 add_executable(vision_calibration_tests unit/test_vision_calibration.cpp)
-target_link_libraries(vision_calibration_tests PRIVATE naokick::vision GTest::gtest_main)
+target_link_libraries(vision_calibration_tests PRIVATE naokick::vision_offline GTest::gtest_main)
 target_compile_definitions(vision_calibration_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(vision_calibration_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
 
@@ -197,11 +197,11 @@ add_executable(vision_sources_tests
   unit/test_vision_sources.cpp
   unit/test_vision_mailbox.cpp
 )
-target_link_libraries(vision_sources_tests PRIVATE naokick::vision GTest::gtest_main Threads::Threads)
+target_link_libraries(vision_sources_tests PRIVATE naokick::vision naokick::vision_offline GTest::gtest_main Threads::Threads)
 target_compile_definitions(vision_sources_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(vision_sources_tests DISCOVERY_TIMEOUT 30)
 
-# Onto the robot (issue 6): the bundle in an empty root and the robot build under qemu
+# Onto the robot: the bundle in an empty root and the robot build under qemu
 # (cross/), cross/deploy against sshd on loopback (deploy/), the short jitter run (jitter/).
 add_subdirectory(cross)
 add_subdirectory(deploy)
@@ -241,27 +241,15 @@ set_tests_properties(sim.table2_kick sim.straight_kick sim.left_kick sim.stand_s
 # naokick-tool experiment (docs/experiments.md): its pure parts (placement draws, the floor
 # through the foot's curvature, judging a trial, aggregating trials), the --dms estimate of a
 # rendered frame, and one kick end to end.
-set(NAOKICK_EXPERIMENT_SOURCES
-  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_stats.cpp
-  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_trial.cpp
-  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_dms.cpp
-  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_sweep.cpp
-  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/experiment_report.cpp
-  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/jitter_process.cpp
-)
-add_executable(experiment_unit_tests unit/test_experiment_stats.cpp unit/test_experiment_dms.cpp
-  ${NAOKICK_EXPERIMENT_SOURCES})
-target_include_directories(experiment_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/naokick_tool)
-target_link_libraries(experiment_unit_tests PRIVATE naokick::kick naokick::fakelola naokick::vision GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
+add_executable(experiment_unit_tests unit/test_experiment_stats.cpp unit/test_experiment_dms.cpp)
+target_link_libraries(experiment_unit_tests PRIVATE naokick::experiment GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(experiment_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(experiment_unit_tests)
 
 # One kick of Table II through the whole harness. Asserts the records, not the physics.
 if(NOT CMAKE_CROSSCOMPILING)
-  add_executable(experiment_one_kick_test experiment/test_experiment_one_kick.cpp
-    ${CMAKE_SOURCE_DIR}/tools/naokick_tool/jitter_process.cpp)
-  target_include_directories(experiment_one_kick_test PRIVATE ${CMAKE_SOURCE_DIR}/tools/naokick_tool)
-  target_link_libraries(experiment_one_kick_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+  add_executable(experiment_one_kick_test experiment/test_experiment_one_kick.cpp)
+  target_link_libraries(experiment_one_kick_test PRIVATE naokick::tool_common GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(experiment_one_kick_test PRIVATE
     NAOKICK_TOOL="$<TARGET_FILE:naokick-tool>"
     NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"

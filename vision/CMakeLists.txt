@@ -1,14 +1,13 @@
-# Issue 5 (first part): the camera model, ground ↔ pixel projection, the synthetic scene
-# renderer (for tools and tests) and the red-ball detector. Over config/camera.yaml.
+# The robot's vision (naokick::vision): the camera model and the ground ↔ pixel projection, the
+# camera sources (V4L2, image files) and their supervisor, the ball and goal-post detectors, the
+# DMS config and placer, and the lock-free mailbox. OpenCV's core, imgproc, calib3d
+# (undistortion), videoio (V4L2) and imgcodecs (image files) only; the offline parts are in offline/, the network in dms/.
 add_library(naokick_vision
   src/camera_model.cpp
   src/projection.cpp
-  src/scene_renderer.cpp
+  src/yuyv.cpp
   src/ball_detector.cpp
   src/goal_post_detector.cpp
-  src/checkerboard_calibration.cpp
-  src/dms_dataset.cpp
-  src/dms_evaluation.cpp
   src/dms_config.cpp
   src/dms_placer.cpp
   src/perception.cpp
@@ -21,5 +20,6 @@ add_library(naokick_vision
 add_library(naokick::vision ALIAS naokick_vision)
 target_include_directories(naokick_vision PUBLIC include)
 target_link_libraries(naokick_vision
-  PUBLIC naokick::motion naokick::config Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d opencv_videoio opencv_imgcodecs naokick::dms
+  PUBLIC naokick::model naokick::config naokick::dms Eigen3::Eigen opencv_core opencv_imgproc
+         opencv_calib3d opencv_videoio opencv_imgcodecs
   PRIVATE fmt::fmt)

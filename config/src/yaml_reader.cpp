@@ -6,15 +6,71 @@
 
 namespace naokick::config {
 
-YamlNode YamlNode::load(const std::filesystem::path& file) {
+namespace {
+
+YAML::Node loadFile(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) {
     throw ConfigError(fmt::format("{}: config file not found", file.string()));
   }
   try {
-    return YamlNode(YAML::LoadFile(file.string()), file.string(), "");
+    return YAML::LoadFile(file.string());
   } catch (const YAML::Exception& e) {
     throw ConfigError(fmt::format("{}: not valid YAML: {}", file.string(), e.what()));
   }
+}
+
+const char* kindName(const YAML::Node& n) {
+  if (n.IsMap()) return "a map";
+  if (n.IsSequence()) return "a list";
+  if (n.IsScalar()) return "a value";
+  return "empty";
+}
+
+/// Merges `over` (from `file`) into `base` at key path `path`, recording where values came from.
+void mergeOver(YAML::Node base, const YAML::Node& over, const std::string& path,
+               const std::string& file, const std::string& defaults,
+               std::map<std::string, std::string>& origins) {
+  if (!over.IsMap()) {
+    throw ConfigError(fmt::format("{}: {}: is {}, not a map of keys to override", file,
+                                  path.empty() ? "(top)" : path, kindName(over)));
+  }
+  for (const auto& kv : over) {
+    const auto key = kv.first.as<std::string>();
+    const std::string p = path.empty() ? key : path + "." + key;
+    YAML::Node target = base[key];
+    if (!base.IsMap() || !target) {
+      throw ConfigError(
+          fmt::format("{}: {}: overrides nothing: {} has no such key", file, p, defaults));
+    }
+    if (kv.second.IsMap() && target.IsMap()) {
+      mergeOver(target, kv.second, p, file, defaults, origins);
+      continue;
+    }
+    if (kindName(kv.second) != kindName(target)) {
+      throw ConfigError(fmt::format("{}: {}: is {} where {} has {}", file, p, kindName(kv.second),
+                                    defaults, kindName(target)));
+    }
+    base[key] = YAML::Clone(kv.second);
+    origins[p] = file;
+  }
+}
+
+}  // namespace
+
+YamlNode YamlNode::load(const std::filesystem::path& file) {
+  return YamlNode(loadFile(file), file.string(), "");
+}
+
+YamlNode YamlNode::loadLayered(const std::vector<std::filesystem::path>& layers) {
+  if (layers.empty()) throw ConfigError("no config file to load");
+  if (layers.size() == 1) return load(layers.front());
+  YAML::Node merged = loadFile(layers.front());
+  auto origins = std::make_shared<Origins>();
+  for (std::size_t i = 1; i < layers.size(); ++i) {
+    mergeOver(merged, loadFile(layers[i]), "", layers[i].string(), layers.front().string(),
+              *origins);
+  }
+  return YamlNode(merged, layers.front().string(), "", std::move(origins));
 }
 
 void YamlNode::fail(const std::string& what) const {
@@ -28,7 +84,11 @@ YamlNode YamlNode::child(const std::string& key) const {
   if (!node_.IsMap()) fail("is not a map");
   const YAML::Node c = node_[key];
   if (!c) throw ConfigError(fmt::format("{}: {}: missing", file_, p));
-  return YamlNode(c, file_, p);
+  std::string file = file_;
+  if (origins_) {
+    if (const auto it = origins_->find(p); it != origins_->end()) file = it->second;
+  }
+  return YamlNode(c, std::move(file), p, origins_);
 }
 
 double YamlNode::number(const std::string& key) const {

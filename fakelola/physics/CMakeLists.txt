@@ -1,6 +1,6 @@
 # fakelola's physics body: the NAO v6 in MuJoCo behind the same LoLA socket (fakelola --sim).
-# It plays the robot: it uses the module's robot model, limits and foot contour as data (the
-# same physical robot), never its controller.
+# It plays the robot: it is built from model/ (the body, its limits and its foot's front: the
+# same physical robot), never from the module's controller or planner.
 add_library(naokick_physics
   src/physics_config.cpp
   src/servo.cpp
@@ -12,6 +12,6 @@ add_library(naokick_physics
 add_library(naokick::physics ALIAS naokick_physics)
 target_include_directories(naokick_physics PUBLIC include)
 target_link_libraries(naokick_physics
-  PUBLIC naokick::fakelola naokick::motion naokick::kick naokick::config Eigen3::Eigen
+  PUBLIC naokick::fakelola naokick::model naokick::config Eigen3::Eigen
          nlohmann_json::nlohmann_json
   PRIVATE mujoco::mujoco fmt::fmt)

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 
-#include "naokick/fakelola/cycle.hpp"
+#include "naokick/fakelola/clock.hpp"
 
 namespace naokick::fakelola {
 
 namespace {
 
-lola::JointArray<float> clampedToLimits(const config::JointLimits& limits,
+lola::JointArray<float> clampedToLimits(const model::JointLimits& limits,
                                         const lola::JointArray<float>& q) {
   lola::JointArray<float> c{};
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
@@ -27,7 +27,7 @@ JointCommand limpAt(const lola::JointArray<float>& position) {
 
 }  // namespace
 
-EchoBody::EchoBody(const config::JointLimits& limits, const lola::JointArray<float>& start)
+EchoBody::EchoBody(const model::JointLimits& limits, const lola::JointArray<float>& start)
     : limits_(limits),
       position_(clampedToLimits(limits, start)),
       delay_(kCommandDelayFrames, limpAt(position_)) {}
@@ -40,9 +40,9 @@ void EchoBody::step() {
   const JointCommand& cmd = delay_.step();
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     if (!(cmd.stiffness[i] > 0.0F)) continue;  // limp (or NaN, which never gets here): stays put
-    const config::JointLimit& l = limits_[i];
+    const model::JointLimit& l = limits_[i];
     const double target = std::clamp(static_cast<double>(cmd.position[i]), l.minRad, l.maxRad);
-    const double maxStep = l.speedRadPerS * kCycleSeconds;
+    const double maxStep = l.speedRadPerS * kCycleS;
     const double delta = std::clamp(target - position_[i], -maxStep, maxStep);
     position_[i] = static_cast<float>(position_[i] + delta);
   }

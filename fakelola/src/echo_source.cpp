@@ -4,7 +4,7 @@
 
 namespace naokick::fakelola {
 
-EchoSource::EchoSource(const config::JointLimits& limits, ChestPresses presses)
+EchoSource::EchoSource(const model::JointLimits& limits, ChestPresses presses)
     : body_(limits, sittingPosition()),
       presses_(std::move(presses)),
       frame_(standingStillTemplate()) {

@@ -43,7 +43,7 @@ ReplyOutcome outcomeOf(lola::DecodeFault fault) {
 }
 
 ReplyOutcome classifyReply(const lola::DecodeResult& result, const lola::ActuatorFrame& frame,
-                           const config::JointLimits& limits) {
+                           const model::JointLimits& limits) {
   const ReplyOutcome o = outcomeOf(result.fault);
   if (o != ReplyOutcome::Valid) return o;
   if ((result.keyMask & lola::keyBit(lola::ActuatorKey::Position)) == 0) return o;
@@ -51,7 +51,7 @@ ReplyOutcome classifyReply(const lola::DecodeResult& result, const lola::Actuato
 }
 
 std::optional<lola::Joint> firstOutOfLimits(const lola::JointArray<float>& position,
-                                            const config::JointLimits& limits) {
+                                            const model::JointLimits& limits) {
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     const float q = position[i];
     if (q < static_cast<float>(limits[i].minRad) || q > static_cast<float>(limits[i].maxRad)) {

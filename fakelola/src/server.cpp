@@ -16,7 +16,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "naokick/fakelola/cycle.hpp"
+#include "naokick/fakelola/clock.hpp"
 #include "naokick/fakelola/joint_command.hpp"
 #include "naokick/fakelola/reply_accounting.hpp"
 #include "naokick/fakelola/reply_stream.hpp"
@@ -47,7 +47,7 @@ void removeStaleSocket(const std::string& path) {
 }  // namespace
 
 struct Server::Impl {
-  Impl(ServerOptions o, SensorSource& s, const config::JointLimits& jointLimits)
+  Impl(ServerOptions o, SensorSource& s, const model::JointLimits& jointLimits)
       : options(std::move(o)),
         source(s),
         acceptor(io),
@@ -328,7 +328,7 @@ struct Server::Impl {
   asio::steady_timer timer;
   asio::signal_set signals;
   ReplyStream stream;
-  config::JointLimits limits;
+  model::JointLimits limits;
   ReplyAccounting accounting;
   JointCommand command;
   std::optional<lola::FrameLogWriter> recorder;
@@ -348,7 +348,7 @@ struct Server::Impl {
   std::string stopReason = "unknown";
 };
 
-Server::Server(ServerOptions options, SensorSource& source, const config::JointLimits& limits)
+Server::Server(ServerOptions options, SensorSource& source, const model::JointLimits& limits)
     : impl_(std::make_unique<Impl>(std::move(options), source, limits)) {}
 Server::~Server() = default;
 

@@ -3,21 +3,21 @@
 #include <algorithm>
 #include <cmath>
 
-#include "naokick/kick/foot_contour.hpp"
+#include "naokick/kick/foot_contact.hpp"
 #include "naokick/kick/sole_clearance.hpp"
 
 namespace naokick::kick {
 
 namespace {
 
-namespace kin = motion::kinematics;
+namespace kin = model;
 
 /// Depth of a disc of radius r at p (right sole frame) into the right foot's outline.
-double depthInRightFoot(const KickConfig& config, const kin::SoleOutline& sole,
+double depthInRightFoot(const kin::FootContour& contour, const kin::SoleOutline& sole,
                         const Eigen::Vector2d& p, double r) {
   const auto front = [&](double y) {
-    const double clamped = std::clamp(y, config.contour.yMinM, config.contour.yMaxM);
-    return evaluateContour(config.contour, Side::Right, clamped).xSoleM;
+    const double clamped = std::clamp(y, contour.yMinM, contour.yMaxM);
+    return evaluateContour(contour, Side::Right, clamped).xSoleM;
   };
   const double yOuter = -sole.outerM;  // the right foot's outer side is −y
   const double yInner = sole.innerM;
@@ -46,8 +46,9 @@ BallInFoot ballInStandingFeet(const KickConfig& config, const kin::RobotModel& m
   // Each foot in the right foot's frame: the left one is its mirror image (y → −y).
   const Eigen::Vector2d inRight(ballXyM.x(), ballXyM.y() + half);
   const Eigen::Vector2d inLeftMirrored(ballXyM.x(), -(ballXyM.y() - half));
-  const double right = depthInRightFoot(config, model.sole, inRight, config.ballRadiusM);
-  const double left = depthInRightFoot(config, model.sole, inLeftMirrored, config.ballRadiusM);
+  const kin::FootContour& front = model.footFront.contour;
+  const double right = depthInRightFoot(front, model.sole, inRight, config.ballRadiusM);
+  const double left = depthInRightFoot(front, model.sole, inLeftMirrored, config.ballRadiusM);
   return right >= left ? BallInFoot{right, Side::Right} : BallInFoot{left, Side::Left};
 }
 

@@ -1,3 +1,5 @@
+#include "naokick/kick/foot_contact.hpp"
+
 #include <fmt/format.h>
 
 #include <Eigen/LU>
@@ -5,8 +7,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-
-#include "naokick/kick/foot_contour.hpp"
 
 namespace naokick::kick {
 namespace {
@@ -95,7 +95,7 @@ FootContact solveFootContact(const FootContour& contour, Side foot,
   for (std::size_t i = 0; i < rootCount; ++i) {
     const ContourSample s = evaluateContour(contour, foot, roots[i]);
     if ((r * s.normalInSole).dot(k) <= 0.0) continue;
-    const bool inner = motion::kinematics::sideSign(foot) * s.ySoleM <= 0.0;
+    const bool inner = model::sideSign(foot) * s.ySoleM <= 0.0;
     const double reach = (r * Eigen::Vector3d(s.xSoleM, s.ySoleM, contactHeightM)).dot(k);
     if (!found || (inner && !bestInner) || (inner == bestInner && reach > bestReach)) {
       found = true;

@@ -28,50 +28,17 @@ Eigen::Vector2d pair(const YamlNode& node, const std::string& what) {
   return v;
 }
 
-std::vector<Eigen::Vector2d> contourPoints(const YamlNode& contour) {
-  const YamlNode list = contour.child("points_in_right_sole_m");
-  if (!list.node().IsSequence()) list.fail("is not a list of [x_m, y_m] points");
-  std::vector<Eigen::Vector2d> points;
-  for (std::size_t i = 0; i < list.node().size(); ++i) {
-    const YAML::Node p = list.node()[i];
-    if (!p.IsSequence() || p.size() != 2) {
-      list.fail(fmt::format("point {} is not a pair [x_m, y_m]", i));
-    }
-    Eigen::Vector2d v;
-    for (std::size_t j = 0; j < 2; ++j) {
-      try {
-        v[static_cast<Eigen::Index>(j)] = p[j].as<double>();
-      } catch (const YAML::Exception&) {
-        list.fail(fmt::format("point {} element {} is not a number", i, j));
-      }
-    }
-    if (!v.allFinite()) list.fail(fmt::format("point {} is not finite", i));
-    // The contour is a few centimetres ahead of and beside the ankle: anything else is not metres.
-    if (v.x() < -0.05 || v.x() > 0.25 || std::abs(v.y()) > 0.1) {
-      list.fail(fmt::format("point {} ({}, {}) is not on a NAO foot's front: not in metres?", i,
-                            v.x(), v.y()));
-    }
-    points.push_back(v);
-  }
-  return points;
-}
-
 }  // namespace
 
 KickConfig loadKickConfig(const std::filesystem::path& file) {
-  const YamlNode root = YamlNode::load(file);
+  return readKickConfig(YamlNode::load(file));
+}
+
+KickConfig readKickConfig(const config::YamlNode& root) {
   KickConfig c;
   c.ballRadiusM = root.child("ball").number("radius_m", 0.01, 0.2);
 
-  const YamlNode contour = root.child("foot_contour");
-  const double degree = contour.number("degree", 1.0, 8.0);
-  if (degree != std::floor(degree)) contour.child("degree").fail("is not a whole number");
-  c.contourDegree = static_cast<int>(degree);
-  c.contourPointsInRightSoleM = contourPoints(contour);
-  FootContourFit fit = fitFootContour(c.contourPointsInRightSoleM, c.contourDegree);
-  if (!fit.ok()) contour.child("points_in_right_sole_m").fail("cannot be fitted: " + fit.message);
-  c.contour = std::move(fit.contour);
-  c.contactHeightAboveSoleM = contour.number("contact_height_above_sole_m", 0.0, 0.1);
+  c.contactHeightAboveSoleM = root.child("contact").number("height_above_sole_m", 0.0, 0.1);
 
   const YamlNode path = root.child("kick_path");
   c.startOffsetAlongKUpM = pair(path.child("start_offset_along_k_up_m"), "[along_k_m, up_m]");

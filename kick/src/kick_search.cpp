@@ -69,7 +69,7 @@ constexpr double kContactSpeedSlackMps = 0.005;
 constexpr double kContactSpeedScoreMPerMps = 0.05;
 
 struct Searcher {
-  const motion::MotionConfig& motion;
+  const KickBody& body;
   const KickConfig& config;
   const KickRequest& request;
   double nominalContactSpeedMps = 0.0;
@@ -80,7 +80,7 @@ struct Searcher {
   /// contact speed, how far short.
   double score(const KickShape& s) {
     ++evaluations;
-    const KickPlanResult r = evaluateKick(motion, config, request, s, stride);
+    const KickPlanResult r = evaluateKick(body, config, request, s, stride);
     return std::min(r.kick.diagnostics.searchScore, speedTerm(r));
   }
   double speedTerm(const KickPlanResult& r) const {
@@ -149,7 +149,7 @@ std::array<KickShape, 2> starts(const KickConfig& config) {
 
 }  // namespace
 
-KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& config,
+KickPlanResult planKick(const KickBody& body, const KickConfig& config,
                         const KickRequest& request) {
   // The shape is searched for the right-leg twin of the request (y → −y when the left leg kicks):
   // the shape is side-relative, so both legs get the same search and a mirrored request the
@@ -160,9 +160,9 @@ KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& co
     twin.ballInRobotM.y() = -twin.ballInRobotM.y();
     twin.targetInRobotM.y() = -twin.targetInRobotM.y();
   }
-  Searcher search{motion, config, twin};
+  Searcher search{body, config, twin};
   search.nominalContactSpeedMps =
-      evaluateKick(motion, config, request, defaultShape(config), kSearchStride)
+      evaluateKick(body, config, request, defaultShape(config), kSearchStride)
           .kick.geometry.contactSpeedMps;
   std::vector<std::pair<KickShape, double>> found;
   for (const KickShape& start : starts(config)) {
@@ -174,9 +174,9 @@ KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& co
 
   // Verify at every tick, best first; the first one that passes is the kick. (The search score
   // lies below the smallest margin, so a shape it rates just below 0 may still pass.)
-  KickPlanResult result = evaluateKick(motion, config, request, found.front().first, 1);
+  KickPlanResult result = evaluateKick(body, config, request, found.front().first, 1);
   for (std::size_t i = 1; i < found.size() && !result.ok(); ++i) {
-    KickPlanResult other = evaluateKick(motion, config, request, found[i].first, 1);
+    KickPlanResult other = evaluateKick(body, config, request, found[i].first, 1);
     if (other.ok() || other.kick.diagnostics.score > result.kick.diagnostics.score) {
       result = std::move(other);
     }
@@ -184,10 +184,10 @@ KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& co
   if (!result.ok() && result.reason != KickRefusal::Geometry) {
     // Polish the best shape at every tick, on the request itself: the search's stride can hide
     // a short peak.
-    Searcher polish{motion, config, request, search.nominalContactSpeedMps, 1};
+    Searcher polish{body, config, request, search.nominalContactSpeedMps, 1};
     const KickShape polished =
         polish.climb(result.kick.shape, kPolishEvaluations, kPolishStepScale).first;
-    KickPlanResult other = evaluateKick(motion, config, request, polished, 1);
+    KickPlanResult other = evaluateKick(body, config, request, polished, 1);
     if (other.ok() || other.kick.diagnostics.score > result.kick.diagnostics.score) {
       result = std::move(other);
     }
@@ -222,7 +222,7 @@ KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& co
   const auto fitsAt = [&](const Eigen::Vector2d& step) {
     const KickRequest there = shifted(request, step);
     for (const KickShape& shape : shapes) {
-      if (evaluateKick(motion, config, there, shape, kSearchStride).kick.diagnostics.score >= 0.0) {
+      if (evaluateKick(body, config, there, shape, kSearchStride).kick.diagnostics.score >= 0.0) {
         return true;
       }
     }
@@ -239,10 +239,10 @@ KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& co
     // Far from here the shapes found here mean little: search the shape again at the step that
     // puts the ball on the Table II spot, and take it if it fits at every tick.
     const KickRequest there = shifted(request, toNominal);
-    Searcher again{motion, config, there, search.nominalContactSpeedMps};
+    Searcher again{body, config, there, search.nominalContactSpeedMps};
     for (const KickShape& start : starts(config)) {
       const KickShape shape = again.climb(start, kEvaluationsAtStep).first;
-      if (evaluateKick(motion, config, there, shape, 1).ok()) {
+      if (evaluateKick(body, config, there, shape, 1).ok()) {
         result.suggestedOffsetM = toNominal;
         result.offsetFound = true;
         break;

@@ -49,7 +49,8 @@ KickFreeParameters defaultFreeParameters(const KickConfig& config, double standF
   return f;
 }
 
-KickGeometryResult planKickGeometry(const KickConfig& config, const Eigen::Vector3d& ballInRobot,
+KickGeometryResult planKickGeometry(const FootContour& footFront, const KickConfig& config,
+                                    const Eigen::Vector3d& ballInRobot,
                                     const Eigen::Vector3d& targetInRobot,
                                     const KickFreeParameters& free) {
   KickGeometryResult out;
@@ -76,7 +77,7 @@ KickGeometryResult planKickGeometry(const KickConfig& config, const Eigen::Vecto
   p.ballContactInRobotM = ballContactPoint(ballInRobot, p.thetaRad, config.ballRadiusM);
 
   p.swingSoleRotationInRobot = free.swingSoleRotationInRobot;
-  p.footContact = solveFootContact(config.contour, p.kickingLeg, p.swingSoleRotationInRobot,
+  p.footContact = solveFootContact(footFront, p.kickingLeg, p.swingSoleRotationInRobot,
                                    p.kickDirectionInRobot, config.contactHeightAboveSoleM);
   if (!p.footContact.ok()) {
     return fail(
@@ -85,7 +86,7 @@ KickGeometryResult planKickGeometry(const KickConfig& config, const Eigen::Vecto
                     p.thetaRad * 180.0 / std::numbers::pi, p.footContact.message));
   }
   const Eigen::Vector3d standSoleOrigin(
-      0.0, motion::kinematics::sideSign(p.kickingLeg) * free.standFeetApartM / 2.0, 0.0);
+      0.0, model::sideSign(p.kickingLeg) * free.standFeetApartM / 2.0, 0.0);
   p.footContactAtStandInRobotM = standSoleOrigin + p.footContact.contactInSoleM;
 
   const Eigen::Vector3d& k = p.kickDirectionInRobot;
@@ -105,16 +106,17 @@ KickGeometryResult planKickGeometry(const KickConfig& config, const Eigen::Vecto
   return out;
 }
 
-KickGeometryResult planKickGeometry(const KickConfig& config, const KickRequest& request,
-                                    const KickFreeParameters& free) {
-  return planKickGeometry(config, request.ballInRobotM, request.targetInRobotM, free);
+KickGeometryResult planKickGeometry(const FootContour& footFront, const KickConfig& config,
+                                    const KickRequest& request, const KickFreeParameters& free) {
+  return planKickGeometry(footFront, config, request.ballInRobotM, request.targetInRobotM, free);
 }
 
-KickGeometryResult planKickAtGoal(const KickConfig& config, const Eigen::Vector3d& ballInRobot,
-                                  const GoalPostsInRobot& goal, const KickFreeParameters& free) {
+KickGeometryResult planKickAtGoal(const FootContour& footFront, const KickConfig& config,
+                                  const Eigen::Vector3d& ballInRobot, const GoalPostsInRobot& goal,
+                                  const KickFreeParameters& free) {
   const Eigen::Vector3d target =
       goalTarget(goal, kickingLeg(ballInRobot), config.goalTargetInsetFraction);
-  return planKickGeometry(config, ballInRobot, target, free);
+  return planKickGeometry(footFront, config, ballInRobot, target, free);
 }
 
 Eigen::Vector3d swingSoleOriginAt(const KickGeometryPlan& plan, double tS) {

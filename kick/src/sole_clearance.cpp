@@ -46,7 +46,7 @@ double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 
 std::array<Eigen::Vector3d, 4> soleCorners(const SoleOutline& sole, Side side,
                                            const Eigen::Isometry3d& soleInWorld) {
-  const double s = motion::kinematics::sideSign(side);  // outer edge is +y for the left foot
+  const double s = model::sideSign(side);  // outer edge is +y for the left foot
   const std::array<Eigen::Vector3d, 4> local = {Eigen::Vector3d(sole.frontM, s * sole.outerM, 0.0),
                                                 Eigen::Vector3d(sole.frontM, -s * sole.innerM, 0.0),
                                                 Eigen::Vector3d(-sole.backM, -s * sole.innerM, 0.0),

@@ -9,18 +9,18 @@
 
 #include "naokick/kick/ball_clearance.hpp"
 #include "naokick/kick/sole_clearance.hpp"
-#include "naokick/motion/joint_motion.hpp"
-#include "naokick/motion/kinematics/center_of_mass.hpp"
-#include "naokick/motion/kinematics/leg_ik.hpp"
-#include "naokick/motion/kinematics/rotation.hpp"
-#include "naokick/motion/kinematics/support_polygon.hpp"
+#include "naokick/model/center_of_mass.hpp"
+#include "naokick/model/leg_ik.hpp"
+#include "naokick/model/minimum_jerk.hpp"
+#include "naokick/model/rotation.hpp"
+#include "naokick/model/support_polygon.hpp"
 
 namespace naokick::kick {
 
-namespace kin = motion::kinematics;
+namespace kin = model;
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
-using motion::JointAngles;
+using model::JointAngles;
 
 std::string_view phaseName(Phase p) {
   switch (p) {
@@ -73,7 +73,7 @@ KickShape defaultShape(const KickConfig& config) {
 
 namespace {
 
-constexpr double kCycleS = motion::kCycleS;
+using lola::kCycleS;
 /// Requirements the issue sets on an executed kick.
 constexpr double kContactToleranceM = 0.002;
 constexpr double kNormalToleranceRad = 0.5 * std::numbers::pi / 180.0;
@@ -121,7 +121,7 @@ double bump(double s) { return 16.0 * s * s * (1.0 - s) * (1.0 - s); }
 
 /// Everything fixed for one kick: the stand, the feet, who supports, the CoM target.
 struct KickFrame {
-  const motion::MotionConfig& motion;
+  const KickBody& body;
   const KickConfig& config;
   Side swing;
   Side support;
@@ -147,12 +147,12 @@ Pose legsFor(const KickFrame& f, const Isometry3d& torso, const Isometry3d& swin
              bool explain) {
   Pose p;
   p.torso = torso;
-  p.q = f.motion.stand.postureRad;
+  p.q = f.body.standRad;
   const Isometry3d inv = torso.inverse(Eigen::Isometry);
   const Isometry3d left = inv * (f.swing == Side::Left ? swingSole : f.supportSole);
   const Isometry3d right = inv * (f.swing == Side::Right ? swingSole : f.supportSole);
   const kin::LegsIkResult legs =
-      kin::solveLegsIk(f.motion.model, f.motion.limits, left, right, f.support);
+      kin::solveLegsIk(f.body.robot.model, f.body.robot.limits, left, right, f.support);
   legs.writeTo(p.q);
   p.reachable = legs.reachable();
   p.swingYawErrorRad = legs.otherLeg.soleYawErrorRad;
@@ -182,7 +182,7 @@ Pose balancedPose(const KickFrame& f, const Isometry3d& swingSole, Eigen::Vector
     torso.linear() = f.torsoRotation;
     torso.translation() = Vector3d(torsoXY.x(), torsoXY.y(), f.torsoHeightM);
     p = legsFor(f, torso, swingSole, explain && it > 0);
-    const Vector3d com = torso * kin::comInTorso(f.motion.model, p.q);
+    const Vector3d com = torso * kin::comInTorso(f.body.robot.model, p.q);
     const Eigen::Vector2d err = com.head<2>() - f.comTarget.head<2>();
     if (err.norm() < 1e-9) break;
     if (it > 0) {
@@ -254,10 +254,10 @@ struct Builder {
                                p.why.empty() ? "a leg cannot reach its sole" : p.why);
       }
     }
-    const kin::RobotModel& m = f.motion.model;
+    const kin::RobotModel& m = f.body.robot.model;
     for (std::size_t i = lola::index(lola::Joint::LHipYawPitch);
          i <= lola::index(lola::Joint::RAnkleRoll); ++i) {
-      const auto& l = f.motion.limits[i];
+      const auto& l = f.body.robot.limits[i];
       const double slack = std::min(p.q[i] - l.minRad, l.maxRad - p.q[i]);
       if (slack < d.minJointSlackRad) {
         d.minJointSlackRad = slack;
@@ -286,8 +286,8 @@ struct Builder {
     }
     if (haveLast) {
       for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-        const double allowed = f.motion.safety.speedFraction * f.motion.limits[i].speedRadPerS *
-                               kCycleS * static_cast<double>(sinceLast);
+        const double allowed =
+            f.body.robot.limits[i].maxStepRad(f.body.speedFraction, static_cast<double>(sinceLast));
         const double ratio = std::abs(p.q[i] - last[i]) / allowed;
         if (ratio > d.maxSpeedRatio) {
           d.maxSpeedRatio = ratio;
@@ -299,13 +299,13 @@ struct Builder {
     haveLast = true;
     sinceLast = 1;
     if (keep) {
-      const motion::Support support =
+      const model::Support support =
           !singleSupport
-              ? motion::Support::Both
-              : (f.support == kin::Side::Left ? motion::Support::Left : motion::Support::Right);
+              ? model::Support::Both
+              : (f.support == kin::Side::Left ? model::Support::Left : model::Support::Right);
       if (!out.kick.trajectory->push(p.q, support)) {
         refuse(KickRefusal::TooLong,
-               fmt::format("the kick needs more than {} ticks", motion::JointTrajectory::kCapacity),
+               fmt::format("the kick needs more than {} ticks", model::JointTrajectory::kCapacity),
                0.0);
         return;
       }
@@ -357,7 +357,7 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
 
   // Tick 0: the stand itself.
   Pose stand;
-  stand.q = f.motion.stand.postureRad;
+  stand.q = f.body.standRad;
   stand.torso = f.torsoAtStand;
   stand.reachable = true;
   d.phaseStart[static_cast<std::size_t>(Phase::Incline)] = b.tick;
@@ -369,7 +369,7 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
       b.skip();
       continue;
     }
-    const double s = motion::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
+    const double s = model::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
     b.add(legsFor(f, blend(f.torsoAtStand, settled.torso, s, s), f.swingSoleAtStand, explain),
           Phase::Incline, i == nIncline, false);
   }
@@ -381,8 +381,8 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
       continue;
     }
     const double s = static_cast<double>(i) / static_cast<double>(nTraction);
-    Isometry3d sole = blend(f.swingSoleAtStand, swingStart, motion::minimumJerk(s),
-                            motion::minimumJerk(std::clamp((s - 0.25) / 0.75, 0.0, 1.0)));
+    Isometry3d sole = blend(f.swingSoleAtStand, swingStart, model::minimumJerk(s),
+                            model::minimumJerk(std::clamp((s - 0.25) / 0.75, 0.0, 1.0)));
     sole.translation().z() += lift * bump(s);
     b.add(balancedPose(f, sole, torsoXY, explain), Phase::Traction, true, true);
   }
@@ -409,9 +409,10 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
       d.contactTick = b.tick;
       d.swingYawErrorRad = p.swingYawErrorRad;
       const Isometry3d actual =
-          p.torso * kin::soleInTorso(f.motion.model, f.swing, kin::legAngles(p.q, f.swing));
-      const FootContact fc = solveFootContact(c.contour, f.swing, actual.linear(),
-                                              g.kickDirectionInRobot, c.contactHeightAboveSoleM);
+          p.torso * kin::soleInTorso(f.body.robot.model, f.swing, kin::legAngles(p.q, f.swing));
+      const FootContact fc =
+          solveFootContact(f.body.robot.model.footFront.contour, f.swing, actual.linear(),
+                           g.kickDirectionInRobot, c.contactHeightAboveSoleM);
       if (fc.ok()) {
         d.contactErrorM = (actual * fc.contactInSoleM - g.ballContactInRobotM).norm();
         d.contactNormalErrorRad = fc.normalToKickRad;
@@ -430,8 +431,8 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
       continue;
     }
     const double s = static_cast<double>(i) / static_cast<double>(nWrap);
-    Isometry3d sole = blend(swingEnd, f.swingSoleAtStand, motion::minimumJerk(s),
-                            motion::minimumJerk(std::clamp(s / 0.75, 0.0, 1.0)));
+    Isometry3d sole = blend(swingEnd, f.swingSoleAtStand, model::minimumJerk(s),
+                            model::minimumJerk(std::clamp(s / 0.75, 0.0, 1.0)));
     sole.translation().z() += lift * bump(s);
     b.add(balancedPose(f, sole, torsoXY, explain), Phase::WrapUp, true, i < nWrap);
   }
@@ -444,7 +445,7 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
       b.skip();
       continue;
     }
-    const double s = motion::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
+    const double s = model::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
     Pose p = i == nIncline ? stand
                            : legsFor(f, blend(settledTorso, f.torsoAtStand, s, s),
                                      f.swingSoleAtStand, explain);
@@ -515,12 +516,12 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
 
 }  // namespace
 
-KickPlanResult evaluateKick(const motion::MotionConfig& motion, const KickConfig& config,
+KickPlanResult evaluateKick(const KickBody& body, const KickConfig& config,
                             const KickRequest& request, const KickShape& shape,
                             std::size_t stride) {
   KickPlanResult out;
   out.kick.shape = shape;
-  const kin::RobotModel& m = motion.model;
+  const kin::RobotModel& m = body.robot.model;
 
   // The geometry (θ, leg, p_Bc, cubics) for this shape's via points, contact solved flat first.
   KickFreeParameters free = defaultFreeParameters(config, m.stand.feetApartM);
@@ -536,8 +537,8 @@ KickPlanResult evaluateKick(const motion::MotionConfig& motion, const KickConfig
   const Eigen::Matrix3d swingRotation =
       kin::rotZ(0.0) * kin::rotY(shape.swingPitchRad) * kin::rotX(s * shape.swingRollRad);
   free.swingSoleRotationInRobot = swingRotation;
-  const KickGeometryResult geometry =
-      planKickGeometry(config, request.ballInRobotM, request.targetInRobotM, free);
+  const KickGeometryResult geometry = planKickGeometry(
+      m.footFront.contour, config, request.ballInRobotM, request.targetInRobotM, free);
   if (!geometry.ok()) {
     out.reason = KickRefusal::Geometry;
     out.message = fmt::format("{}: {}", reasonName(geometry.reason), geometry.message);
@@ -562,9 +563,9 @@ KickPlanResult evaluateKick(const motion::MotionConfig& motion, const KickConfig
     return out;
   }
 
-  const JointAngles& stand = motion.stand.postureRad;
+  const JointAngles& stand = body.standRad;
   const Isometry3d torsoAtStand = kin::robotFrameInTorso(m, stand).inverse(Eigen::Isometry);
-  KickFrame f{motion,
+  KickFrame f{body,
               config,
               swing,
               kin::otherSide(swing),
@@ -588,7 +589,7 @@ KickPlanResult evaluateKick(const motion::MotionConfig& motion, const KickConfig
                     torsoAtStand.linear();
   f.torsoHeightM = torsoAtStand.translation().z() - shape.hipDropM;
 
-  if (stride == 1) out.kick.trajectory = std::make_unique<motion::JointTrajectory>();
+  if (stride == 1) out.kick.trajectory = std::make_unique<model::JointTrajectory>();
   const bool keep = stride == 1;
   // The contact offset: start from the flat-foot solve, then twice from the orientation the
   // legs actually give the swing sole at t_k (the shared HipYawPitch costs it some yaw).
@@ -605,7 +606,7 @@ KickPlanResult evaluateKick(const motion::MotionConfig& motion, const KickConfig
     const Pose p = balancedPose(f, sole, xy, false);
     const Isometry3d actual = p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
     const FootContact fc =
-        solveFootContact(config.contour, f.swing, actual.linear(),
+        solveFootContact(m.footFront.contour, f.swing, actual.linear(),
                          out.kick.geometry.kickDirectionInRobot, config.contactHeightAboveSoleM);
     if (!fc.ok()) break;
     out.kick.geometry.footContact = fc;

@@ -5,14 +5,9 @@
 
 namespace naokick::motion {
 
-double minimumJerk(double s) {
-  s = std::clamp(s, 0.0, 1.0);
-  return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
-}
-
 void JointMotion::start(const JointAngles& from, const JointAngles& to, double minDurationS,
                         const JointStiffness& stiffnessFrom, const JointStiffness& stiffnessTo,
-                        double stiffnessRampS, const config::JointLimits& limits,
+                        double stiffnessRampS, const model::JointLimits& limits,
                         double speedFraction) {
   to_ = to;
   path_.start(from, std::span<const JointAngles>(&to_, 1), minDurationS, stiffnessFrom, stiffnessTo,

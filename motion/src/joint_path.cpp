@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "naokick/motion/joint_motion.hpp"
+#include "naokick/model/minimum_jerk.hpp"
 
 namespace naokick::motion {
 
 void JointPath::start(const JointAngles& from, std::span<const JointAngles> waypoints,
                       double minDurationS, const JointStiffness& stiffnessFrom,
                       const JointStiffness& stiffnessTo, double stiffnessRampS,
-                      const config::JointLimits& limits, double speedFraction) {
+                      const model::JointLimits& limits, double speedFraction) {
   from_ = from;
   waypoints_ = waypoints;
   stiffnessFrom_ = stiffnessFrom;
@@ -21,9 +21,9 @@ void JointPath::start(const JointAngles& from, std::span<const JointAngles> wayp
   const auto segments = static_cast<double>(waypoints.size());
   for (std::size_t k = 0; k < waypoints.size(); ++k) {
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-      const double allowed = limits[i].speedRadPerS * speedFraction;
+      const double allowed = limits[i].maxSpeedRadPerS(speedFraction);
       const double delta = std::abs(node(k + 1)[i] - node(k)[i]);
-      durationS_ = std::max(durationS_, kMinimumJerkPeakSlope * segments * delta / allowed);
+      durationS_ = std::max(durationS_, model::kMinimumJerkPeakSlope * segments * delta / allowed);
     }
   }
   // Whole cycles, so that the last step lands exactly on the last waypoint.
@@ -41,7 +41,7 @@ void JointPath::step(JointAngles& position, JointStiffness& stiffness) {
     position = from_;
     return;
   }
-  const double u = minimumJerk(timeS_ / durationS_) * static_cast<double>(waypoints_.size());
+  const double u = model::minimumJerk(timeS_ / durationS_) * static_cast<double>(waypoints_.size());
   const std::size_t k = std::min(static_cast<std::size_t>(u), waypoints_.size() - 1);
   const double b = u - static_cast<double>(k);
   const JointAngles& a = node(k);

@@ -19,8 +19,22 @@ std::string_view stateName(State s) {
       return "sitting-down";
     case State::Releasing:
       return "releasing";
+    case State::Holding:
+      return "holding";
     case State::Done:
       return "done";
+  }
+  return "?";
+}
+
+std::string_view faultName(Fault f) {
+  switch (f) {
+    case Fault::None:
+      return "none";
+    case Fault::TickThrew:
+      return "tick-threw";
+    case Fault::EncodeFailed:
+      return "encode-failed";
   }
   return "?";
 }
@@ -34,10 +48,11 @@ void copyToDouble(const lola::JointArray<float>& in, lola::JointArray<T>& out) {
 
 }  // namespace
 
-MotionModule::MotionModule(const MotionConfig& config)
-    : config_(config),
-      safety_(config.limits, config.safety),
-      balance_(config.balance, config.model),
+MotionModule::MotionModule(const model::Robot& robot, const MotionConfig& config)
+    : robot_(robot),
+      config_(config),
+      safety_(robot.limits, config.safety),
+      balance_(config.balance, robot.model),
       sag_(config.sag) {
   // Even before the first frame the command is defined: limp, at the limits' safe centre.
   command_.stiffness.fill(0.0F);
@@ -59,6 +74,7 @@ void MotionModule::resync(const lola::SensorFrame& sensors) {
       break;
     case State::SittingDown:
     case State::Releasing:
+    case State::Holding:  // the fault's hold is over: the robot moved, sit down from here
       startSitDown();
       break;
     case State::Limp:
@@ -77,7 +93,7 @@ void MotionModule::startStandUp(const lola::SensorFrame& sensors) {
   stiffness_ = stiffFrom;
   const StandConfig& s = config_.stand;
   motion_.start(from, s.postureRad, s.durationS, stiffFrom, s.stiffness, s.stiffnessRampS,
-                config_.limits, config_.safety.speedFraction);
+                robot_.limits, config_.safety.speedFraction);
   state_ = State::StandingUp;
 }
 
@@ -89,7 +105,7 @@ void MotionModule::startSitDown() {
   for (std::size_t i = 0; i < lola::kJointCount; ++i)
     stiffTo[i] = std::max(stiffTo[i], stiffFrom[i]);
   sitPath_.start(position_, s.waypointsRad, s.durationS, stiffFrom, stiffTo,
-                 config_.stand.stiffnessRampS, config_.limits, config_.safety.speedFraction);
+                 config_.stand.stiffnessRampS, robot_.limits, config_.safety.speedFraction);
   state_ = State::SittingDown;
 }
 
@@ -121,14 +137,41 @@ void MotionModule::advance() {
         // Crouched: let go of the stiffness where the robot is.
         const JointStiffness zero{};
         motion_.start(position_, position_, 0.0, stiffness_, zero, config_.sit.stiffnessReleaseS,
-                      config_.limits, config_.safety.speedFraction);
+                      robot_.limits, config_.safety.speedFraction);
         state_ = State::Releasing;
       }
       break;
     case State::Releasing:
       motion_.step(position_, stiffness_);
       break;
+    case State::Holding:
+      // The last safe command, as the filter let it through; then down.
+      for (std::size_t i = 0; i < lola::kJointCount; ++i)
+        position_[i] = static_cast<double>(safety_.lastPosition()[i]);
+      if (static_cast<double>(++holdTicks_) * kCycleS >= kFaultHoldS) startSitDown();
+      break;
     case State::Limp:
+    case State::Done:
+      break;
+  }
+}
+
+void MotionModule::onFault(Fault fault) noexcept {
+  if (fault_ == Fault::None) fault_ = fault;
+  playing_ = nullptr;
+  switch (state_) {
+    case State::StandingUp:
+    case State::Standing:
+    case State::Playing:
+      holdTicks_ = 0;
+      state_ = State::Holding;
+      break;
+    case State::Limp:
+      state_ = State::Done;  // nothing to hold: the robot is limp
+      break;
+    case State::SittingDown:
+    case State::Releasing:
+    case State::Holding:
     case State::Done:
       break;
   }
@@ -185,6 +228,7 @@ const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
       break;
     case State::SittingDown:
     case State::Releasing:
+    case State::Holding:
     case State::Done:
       break;
   }
@@ -220,6 +264,16 @@ const lola::ActuatorFrame& MotionModule::tickWithoutSensors(const Requests& requ
     sag_.apply(position_, Support::Both);  // nothing measured: let the correction go
   }
   finalise();
+  return command_;
+}
+
+const lola::ActuatorFrame& MotionModule::releaseLastSafeCommand() noexcept {
+  if (fault_ == Fault::None) fault_ = Fault::TickThrew;
+  command_.position = safety_.lastPosition();
+  command_.stiffness.fill(0.0F);
+  safety_.apply(command_);  // lets the stiffness down no faster than its rate
+  const auto& s = safety_.lastStiffness();
+  if (std::all_of(s.begin(), s.end(), [](float v) { return v == 0.0F; })) state_ = State::Done;
   return command_;
 }
 

@@ -19,10 +19,10 @@ std::pair<float, float> floatRangeInside(double lo, double hi) {
 
 }  // namespace
 
-SafetyFilter::SafetyFilter(const config::JointLimits& limits, const SafetyConfig& safety)
+SafetyFilter::SafetyFilter(const model::JointLimits& limits, const SafetyConfig& safety)
     : maxStiffnessStep_(static_cast<float>(safety.stiffnessRatePerS * kCycleS)) {
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-    maxStep_[i] = static_cast<float>(limits[i].speedRadPerS * safety.speedFraction * kCycleS);
+    maxStep_[i] = static_cast<float>(limits[i].maxStepRad(safety.speedFraction));
     std::tie(minF_[i], maxF_[i]) = floatRangeInside(limits[i].minRad, limits[i].maxRad);
     lastPosition_[i] = std::clamp(0.0F, minF_[i], maxF_[i]);
   }

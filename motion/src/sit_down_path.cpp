@@ -4,23 +4,23 @@
 
 #include <algorithm>
 
-#include "naokick/motion/kinematics/stand_posture.hpp"
+#include "naokick/model/stand_posture.hpp"
 
 namespace naokick::motion {
 
-std::vector<JointAngles> sitDownWaypoints(const kinematics::RobotModel& model,
-                                          const config::JointLimits& limits,
+std::vector<JointAngles> sitDownWaypoints(const model::RobotModel& model,
+                                          const model::JointLimits& limits,
                                           const JointAngles& standPosture,
                                           const JointAngles& sitUpperBody,
-                                          const kinematics::StandNumbers& crouch, int count,
+                                          const model::StandNumbers& crouch, int count,
                                           const std::string& where) {
-  const kinematics::StandNumbers& st = model.stand;
+  const model::StandNumbers& st = model.stand;
   std::vector<JointAngles> out;
   out.reserve(static_cast<std::size_t>(count));
   for (int k = 1; k <= count; ++k) {
     const double s = static_cast<double>(k) / count;
     auto blend = [s](double a, double b) { return a + s * (b - a); };
-    kinematics::StandNumbers n = st;
+    model::StandNumbers n = st;
     n.hipHeightM = blend(st.hipHeightM, crouch.hipHeightM);
     n.torsoPitchRad = blend(st.torsoPitchRad, crouch.torsoPitchRad);
     n.comForwardM = blend(st.comForwardM, crouch.comForwardM);
@@ -29,7 +29,7 @@ std::vector<JointAngles> sitDownWaypoints(const kinematics::RobotModel& model,
          ++i)  // clamped: a blend of two limits may round out
       upper[i] =
           std::clamp(blend(standPosture[i], sitUpperBody[i]), limits[i].minRad, limits[i].maxRad);
-    out.push_back(kinematics::postureWithComOverFeet(
+    out.push_back(model::postureWithComOverFeet(
         model, limits, upper, n,
         fmt::format("{} (waypoint {} of {}: hips at {:.3f} m, torso pitch {:.3f} rad)", where, k,
                     count, n.hipHeightM, n.torsoPitchRad)));

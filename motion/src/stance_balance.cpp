@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "naokick/motion/kinematics/forward_kinematics.hpp"
-#include "naokick/motion/kinematics/rotation.hpp"
+#include "naokick/model/forward_kinematics.hpp"
+#include "naokick/model/rotation.hpp"
 
 namespace naokick::motion {
 
-namespace kin = kinematics;
+namespace kin = model;
 using lola::Joint;
 
 StanceBalance::StanceBalance(const BalanceConfig& config, const kin::RobotModel& model)

@@ -11,7 +11,8 @@
 #include "naokick/dms/mlp_io.hpp"
 #include "naokick/vision/dms_placer.hpp"
 #include "naokick/vision/perception.hpp"
-#include "naokick/vision/scene_renderer.hpp"
+#include "naokick/vision_offline/dms_dataset.hpp"
+#include "naokick/vision_offline/scene_renderer.hpp"
 
 namespace {
 

@@ -13,8 +13,12 @@ namespace {
 
 using namespace naokick;
 
+const model::Robot& robot() {
+  static const model::Robot r = model::loadRobot(NAOKICK_CONFIG_DIR);
+  return r;
+}
 const motion::MotionConfig& motionConfig() {
-  static const motion::MotionConfig c = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
+  static const motion::MotionConfig c = motion::loadMotionConfig(robot(), NAOKICK_CONFIG_DIR);
   return c;
 }
 const kick::KickConfig& kickConfig() {
@@ -22,12 +26,15 @@ const kick::KickConfig& kickConfig() {
       kick::loadKickConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "kick.yaml");
   return c;
 }
+kick::KickBody body() {
+  return {robot(), motionConfig().stand.postureRad, motionConfig().safety.speedFraction};
+}
 kick::KickRequest tableII() {
   const double r = kickConfig().ballRadiusM;
   return {Eigen::Vector3d(0.15, -0.05, r), Eigen::Vector3d(2.0, 0.6, r)};
 }
 const kick::KickPlanResult& planned() {
-  static const kick::KickPlanResult p = kick::planKick(motionConfig(), kickConfig(), tableII());
+  static const kick::KickPlanResult p = kick::planKick(body(), kickConfig(), tableII());
   return p;
 }
 
@@ -35,7 +42,7 @@ void BM_PlanKickTableII(benchmark::State& state) {
   const kick::KickRequest q = tableII();
   (void)kickConfig();
   for (auto _ : state) {
-    const kick::KickPlanResult r = kick::planKick(motionConfig(), kickConfig(), q);
+    const kick::KickPlanResult r = kick::planKick(body(), kickConfig(), q);
     benchmark::DoNotOptimize(r.kick.diagnostics.score);
   }
 }
@@ -45,7 +52,7 @@ void BM_EvaluateKickStride1(benchmark::State& state) {
   const kick::KickShape shape = planned().kick.shape;
   const kick::KickRequest q = tableII();
   for (auto _ : state) {
-    const kick::KickPlanResult r = kick::evaluateKick(motionConfig(), kickConfig(), q, shape, 1);
+    const kick::KickPlanResult r = kick::evaluateKick(body(), kickConfig(), q, shape, 1);
     benchmark::DoNotOptimize(r.kick.diagnostics.score);
   }
 }
@@ -55,7 +62,7 @@ void BM_EvaluateKickSearchStride(benchmark::State& state) {
   const kick::KickShape shape = planned().kick.shape;
   const kick::KickRequest q = tableII();
   for (auto _ : state) {
-    const kick::KickPlanResult r = kick::evaluateKick(motionConfig(), kickConfig(), q, shape, 3);
+    const kick::KickPlanResult r = kick::evaluateKick(body(), kickConfig(), q, shape, 3);
     benchmark::DoNotOptimize(r.kick.diagnostics.score);
   }
 }
@@ -86,10 +93,10 @@ void BM_TickPlayingKick(benchmark::State& state) {
     state.SkipWithError("Table II was refused");
     return;
   }
-  const std::array<std::unique_ptr<motion::JointTrajectory>, 2> traj{
-      std::make_unique<motion::JointTrajectory>(*p.kick.trajectory),
-      std::make_unique<motion::JointTrajectory>(*p.kick.trajectory)};
-  motion::MotionModule module(motionConfig());
+  const std::array<std::unique_ptr<model::JointTrajectory>, 2> traj{
+      std::make_unique<model::JointTrajectory>(*p.kick.trajectory),
+      std::make_unique<model::JointTrajectory>(*p.kick.trajectory)};
+  motion::MotionModule module(robot(), motionConfig());
   Body body;
   for (int n = 0; n < 5000 && module.state() != motion::State::Standing; ++n) {
     body.follow(module.tick(body.frame, {.stand = true, .stop = false}));

@@ -16,13 +16,13 @@
 #include <random>
 #include <vector>
 
-#include "naokick/config/joint_limits.hpp"
-#include "naokick/motion/kinematics/leg_ik.hpp"
-#include "naokick/motion/kinematics/rotation.hpp"
+#include "naokick/model/joint_limits.hpp"
+#include "naokick/model/leg_ik.hpp"
+#include "naokick/model/rotation.hpp"
 
 namespace {
 
-namespace kin = naokick::motion::kinematics;
+namespace kin = naokick::model;
 using kin::Side;
 
 constexpr std::size_t kTargets = 1000;
@@ -34,9 +34,9 @@ const kin::RobotModel& model() {
   return m;
 }
 
-const naokick::config::JointLimits& limits() {
+const naokick::model::JointLimits& limits() {
   static const auto l =
-      naokick::config::loadJointLimits(std::filesystem::path(NAOKICK_CONFIG_DIR) / "joints.yaml");
+      naokick::model::loadJointLimits(std::filesystem::path(NAOKICK_CONFIG_DIR) / "joints.yaml");
   return l;
 }
 

@@ -12,8 +12,12 @@ namespace {
 
 using namespace naokick;
 
+const model::Robot& robot() {
+  static const model::Robot r = model::loadRobot(NAOKICK_CONFIG_DIR);
+  return r;
+}
 const motion::MotionConfig& config() {
-  static const motion::MotionConfig c = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
+  static const motion::MotionConfig c = motion::loadMotionConfig(robot(), NAOKICK_CONFIG_DIR);
   return c;
 }
 
@@ -52,7 +56,7 @@ BENCHMARK(BM_EncodeActuatorFrame);
 
 /// One tick while standing up (the busiest motion there is so far), restarted as needed.
 void BM_TickStandingUp(benchmark::State& state) {
-  motion::MotionModule module(config());
+  motion::MotionModule module(robot(), config());
   lola::SensorFrame f = sitting();
   for (auto _ : state) {
     const auto& cmd = module.tick(f, {.stand = true, .stop = false});
@@ -72,7 +76,7 @@ void BM_DecodeTickEncode(benchmark::State& state) {
   lola::FrameDecoder decoder;
   lola::SensorFrame f;
   lola::FrameBuffer out;
-  motion::MotionModule module(config());
+  motion::MotionModule module(robot(), config());
   for (auto _ : state) {
     decoder.decodeSensor(in.bytes(), f);
     const auto& cmd = module.tick(f, {.stand = true, .stop = false});

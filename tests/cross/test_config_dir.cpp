@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "naokick/config/joint_limits.hpp"
+#include "naokick/config/config_dir.hpp"
 
 namespace naokick::config {
 namespace {

@@ -13,7 +13,7 @@
 #include <optional>
 #include <sstream>
 
-#include "jitter_process.hpp"
+#include "naokick/tool/child_process.hpp"
 
 namespace naokick::tool {
 namespace {

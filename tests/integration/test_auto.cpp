@@ -10,8 +10,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "loop_run.hpp"
-#include "naokick/vision/dms_dataset.hpp"
-#include "naokick/vision/scene_renderer.hpp"
+#include "naokick/vision_offline/dms_dataset.hpp"
+#include "naokick/vision_offline/scene_renderer.hpp"
 
 namespace naokick::test {
 namespace {

@@ -8,40 +8,44 @@
 #include <numbers>
 
 #include "loop_run.hpp"
+#include "naokick/kick/foot_contact.hpp"
 #include "naokick/kick/sole_clearance.hpp"
 #include "naokick/kick/whole_body_kick.hpp"
-#include "naokick/motion/kinematics/center_of_mass.hpp"
-#include "naokick/motion/kinematics/support_polygon.hpp"
+#include "naokick/model/center_of_mass.hpp"
+#include "naokick/model/support_polygon.hpp"
+#include "naokick/motion/motion_config.hpp"
 
 namespace naokick::test {
 namespace {
 
 using namespace std::chrono_literals;
-namespace kin = motion::kinematics;
+namespace kin = model;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-motion::JointAngles toDouble(const lola::JointArray<float>& f) {
-  motion::JointAngles q;
+model::JointAngles toDouble(const lola::JointArray<float>& f) {
+  model::JointAngles q;
   for (std::size_t i = 0; i < lola::kJointCount; ++i) q[i] = f[i];
   return q;
 }
 
-double maxDifference(const lola::JointArray<float>& a, const motion::JointAngles& b) {
+double maxDifference(const lola::JointArray<float>& a, const model::JointAngles& b) {
   double d = 0.0;
   for (std::size_t i = 0; i < lola::kJointCount; ++i) d = std::max(d, std::abs(a[i] - b[i]));
   return d;
 }
 
 TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
+  const auto robot = std::make_unique<model::Robot>(model::loadRobot(NAOKICK_CONFIG_DIR));
   const auto cfg =
-      std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(NAOKICK_CONFIG_DIR));
+      std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(*robot, NAOKICK_CONFIG_DIR));
   const kick::KickConfig kickCfg = kick::loadKickConfig(fs::path(NAOKICK_CONFIG_DIR) / "kick.yaml");
   kick::KickRequest request;
   request.ballInRobotM = Eigen::Vector3d(0.15, -0.05, kickCfg.ballRadiusM);
   request.targetInRobotM = Eigen::Vector3d(2.0, 0.6, kickCfg.ballRadiusM);
-  const kick::KickPlanResult plan = kick::planKick(*cfg, kickCfg, request);
+  const kick::KickPlanResult plan =
+      kick::planKick({*robot, cfg->stand.postureRad, cfg->safety.speedFraction}, kickCfg, request);
   ASSERT_TRUE(plan.ok()) << plan.message;
-  const motion::JointTrajectory& traj = *plan.kick.trajectory;
+  const model::JointTrajectory& traj = *plan.kick.trajectory;
   const kick::KickDiagnostics& diag = plan.kick.diagnostics;
 
   const fs::path dir = scratchDir("kick");
@@ -94,26 +98,26 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   }
 
   // The world: {R} of the stand, in which the support sole stays put.
-  const kin::RobotModel& m = cfg->model;
+  const kin::RobotModel& m = robot->model;
   const kin::Side swing = kin::Side::Right;
   const kin::Side support = kin::Side::Left;
   const Eigen::Isometry3d torsoAtStand =
       kin::robotFrameInTorso(m, cfg->stand.postureRad).inverse(Eigen::Isometry);
   const Eigen::Isometry3d supportSole =
       torsoAtStand * kin::soleInTorso(m, support, kin::legAngles(cfg->stand.postureRad, support));
-  auto torsoInWorld = [&](const motion::JointAngles& q) {
+  auto torsoInWorld = [&](const model::JointAngles& q) {
     return supportSole *
            kin::soleInTorso(m, support, kin::legAngles(q, support)).inverse(Eigen::Isometry);
   };
 
   // At t_k, FK of the commanded joints puts the contour's contact point on p_Bc, facing K.
   {
-    const motion::JointAngles q = toDouble(rec.commands[contact].position);
+    const model::JointAngles q = toDouble(rec.commands[contact].position);
     const Eigen::Isometry3d swingSole =
         torsoInWorld(q) * kin::soleInTorso(m, swing, kin::legAngles(q, swing));
-    const kick::FootContact fc = kick::solveFootContact(kickCfg.contour, swing, swingSole.linear(),
-                                                        plan.kick.geometry.kickDirectionInRobot,
-                                                        kickCfg.contactHeightAboveSoleM);
+    const kick::FootContact fc = kick::solveFootContact(
+        m.footFront.contour, swing, swingSole.linear(), plan.kick.geometry.kickDirectionInRobot,
+        kickCfg.contactHeightAboveSoleM);
     ASSERT_TRUE(fc.ok()) << fc.message;
     const double errorM =
         (swingSole * fc.contactInSoleM - plan.kick.geometry.ballContactInRobotM).norm();
@@ -130,7 +134,7 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   double minCom = 1.0;
   double minGap = 1.0;
   for (std::size_t k = ssBegin; k < ssEnd; ++k) {
-    const motion::JointAngles q = toDouble(rec.commands[k].position);
+    const model::JointAngles q = toDouble(rec.commands[k].position);
     const Eigen::Vector3d com = kin::comInSole(m, q, support);
     minCom = std::min(minCom, kin::soleEdgeMarginM(m.sole, support, com.head<2>()));
     const Eigen::Isometry3d swingSole =
@@ -145,7 +149,7 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   for (std::size_t k = 1; k < rec.commands.size(); ++k) {
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
       ASSERT_LE(std::abs(rec.commands[k].position[i] - rec.commands[k - 1].position[i]),
-                cfg->limits[i].speedRadPerS * motion::kCycleS + 1e-5)
+                robot->limits[i].speedRadPerS * lola::kCycleS + 1e-5)
           << lola::kJointNames[i] << " at command " << k;
     }
   }

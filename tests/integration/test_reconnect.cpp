@@ -14,7 +14,8 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(Reconnect, NaokickSurvivesALoLARestartWithoutAJump) {
-  const auto cfg = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
+  const auto robot = model::loadRobot(NAOKICK_CONFIG_DIR);
+  const auto cfg = motion::loadMotionConfig(robot, NAOKICK_CONFIG_DIR);
   const fs::path dir = scratchDir("reconnect");
   const fs::path sock = dir / "lola.sock";
 
@@ -62,14 +63,14 @@ TEST(Reconnect, NaokickSurvivesALoLARestartWithoutAJump) {
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     const double step =
         std::abs(rec.commands.front().position[i] - rec.sensors.front().position[i]);
-    EXPECT_LE(step, cfg.limits[i].speedRadPerS * motion::kCycleS + 1e-5) << lola::kJointNames[i];
+    EXPECT_LE(step, robot.limits[i].speedRadPerS * lola::kCycleS + 1e-5) << lola::kJointNames[i];
     EXPECT_LE(rec.commands.front().stiffness[i],
-              cfg.safety.stiffnessRatePerS * motion::kCycleS + 1e-6);
+              cfg.safety.stiffnessRatePerS * lola::kCycleS + 1e-6);
   }
   for (std::size_t k = 1; k < rec.commands.size(); ++k) {
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
       const double dq = std::abs(rec.commands[k].position[i] - rec.commands[k - 1].position[i]);
-      ASSERT_LE(dq, cfg.limits[i].speedRadPerS * motion::kCycleS + 1e-5)
+      ASSERT_LE(dq, robot.limits[i].speedRadPerS * lola::kCycleS + 1e-5)
           << lola::kJointNames[i] << " at command " << k;
     }
   }

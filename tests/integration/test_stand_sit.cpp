@@ -17,8 +17,12 @@ namespace {
 using namespace std::chrono_literals;
 constexpr double kOneDegree = std::numbers::pi / 180.0;
 
+const model::Robot& robot() {
+  static const model::Robot r = model::loadRobot(NAOKICK_CONFIG_DIR);
+  return r;
+}
 const motion::MotionConfig& config() {
-  static const motion::MotionConfig c = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
+  static const motion::MotionConfig c = motion::loadMotionConfig(robot(), NAOKICK_CONFIG_DIR);
   return c;
 }
 
@@ -26,11 +30,11 @@ const motion::MotionConfig& config() {
 void expectSafeCommands(const std::vector<lola::ActuatorFrame>& cmds) {
   const auto& c = config();
   ASSERT_FALSE(cmds.empty());
-  const double stiffnessStep = c.safety.stiffnessRatePerS * motion::kCycleS;
+  const double stiffnessStep = c.safety.stiffnessRatePerS * lola::kCycleS;
   for (std::size_t k = 0; k < cmds.size(); ++k) {
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
       const float q = cmds[k].position[i];
-      ASSERT_TRUE(c.limits[i].contains(q))
+      ASSERT_TRUE(robot().limits[i].contains(q))
           << lola::kJointNames[i] << " = " << q << " at command " << k;
       const float s = cmds[k].stiffness[i];
       ASSERT_LE(s, c.stand.stiffness[i] + 1e-6) << lola::kJointNames[i] << " at command " << k;
@@ -39,11 +43,11 @@ void expectSafeCommands(const std::vector<lola::ActuatorFrame>& cmds) {
         continue;
       }
       const double dq = std::abs(q - cmds[k - 1].position[i]);
-      ASSERT_LE(dq, c.limits[i].speedRadPerS * motion::kCycleS + 1e-5)
-          << lola::kJointNames[i] << " moves " << dq / motion::kCycleS << " rad/s at command " << k;
+      ASSERT_LE(dq, robot().limits[i].speedRadPerS * lola::kCycleS + 1e-5)
+          << lola::kJointNames[i] << " moves " << dq / lola::kCycleS << " rad/s at command " << k;
       // The stand-up ramp: never faster than target / ramp time, up.
       const double ds = s - cmds[k - 1].stiffness[i];
-      const double rampStep = c.stand.stiffness[i] / c.stand.stiffnessRampS * motion::kCycleS;
+      const double rampStep = c.stand.stiffness[i] / c.stand.stiffnessRampS * lola::kCycleS;
       ASSERT_LE(ds, rampStep + 1e-5) << lola::kJointNames[i] << " stiffness jumps at command " << k;
     }
   }
@@ -91,7 +95,7 @@ TEST(StandSit, NaokickStandsHoldsAndSitsAgainstFakelolaEcho) {
   }
   EXPECT_EQ(steps, (std::vector<std::string>{"lock_memory", "prefault_stack", "motion_cpu",
                                              "motion_priority"}));
-  EXPECT_EQ(nrep["overruns"]["budget_us"].get<int>(), config().realtime.overrunBudgetUs);
+  EXPECT_EQ(nrep["overruns"]["budget_us"].get<int>(), 1000);  // realtime.yaml
   EXPECT_EQ(nrep["overruns"]["worst_us"].get<std::uint64_t>(),
             nrep["tick_us"]["max"].get<std::uint64_t>());
   EXPECT_LE(nrep["overruns"]["count"].get<std::uint64_t>(),

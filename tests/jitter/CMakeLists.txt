@@ -1,14 +1,8 @@
-# Tests of issue 6 (jitter/); see tests/CMakeLists.txt and docs/jitter.md.
+# The jitter suite's tests; see tests/CMakeLists.txt and docs/jitter.md.
 
 # The jitter tool's parsing and command lines as pure functions (no process is started).
-add_executable(jitter_unit_tests
-  test_jitter_parsing.cpp
-  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/jitter_cyclictest.cpp
-  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/jitter_distribution.cpp
-  ${CMAKE_SOURCE_DIR}/tools/naokick_tool/jitter_load.cpp
-)
-target_include_directories(jitter_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/naokick_tool)
-target_link_libraries(jitter_unit_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
+add_executable(jitter_unit_tests test_jitter_parsing.cpp)
+target_link_libraries(jitter_unit_tests PRIVATE naokick::jitter GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
 gtest_discover_tests(jitter_unit_tests)
 
 # The short jitter run: 2500 frames (30 s) with stress-ng on the other core, beside cyclictest.

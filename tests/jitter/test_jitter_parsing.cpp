@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "jitter_cyclictest.hpp"
-#include "jitter_distribution.hpp"
-#include "jitter_load.hpp"
-#include "number_list.hpp"
+#include "naokick/jitter/jitter_cyclictest.hpp"
+#include "naokick/jitter/jitter_distribution.hpp"
+#include "naokick/jitter/jitter_load.hpp"
+#include "naokick/tool/number_list.hpp"
 
 namespace naokick::tool {
 namespace {

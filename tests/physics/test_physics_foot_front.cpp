@@ -9,14 +9,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "naokick/kick/foot_contour.hpp"
+#include "naokick/model/foot_contour.hpp"
 #include "naokick/physics/sim_body.hpp"
 #include "naokick/physics/sim_scene.hpp"
 
 namespace naokick::physics {
 namespace {
 
-using motion::kinematics::Side;
+using model::Side;
 
 const SimScene& scene() {
   static const SimScene s = loadSimScene(NAOKICK_CONFIG_DIR);
@@ -37,11 +37,11 @@ double largestNormalErrorDeg(Side side) {
   body.reset(s.stand, {1.0, 0.0});
   const Eigen::Isometry3d ankle = body.footInWorld(side == Side::Left);
   const double r = s.physics.ballRadiusM;
-  const auto range = kick::contourRange(s.kick.contour, side);
+  const auto range = model::contourRange(s.robot.footFront.contour, side);
   double worst = 0.0;
   int touched = 0;
   for (double y = range.minM + 0.003; y <= range.maxM - 0.003; y += 0.001) {
-    const kick::ContourSample c = kick::evaluateContour(s.kick.contour, side, y);
+    const model::ContourSample c = model::evaluateContour(s.robot.footFront.contour, side, y);
     const Eigen::Vector3d onContour{c.xSoleM, y, -s.robot.footHeightM};
     const Eigen::Vector3d centre = ankle * (onContour + (r - 0.0002) * c.normalInSole);
     try {

@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "naokick/motion/kinematics/center_of_mass.hpp"
-#include "naokick/motion/kinematics/forward_kinematics.hpp"
+#include "naokick/model/center_of_mass.hpp"
+#include "naokick/model/forward_kinematics.hpp"
 #include "naokick/physics/nao_mjcf.hpp"
 #include "naokick/physics/sim_body.hpp"
 #include "naokick/physics/sim_scene.hpp"
@@ -15,7 +15,7 @@
 namespace naokick::physics {
 namespace {
 
-namespace kin = motion::kinematics;
+namespace kin = model;
 
 const SimScene& scene() {
   static const SimScene s = loadSimScene(NAOKICK_CONFIG_DIR);

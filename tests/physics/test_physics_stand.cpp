@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "naokick/lola/decode.hpp"
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/model/robot_model.hpp"
 #include "naokick/physics/sim_scene.hpp"
 #include "naokick/physics/sim_source.hpp"
 
@@ -77,7 +77,7 @@ TEST(PhysicsStand, StandsSixtySecondsWithoutFalling) {
   EXPECT_NEAR(last.accelerometer[0], 0.0F, 0.5F);
   for (const float g : last.gyroscope) EXPECT_NEAR(g, 0.0F, 0.01F);
   const float load = std::accumulate(last.fsr.begin(), last.fsr.end(), 0.0F);
-  const double mass = motion::kinematics::totalMassKg(scene().robot);
+  const double mass = model::totalMassKg(scene().robot);
   EXPECT_NEAR(load, mass, 0.05 * mass);
   const float left = last.fsr[0] + last.fsr[1] + last.fsr[2] + last.fsr[3];
   EXPECT_NEAR(left, load / 2.0F, 0.15F * load) << "about half on each foot";

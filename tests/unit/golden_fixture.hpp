@@ -29,7 +29,7 @@ struct GoldenKick {
 
 inline GoldenKick plannedGolden(const Eigen::Vector2d& ballXYM, const Eigen::Vector2d& targetXYM) {
   const kick::KickRequest request = kick::kickToward(kickConfig(), ballXYM, targetXYM);
-  const kick::KickPlanResult plan = kick::planKick(realConfig(), kickConfig(), request);
+  const kick::KickPlanResult plan = kick::planKick(realKickBody(), kickConfig(), request);
   GoldenKick out;
   const kick::KickDiagnostics& d = plan.kick.diagnostics;
   const kick::KickShape& s = plan.kick.shape;

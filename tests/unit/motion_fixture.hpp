@@ -1,13 +1,20 @@
 #pragma once
-// The project's real config, loaded as the module loads it.
+// The project's real config, loaded as the module loads it: the robot's body and the tick's
+// settings over it.
 
 #include "naokick/lola/frames.hpp"
+#include "naokick/model/robot.hpp"
 #include "naokick/motion/motion_config.hpp"
 
 namespace naokick::test {
 
+inline const model::Robot& realRobot() {
+  static const model::Robot robot = model::loadRobot(NAOKICK_CONFIG_DIR);
+  return robot;
+}
+
 inline const motion::MotionConfig& realConfig() {
-  static const motion::MotionConfig cfg = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
+  static const motion::MotionConfig cfg = motion::loadMotionConfig(realRobot(), NAOKICK_CONFIG_DIR);
   return cfg;
 }
 

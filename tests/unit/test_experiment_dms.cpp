@@ -12,10 +12,10 @@
 #include <memory>
 #include <numbers>
 
-#include "experiment_dms.hpp"
-#include "experiment_report.hpp"
-#include "experiment_stats.hpp"
-#include "experiment_trial.hpp"
+#include "naokick/experiment/experiment_dms.hpp"
+#include "naokick/experiment/experiment_report.hpp"
+#include "naokick/experiment/experiment_stats.hpp"
+#include "naokick/experiment/experiment_trial.hpp"
 #include "naokick/vision/dms_config.hpp"
 
 namespace naokick::tool {

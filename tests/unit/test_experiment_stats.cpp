@@ -11,12 +11,13 @@
 #include <filesystem>
 #include <numbers>
 
-#include "experiment_report.hpp"
-#include "experiment_stats.hpp"
-#include "experiment_sweep.hpp"
-#include "experiment_trial.hpp"
+#include "naokick/experiment/experiment_report.hpp"
+#include "naokick/experiment/experiment_stats.hpp"
+#include "naokick/experiment/experiment_sweep.hpp"
+#include "naokick/experiment/experiment_trial.hpp"
 #include "naokick/kick/kick_config.hpp"
-#include "number_list.hpp"
+#include "naokick/model/robot_model.hpp"
+#include "naokick/tool/number_list.hpp"
 
 namespace naokick::tool {
 namespace {
@@ -103,12 +104,14 @@ TEST(ExperimentFloor, AFootContourFittedToACircleGivesItsRadiusOnEitherFoot) {
     const double y = 0.001 * i;  // ±3 cm of the circle, as wide as a foot's front
     points.emplace_back(0.05 + std::sqrt(rho * rho - y * y), y);
   }
-  const kick::FootContourFit fit = kick::fitFootContour(points, 8);
+  const model::FootContourFit fit = model::fitFootContour(points, 8);
   ASSERT_TRUE(fit.ok()) << fit.message;
   for (const double y : {0.0, 0.01, -0.02}) {
-    EXPECT_NEAR(contourRadiusOfCurvature(fit.contour, kick::Side::Right, y), rho, 0.005 * rho) << y;
+    EXPECT_NEAR(contourRadiusOfCurvature(fit.contour, model::Side::Right, y), rho, 0.005 * rho)
+        << y;
     // The left foot is the mirror image: the same ρ at −y.
-    EXPECT_NEAR(contourRadiusOfCurvature(fit.contour, kick::Side::Left, -y), rho, 0.005 * rho) << y;
+    EXPECT_NEAR(contourRadiusOfCurvature(fit.contour, model::Side::Left, -y), rho, 0.005 * rho)
+        << y;
   }
 }
 
@@ -120,11 +123,12 @@ TEST(ExperimentFloor, TheFloorIsSigmaOverBallRadiusPlusRho) {
   EXPECT_EQ(floorStdDeg(0.001, 0.0325, std::numeric_limits<double>::infinity()), 0.0);
 }
 
-TEST(ExperimentFloor, TheKickYamlContourHasAFiniteRadiusWhereTheKickMeetsTheBall) {
-  const kick::KickConfig c =
-      kick::loadKickConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "kick.yaml");
-  const double mid = 0.5 * (c.contour.yMinM + c.contour.yMaxM);
-  const double rho = contourRadiusOfCurvature(c.contour, kick::Side::Right, mid);
+TEST(ExperimentFloor, TheFootFrontHasAFiniteRadiusWhereTheKickMeetsTheBall) {
+  const model::FootContour& c =
+      model::loadRobotModel(std::filesystem::path(NAOKICK_CONFIG_DIR) / "nao_v6.yaml")
+          .footFront.contour;
+  const double mid = 0.5 * (c.yMinM + c.yMaxM);
+  const double rho = contourRadiusOfCurvature(c, model::Side::Right, mid);
   EXPECT_GT(rho, 0.005);
   EXPECT_LT(rho, 10.0);
 }

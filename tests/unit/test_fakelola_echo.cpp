@@ -4,12 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "fixtures.hpp"
-#include "naokick/config/joint_limits.hpp"
 #include "naokick/fakelola/chest_presses.hpp"
 #include "naokick/fakelola/echo_body.hpp"
 #include "naokick/fakelola/echo_source.hpp"
 #include "naokick/fakelola/sitting_pose.hpp"
 #include "naokick/lola/decode.hpp"
+#include "naokick/model/joint_limits.hpp"
 
 namespace naokick::fakelola {
 namespace {
@@ -24,14 +24,14 @@ constexpr std::uint16_t kPos = keyBit(ActuatorKey::Position);
 constexpr std::uint16_t kStiff = keyBit(ActuatorKey::Stiffness);
 
 /// Every joint in [-2, 2] at 1 rad/s: one frame moves at most 0.012 rad.
-config::JointLimits uniformLimits(double speed = 1.0) {
-  config::JointLimits l;
+model::JointLimits uniformLimits(double speed = 1.0) {
+  model::JointLimits l;
   for (auto& j : l) j = {-2.0, 2.0, speed};
   return l;
 }
 
-config::JointLimits realLimits() {
-  return config::loadJointLimits(std::string(NAOKICK_CONFIG_DIR) + "/joints.yaml");
+model::JointLimits realLimits() {
+  return model::loadJointLimits(std::string(NAOKICK_CONFIG_DIR) + "/joints.yaml");
 }
 
 ActuatorFrame commandAll(float position, float stiffness) {
@@ -92,7 +92,7 @@ TEST(EchoBody, EachCommandIsDelayedByThreeFrames) {
 }
 
 TEST(EchoBody, MovesNoFasterThanTheMotorSpeed) {
-  config::JointLimits limits = uniformLimits(1.0);
+  model::JointLimits limits = uniformLimits(1.0);
   limits[Joint::LWristYaw].speedRadPerS = 24.6;  // a fast joint
   EchoBody body(limits, JointArray<float>{});
   body.command(commandAll(1.0F, 1.0F), kPos | kStiff);
@@ -161,7 +161,7 @@ TEST(EchoBody, PartialRepliesKeepTheOtherKey) {
 }
 
 TEST(EchoBody, TargetsAreClampedToTheLimits) {
-  config::JointLimits limits = uniformLimits(100.0);  // fast: one step reaches anything
+  model::JointLimits limits = uniformLimits(100.0);  // fast: one step reaches anything
   limits[Joint::HeadPitch] = {-0.672, 0.5149, 100.0};
   EchoBody body(limits, JointArray<float>{});
   body.command(commandAll(1.0F, 1.0F), kPos | kStiff);

@@ -19,14 +19,14 @@
 #include <thread>
 #include <vector>
 
-#include "naokick/config/joint_limits.hpp"
-#include "naokick/fakelola/cycle.hpp"
 #include "naokick/fakelola/echo_source.hpp"
 #include "naokick/fakelola/report.hpp"
 #include "naokick/fakelola/server.hpp"
+#include "naokick/lola/cycle.hpp"
 #include "naokick/lola/encode.hpp"
 #include "naokick/lola/frame_log.hpp"
 #include "naokick/lola/frames.hpp"
+#include "naokick/model/joint_limits.hpp"
 
 namespace naokick::fakelola {
 namespace {
@@ -35,8 +35,8 @@ namespace asio = boost::asio;
 using asio::local::stream_protocol;
 using namespace std::chrono_literals;
 
-config::JointLimits realLimits() {
-  return config::loadJointLimits(std::string(NAOKICK_CONFIG_DIR) + "/joints.yaml");
+model::JointLimits realLimits() {
+  return model::loadJointLimits(std::string(NAOKICK_CONFIG_DIR) + "/joints.yaml");
 }
 
 std::string socketPath(const char* name) {
@@ -49,7 +49,7 @@ std::vector<char> encode(const lola::ActuatorFrame& f) {
   return {buf.bytes().begin(), buf.bytes().end()};
 }
 
-std::vector<char> validReply(const config::JointLimits& limits) {
+std::vector<char> validReply(const model::JointLimits& limits) {
   lola::ActuatorFrame f;
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     f.position[i] = static_cast<float>((limits[i].minRad + limits[i].maxRad) / 2);
@@ -58,7 +58,7 @@ std::vector<char> validReply(const config::JointLimits& limits) {
   return encode(f);
 }
 
-std::vector<char> outOfLimitsReply(const config::JointLimits& limits) {
+std::vector<char> outOfLimitsReply(const model::JointLimits& limits) {
   lola::ActuatorFrame f;
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     f.position[i] = static_cast<float>((limits[i].minRad + limits[i].maxRad) / 2);
@@ -269,7 +269,7 @@ class RecordingSource final : public SensorSource {
     bool operator==(const Call&) const = default;
   };
 
-  explicit RecordingSource(const config::JointLimits& limits) : echo_(limits, ChestPresses()) {}
+  explicit RecordingSource(const model::JointLimits& limits) : echo_(limits, ChestPresses()) {}
 
   std::span<const char> nextFrame(std::uint64_t frame) override {
     calls.push_back({'N', frame});

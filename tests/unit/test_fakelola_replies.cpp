@@ -10,13 +10,13 @@
 #include <sstream>
 
 #include "fixtures.hpp"
-#include "naokick/config/joint_limits.hpp"
 #include "naokick/fakelola/reply_accounting.hpp"
 #include "naokick/fakelola/reply_outcome.hpp"
 #include "naokick/fakelola/reply_stream.hpp"
 #include "naokick/fakelola/report.hpp"
 #include "naokick/fakelola/summary.hpp"
 #include "naokick/lola/encode.hpp"
+#include "naokick/model/joint_limits.hpp"
 
 namespace naokick::fakelola {
 namespace {
@@ -26,12 +26,12 @@ using lola::ActuatorKey;
 using lola::Joint;
 using namespace std::chrono_literals;
 
-config::JointLimits realLimits() {
-  return config::loadJointLimits(std::string(NAOKICK_CONFIG_DIR) + "/joints.yaml");
+model::JointLimits realLimits() {
+  return model::loadJointLimits(std::string(NAOKICK_CONFIG_DIR) + "/joints.yaml");
 }
 
 /// A command inside every limit: the middle of each joint's range.
-ActuatorFrame validCommand(const config::JointLimits& limits) {
+ActuatorFrame validCommand(const model::JointLimits& limits) {
   ActuatorFrame f;
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     f.position[i] = static_cast<float>((limits[i].minRad + limits[i].maxRad) / 2);
@@ -62,7 +62,7 @@ std::vector<char> oneKey(const std::string& key, std::size_t n, PackOne packOne)
 
 void packHalf(msgpack::packer<std::stringstream>& p, std::size_t) { p.pack_float(0.5F); }
 
-ReplyOutcome judge(const std::vector<char>& bytes, const config::JointLimits& limits) {
+ReplyOutcome judge(const std::vector<char>& bytes, const model::JointLimits& limits) {
   ReplyStream stream(limits);
   auto into = stream.writable();
   EXPECT_LE(bytes.size(), into.size());
@@ -76,7 +76,7 @@ ReplyOutcome judge(const std::vector<char>& bytes, const config::JointLimits& li
 
 class Classify : public ::testing::Test {
  protected:
-  config::JointLimits limits = realLimits();
+  model::JointLimits limits = realLimits();
 };
 
 TEST_F(Classify, AValidFullCommand) {

@@ -15,12 +15,12 @@
 #include <fstream>
 #include <thread>
 
-#include "naokick/config/joint_limits.hpp"
 #include "naokick/fakelola/echo_source.hpp"
 #include "naokick/fakelola/server.hpp"
 #include "naokick/lola/decode.hpp"
 #include "naokick/lola/encode.hpp"
 #include "naokick/lola/frame_log.hpp"
+#include "naokick/model/joint_limits.hpp"
 
 namespace naokick::fakelola {
 namespace {
@@ -28,8 +28,8 @@ namespace {
 namespace asio = boost::asio;
 using asio::local::stream_protocol;
 
-config::JointLimits realLimits() {
-  return config::loadJointLimits(std::string(NAOKICK_CONFIG_DIR) + "/joints.yaml");
+model::JointLimits realLimits() {
+  return model::loadJointLimits(std::string(NAOKICK_CONFIG_DIR) + "/joints.yaml");
 }
 
 std::string socketPath(const char* name) {
@@ -59,7 +59,7 @@ std::vector<lola::SensorFrame> runClient(const std::string& path, std::span<cons
   return got;
 }
 
-std::vector<char> validReply(const config::JointLimits& limits) {
+std::vector<char> validReply(const model::JointLimits& limits) {
   lola::ActuatorFrame f;
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     f.position[i] = static_cast<float>((limits[i].minRad + limits[i].maxRad) / 2);

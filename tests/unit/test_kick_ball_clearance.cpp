@@ -17,7 +17,7 @@ const KickConfig& kickConfig() {
   return c;
 }
 BallInFoot at(double x, double y) {
-  return ballInStandingFeet(kickConfig(), test::realConfig().model, {x, y});
+  return ballInStandingFeet(kickConfig(), test::realRobot().model, {x, y});
 }
 
 TEST(BallClearance, TheGridBallsAtTwelveCentimetresAreInsideTheRightFoot) {

@@ -13,11 +13,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(KickConfig, TheShippedFileLoadsAndItsContourIsEquationEight) {
+TEST(KickConfig, TheShippedFileLoads) {
   const KickConfig c = loadKickConfig(fs::path(NAOKICK_CONFIG_DIR) / "kick.yaml");
   EXPECT_DOUBLE_EQ(c.ballRadiusM, 0.0325);
-  EXPECT_EQ(c.contourDegree, 4);
-  EXPECT_EQ(c.contourPointsInRightSoleM.size(), 29u);
   EXPECT_DOUBLE_EQ(c.contactHeightAboveSoleM, 0.0225);
   EXPECT_DOUBLE_EQ(c.startOffsetAlongKUpM.x(), -0.05);
   EXPECT_DOUBLE_EQ(c.endOffsetAlongKUpM.x(), 0.04);
@@ -29,13 +27,6 @@ TEST(KickConfig, TheShippedFileLoadsAndItsContourIsEquationEight) {
   EXPECT_GT(c.inclineS, 0.0);
   EXPECT_GT(c.tractionS, 0.0);
   EXPECT_GT(c.wrapUpS, 0.0);
-  // The points were written to 1e−10 m from (8): the fit gives (8) back.
-  const auto paper8 = [](double y) {
-    return -7523.85 * std::pow(y, 4) - 1504.76 * std::pow(y, 3) - 122.64 * y * y - 4.74 * y + 0.03;
-  };
-  for (double yR = -0.085; yR <= -0.015; yR += 0.001) {
-    EXPECT_NEAR(evaluateContour(c.contour, Side::Right, yR + 0.05).xSoleM, paper8(yR), 1e-9);
-  }
 }
 
 /// A copy of the config folder, with one thing broken in kick.yaml.
@@ -71,40 +62,9 @@ TEST_F(BrokenKickConfig, BallRadiusInMillimetres) {
   expectError("ball.radius_m", "outside");
 }
 
-TEST_F(BrokenKickConfig, FractionalDegree) {
-  replace("degree: 4", "degree: 4.5");
-  expectError("foot_contour.degree", "whole number");
-}
-
-TEST_F(BrokenKickConfig, DegreeTooHighForThePoints) {
-  replace("degree: 4", "degree: 8");
-  // 29 points still fix a degree-8 polynomial: this one loads.
-  EXPECT_EQ(error(), "no error");
-}
-
-TEST_F(BrokenKickConfig, PointWithOneNumber) {
-  replace("[0.0781870626, -0.0350]", "[0.0781870626]");
-  expectError("foot_contour.points_in_right_sole_m", "point 0 is not a pair");
-}
-
-TEST_F(BrokenKickConfig, PointNotANumber) {
-  replace("[0.0781870626, -0.0350]", "[tip, -0.0350]");
-  expectError("foot_contour.points_in_right_sole_m", "point 0 element 0 is not a number");
-}
-
-TEST_F(BrokenKickConfig, PointInMillimetres) {
-  replace("[0.0781870626, -0.0350]", "[78.1870626, -35.0]");
-  expectError("foot_contour.points_in_right_sole_m", "not in metres");
-}
-
-TEST_F(BrokenKickConfig, PointsNotAList) {
-  replace("  points_in_right_sole_m:\n", "  points_in_right_sole_m: 3\n  old_points:\n");
-  expectError("foot_contour.points_in_right_sole_m", "not a list");
-}
-
 TEST_F(BrokenKickConfig, MissingContactHeight) {
-  replace("contact_height_above_sole_m: 0.0225", "contact_height_m: 0.0225");
-  expectError("foot_contour.contact_height_above_sole_m", "missing");
+  replace("height_above_sole_m: 0.0225", "height_m: 0.0225");
+  expectError("contact.height_above_sole_m", "missing");
 }
 
 TEST_F(BrokenKickConfig, RetractionInFrontOfTheBall) {

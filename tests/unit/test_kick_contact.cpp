@@ -4,28 +4,25 @@
 #include <numbers>
 #include <vector>
 
-#include "naokick/kick/foot_contour.hpp"
+#include "kick_fixture.hpp"
+#include "naokick/kick/foot_contact.hpp"
 #include "naokick/kick/kick_config.hpp"
 #include "naokick/kick/kick_geometry.hpp"
-#include "naokick/motion/kinematics/rotation.hpp"
+#include "naokick/model/rotation.hpp"
 
 namespace naokick::kick {
 namespace {
 
-using motion::kinematics::rotationFromRpy;
-using motion::kinematics::rotX;
-using motion::kinematics::rotZ;
+using model::rotationFromRpy;
+using model::rotX;
+using model::rotZ;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kRightSoleYInRobot = -0.05;
 constexpr double kHeight = 0.0225;
 const Eigen::Matrix3d kFlat = Eigen::Matrix3d::Identity();
 
-const FootContour& shippedContour() {
-  static const KickConfig c =
-      loadKickConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "kick.yaml");
-  return c.contour;
-}
+const FootContour& shippedContour() { return test::footFront(); }
 
 double tableIITheta() { return kickAngleRad({0.15, -0.05, 0.0325}, {2.0, 0.6, 0.0325}); }
 
@@ -89,7 +86,7 @@ TEST(FootContact, WhereTwoPointsMatchTheInnerSideIsTaken) {
     const double y = -0.035 + 0.0025 * i;
     points.emplace_back(0.1 + 20.0 * y * y * y, y);
   }
-  const FootContourFit fit = fitFootContour(points, 3);
+  const model::FootContourFit fit = model::fitFootContour(points, 3);
   ASSERT_TRUE(fit.ok()) << fit.message;
   const double theta = -std::atan(0.05);  // f′ = −tan θ = 0.05 on the right foot
   const FootContact right =

@@ -13,22 +13,21 @@
 #include <string>
 #include <vector>
 
+#include "kick_fixture.hpp"
 #include "naokick/kick/whole_body_kick.hpp"
-#include "naokick/motion/kinematics/stand_posture.hpp"
+#include "naokick/model/stand_posture.hpp"
 
 namespace naokick::kick {
 namespace {
 
-const motion::MotionConfig& motionConfig() {
-  static const motion::MotionConfig c = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
-  return c;
-}
+/// The real robot, the stand and the speed fraction the module plans with.
+KickBody realBody() { return test::realKickBody(); }
 /// The model made exactly mirror-symmetric: nao_v6.yaml's head has its CoM 1.46 mm to the left
 /// (the only asymmetric link) and joints.yaml's leg limits differ by up to 0.01 rad between the
 /// legs, which makes the real robot's mirrored kicks differ slightly.
-const motion::MotionConfig& symmetricConfig() {
-  static const motion::MotionConfig c = [] {
-    motion::MotionConfig m = motion::loadMotionConfig(NAOKICK_CONFIG_DIR);
+const model::Robot& symmetricRobot() {
+  static const model::Robot robot = [] {
+    model::Robot m = test::realRobot();
     m.model.head.comM.y() = 0.0;
     m.model.neck.comM.y() = 0.0;
     m.model.torso.comM.y() = 0.0;
@@ -46,10 +45,13 @@ const motion::MotionConfig& symmetricConfig() {
     mirror(J::LKneePitch, J::RKneePitch, false);
     mirror(J::LAnklePitch, J::RAnklePitch, false);
     mirror(J::LAnkleRoll, J::RAnkleRoll, true);
-    m.stand.postureRad = motion::kinematics::standPosture(m.model, m.limits, m.stand.postureRad);
+    m.standRad = model::standPosture(m.model, m.limits, test::realConfig().stand.postureRad);
     return m;
   }();
-  return c;
+  return robot;
+}
+KickBody symmetricConfig() {
+  return {symmetricRobot(), symmetricRobot().standRad, test::realConfig().safety.speedFraction};
 }
 const KickConfig& kickConfig() {
   static const KickConfig c =
@@ -79,11 +81,11 @@ std::vector<Case> paperCases() {
 }
 
 KickPlanResult plan(const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
-                    const motion::MotionConfig& motion = motionConfig()) {
+                    const KickBody& body = realBody()) {
   const double r = kickConfig().ballRadiusM;
   const KickRequest q{Eigen::Vector3d(ball.x(), ball.y(), r),
                       Eigen::Vector3d(target.x(), target.y(), r)};
-  return planKick(motion, kickConfig(), q);
+  return planKick(body, kickConfig(), q);
 }
 
 std::string row(const std::string& name, const KickPlanResult& r, double ms) {
@@ -179,8 +181,8 @@ TEST(KickExperiments, MirroredRequestsGiveMirroredResultsOnASymmetricModel) {
     EXPECT_NEAR(right.suggestedOffsetM.x(), left.suggestedOffsetM.x(), 1e-9);
     EXPECT_NEAR(right.suggestedOffsetM.y(), -left.suggestedOffsetM.y(), 1e-9);
     if (right.ok() && left.ok()) {
-      const motion::JointTrajectory& tr = *right.kick.trajectory;
-      const motion::JointTrajectory& tl = *left.kick.trajectory;
+      const model::JointTrajectory& tr = *right.kick.trajectory;
+      const model::JointTrajectory& tl = *left.kick.trajectory;
       ASSERT_EQ(tr.size(), tl.size());
       // RKneePitch of the right kick is LKneePitch of the left one, at every tick.
       for (std::size_t i = 0; i < tr.size(); ++i) {

@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "naokick/kick/kick_geometry.hpp"
-#include "naokick/motion/kinematics/rotation.hpp"
+#include "naokick/model/rotation.hpp"
 
 namespace naokick::kick {
 namespace {
@@ -34,7 +34,7 @@ TEST(KickGeometry, ThetaIsThePapersFiveAndKeepsItsQuadrant) {
 TEST(KickGeometry, BallFrameIsRzAndKIsItsXAxis) {
   for (double theta : {-1.0, -0.3, 0.0, 0.4, 2.5}) {
     const Eigen::Matrix3d rB = ballFrameRotation(theta);
-    EXPECT_LT((rB - motion::kinematics::rotZ(theta)).norm(), 1e-15);
+    EXPECT_LT((rB - model::rotZ(theta)).norm(), 1e-15);
     EXPECT_LT((rB.col(0) - kickDirection(theta)).norm(), 1e-15);
     EXPECT_NEAR(kickDirection(theta).norm(), 1.0, 1e-15);
     const Eigen::Vector3d ball(0.1, 0.02, 0.0325);

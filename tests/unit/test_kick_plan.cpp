@@ -3,8 +3,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "kick_fixture.hpp"
 #include "naokick/kick/plan_geometry.hpp"
-#include "naokick/motion/kinematics/rotation.hpp"
+#include "naokick/model/rotation.hpp"
 
 namespace naokick::kick {
 namespace {
@@ -20,8 +21,8 @@ const KickConfig& config() {
 KickFreeParameters defaults() { return defaultFreeParameters(config(), kFeetApartM); }
 
 TEST(PlanKickGeometry, TableIIGivesTheNaivePlan) {
-  const KickGeometryResult r =
-      planKickGeometry(config(), {0.15, -0.05, 0.0325}, {2.0, 0.6, 0.0325}, defaults());
+  const KickGeometryResult r = planKickGeometry(test::footFront(), config(), {0.15, -0.05, 0.0325},
+                                                {2.0, 0.6, 0.0325}, defaults());
   ASSERT_TRUE(r.ok()) << r.message;
   const KickGeometryPlan& p = r.plan;
   EXPECT_EQ(p.kickingLeg, Side::Right);
@@ -50,8 +51,8 @@ TEST(PlanKickGeometry, TableIIGivesTheNaivePlan) {
 }
 
 TEST(PlanKickGeometry, TheSwingSoleStaysAboveTheGroundAndMeetsTheBallWithItsContour) {
-  const KickGeometryResult r =
-      planKickGeometry(config(), {0.15, -0.05, 0.0325}, {2.0, 0.6, 0.0325}, defaults());
+  const KickGeometryResult r = planKickGeometry(test::footFront(), config(), {0.15, -0.05, 0.0325},
+                                                {2.0, 0.6, 0.0325}, defaults());
   ASSERT_TRUE(r.ok()) << r.message;
   const KickGeometryPlan& p = r.plan;
   double lowest = 1.0;
@@ -64,10 +65,10 @@ TEST(PlanKickGeometry, TheSwingSoleStaysAboveTheGroundAndMeetsTheBallWithItsCont
 }
 
 TEST(PlanKickGeometry, BallOnTheLeftIsTheMirrorImage) {
-  const KickGeometryResult right =
-      planKickGeometry(config(), {0.15, -0.05, 0.0325}, {2.0, 0.6, 0.0325}, defaults());
-  const KickGeometryResult left =
-      planKickGeometry(config(), {0.15, 0.05, 0.0325}, {2.0, -0.6, 0.0325}, defaults());
+  const KickGeometryResult right = planKickGeometry(
+      test::footFront(), config(), {0.15, -0.05, 0.0325}, {2.0, 0.6, 0.0325}, defaults());
+  const KickGeometryResult left = planKickGeometry(
+      test::footFront(), config(), {0.15, 0.05, 0.0325}, {2.0, -0.6, 0.0325}, defaults());
   ASSERT_TRUE(right.ok() && left.ok()) << right.message << left.message;
   EXPECT_EQ(left.plan.kickingLeg, Side::Left);
   EXPECT_NEAR(left.plan.thetaRad, -right.plan.thetaRad, 1e-15);
@@ -85,11 +86,13 @@ TEST(PlanKickGeometry, BallOnTheLeftIsTheMirrorImage) {
 
 TEST(PlanKickGeometry, AtAGoalTheRightLegAimsInsideTheLeftPost) {
   const GoalPostsInRobot goal{{4.5, 0.75}, {4.5, -0.75}};
-  const KickGeometryResult r = planKickAtGoal(config(), {0.15, -0.05, 0.0325}, goal, defaults());
+  const KickGeometryResult r =
+      planKickAtGoal(test::footFront(), config(), {0.15, -0.05, 0.0325}, goal, defaults());
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(r.plan.kickingLeg, Side::Right);
   EXPECT_NEAR(r.plan.thetaRad, std::atan2(0.375 + 0.05, 4.5 - 0.15), 1e-12);
-  const KickGeometryResult l = planKickAtGoal(config(), {0.15, 0.02, 0.0325}, goal, defaults());
+  const KickGeometryResult l =
+      planKickAtGoal(test::footFront(), config(), {0.15, 0.02, 0.0325}, goal, defaults());
   ASSERT_TRUE(l.ok()) << l.message;
   EXPECT_EQ(l.plan.kickingLeg, Side::Left);
   EXPECT_NEAR(l.plan.thetaRad, std::atan2(-0.375 - 0.02, 4.5 - 0.15), 1e-12);
@@ -97,11 +100,11 @@ TEST(PlanKickGeometry, AtAGoalTheRightLegAimsInsideTheLeftPost) {
 
 TEST(PlanKickGeometry, FreeParametersAreUsed) {
   KickFreeParameters free = defaults();
-  free.swingSoleRotationInRobot = motion::kinematics::rotX(0.2);
+  free.swingSoleRotationInRobot = model::rotX(0.2);
   free.startOffsetAlongKUpM = {-0.03, 0.04};
   free.toContactS = 0.2;
-  const KickGeometryResult r =
-      planKickGeometry(config(), {0.15, -0.05, 0.0325}, {2.0, 0.6, 0.0325}, free);
+  const KickGeometryResult r = planKickGeometry(test::footFront(), config(), {0.15, -0.05, 0.0325},
+                                                {2.0, 0.6, 0.0325}, free);
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_NEAR(r.plan.footContact.slope, -std::tan(r.plan.thetaRad) / std::cos(0.2), 1e-9);
   EXPECT_GT(r.plan.footContact.normalToKickRad, 0.01);
@@ -125,23 +128,23 @@ TEST(PlanKickGeometry, FailuresHaveReasonsAndNoNaN) {
     EXPECT_TRUE(r.plan.segments.q1.allFinite());
   };
   // Nearly sideways: no point of the right foot's front faces along K.
-  const KickGeometryResult side =
-      planKickGeometry(config(), {0.15, -0.05, 0.0325}, {0.2, 1.5, 0.0}, defaults());
+  const KickGeometryResult side = planKickGeometry(
+      test::footFront(), config(), {0.15, -0.05, 0.0325}, {0.2, 1.5, 0.0}, defaults());
   EXPECT_EQ(side.reason, PlanReason::ContactUnreachable);
   EXPECT_NE(side.message.find("right foot"), std::string::npos) << side.message;
   expectClean(side);
-  const KickGeometryResult here =
-      planKickGeometry(config(), {0.15, -0.05, 0.0325}, {0.1502, -0.05, 0.0}, defaults());
+  const KickGeometryResult here = planKickGeometry(
+      test::footFront(), config(), {0.15, -0.05, 0.0325}, {0.1502, -0.05, 0.0}, defaults());
   EXPECT_EQ(here.reason, PlanReason::TargetAtBall);
   expectClean(here);
-  const KickGeometryResult nan =
-      planKickGeometry(config(), {std::nan(""), -0.05, 0.0325}, {2.0, 0.6, 0.0}, defaults());
+  const KickGeometryResult nan = planKickGeometry(
+      test::footFront(), config(), {std::nan(""), -0.05, 0.0325}, {2.0, 0.6, 0.0}, defaults());
   EXPECT_EQ(nan.reason, PlanReason::InvalidInput);
   expectClean(nan);
   KickFreeParameters noTime = defaults();
   noTime.afterContactS = 0.0;
-  const KickGeometryResult timing =
-      planKickGeometry(config(), KickRequest{{0.15, -0.05, 0.0325}, {2.0, 0.6, 0.0}}, noTime);
+  const KickGeometryResult timing = planKickGeometry(
+      test::footFront(), config(), KickRequest{{0.15, -0.05, 0.0325}, {2.0, 0.6, 0.0}}, noTime);
   EXPECT_EQ(timing.reason, PlanReason::BadSegments);
   expectClean(timing);
   EXPECT_EQ(reasonName(PlanReason::ContactUnreachable), "contact-unreachable");

@@ -17,11 +17,11 @@ namespace {
 
 using Eigen::Vector3d;
 
-const motion::MotionConfig& motionConfig() { return test::realConfig(); }
+KickBody body() { return test::realKickBody(); }
 using test::kickConfig;
 KickPlanResult planTableII(double dxM, double dyM) {
   const double r = kickConfig().ballRadiusM;
-  return planKick(motionConfig(), kickConfig(),
+  return planKick(body(), kickConfig(),
                   {Vector3d(0.15 + dxM, -0.05 + dyM, r), Vector3d(2.0, 0.6, r)});
 }
 

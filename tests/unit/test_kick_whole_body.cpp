@@ -11,27 +11,27 @@
 #include "motion_fixture.hpp"
 #include "naokick/kick/sole_clearance.hpp"
 #include "naokick/kick/whole_body_kick.hpp"
-#include "naokick/motion/kinematics/center_of_mass.hpp"
-#include "naokick/motion/kinematics/forward_kinematics.hpp"
-#include "naokick/motion/kinematics/rotation.hpp"
-#include "naokick/motion/kinematics/support_polygon.hpp"
+#include "naokick/model/center_of_mass.hpp"
+#include "naokick/model/forward_kinematics.hpp"
+#include "naokick/model/rotation.hpp"
+#include "naokick/model/support_polygon.hpp"
 
 namespace naokick::kick {
 namespace {
 
-namespace kin = motion::kinematics;
+namespace kin = model;
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
 const motion::MotionConfig& motionConfig() { return test::realConfig(); }
+KickBody body() { return test::realKickBody(); }
 using test::kickConfig;
 KickRequest request(double bx, double by, double tx, double ty) {
   const double r = kickConfig().ballRadiusM;
   return {Vector3d(bx, by, r), Vector3d(tx, ty, r)};
 }
 const KickPlanResult& tableII() {
-  static const KickPlanResult r =
-      planKick(motionConfig(), kickConfig(), request(0.15, -0.05, 2.0, 0.6));
+  static const KickPlanResult r = planKick(body(), kickConfig(), request(0.15, -0.05, 2.0, 0.6));
   return r;
 }
 
@@ -49,7 +49,7 @@ TEST(WholeBodyKick, TableIIIsExecutedWithItsRequirementsMet) {
   // The search keeps the kick as strong as the config's via points make it.
   KickShape nominal = defaultShape(kickConfig());
   const KickPlanResult flat =
-      evaluateKick(motionConfig(), kickConfig(), request(0.15, -0.05, 2.0, 0.6), nominal, 3);
+      evaluateKick(body(), kickConfig(), request(0.15, -0.05, 2.0, 0.6), nominal, 3);
   EXPECT_GE(r.kick.geometry.contactSpeedMps, flat.kick.geometry.contactSpeedMps - 0.0051);
 }
 
@@ -57,7 +57,7 @@ TEST(WholeBodyKick, TableIITrajectoryStartsAndEndsOnTheStandAndStaysInsideLimits
   const KickPlanResult& r = tableII();
   ASSERT_TRUE(r.ok()) << r.message;
   ASSERT_NE(r.kick.trajectory, nullptr);
-  const motion::JointTrajectory& t = *r.kick.trajectory;
+  const model::JointTrajectory& t = *r.kick.trajectory;
   const motion::MotionConfig& mc = motionConfig();
   ASSERT_EQ(t.size(), r.kick.diagnostics.ticks);
   ASSERT_GT(t.size(), 100U);
@@ -69,13 +69,13 @@ TEST(WholeBodyKick, TableIITrajectoryStartsAndEndsOnTheStandAndStaysInsideLimits
   }
   for (std::size_t i = 0; i < t.size(); ++i) {
     for (std::size_t j = 0; j < lola::kJointCount; ++j) {
-      const auto& l = mc.limits[j];
+      const auto& l = test::realRobot().limits[j];
       ASSERT_GE(t[i][j], l.minRad)
           << "tick " << i << " " << lola::name(static_cast<lola::Joint>(j));
       ASSERT_LE(t[i][j], l.maxRad)
           << "tick " << i << " " << lola::name(static_cast<lola::Joint>(j));
       if (i > 0) {
-        const double allowed = mc.safety.speedFraction * l.speedRadPerS * motion::kCycleS;
+        const double allowed = l.maxStepRad(mc.safety.speedFraction);
         ASSERT_LE(std::abs(t[i][j] - t[i - 1][j]), allowed * (1.0 + 1e-12))
             << "tick " << i << " " << lola::name(static_cast<lola::Joint>(j));
       }
@@ -88,8 +88,8 @@ TEST(WholeBodyKick, TableIITrajectoryStartsAndEndsOnTheStandAndStaysInsideLimits
 TEST(WholeBodyKick, TableIIMeetsItsRequirementsByForwardKinematicsOfTheJoints) {
   const KickPlanResult& r = tableII();
   ASSERT_TRUE(r.ok()) << r.message;
-  const motion::JointTrajectory& t = *r.kick.trajectory;
-  const kin::RobotModel& m = motionConfig().model;
+  const model::JointTrajectory& t = *r.kick.trajectory;
+  const kin::RobotModel& m = test::realRobot().model;
   const Side support = r.kick.supportLeg;
   const Side swing = kin::otherSide(support);
   const KickDiagnostics& d = r.kick.diagnostics;
@@ -97,7 +97,7 @@ TEST(WholeBodyKick, TableIIMeetsItsRequirementsByForwardKinematicsOfTheJoints) {
   const auto ret = d.phaseStart[static_cast<std::size_t>(Phase::Return)];
   ASSERT_LT(traction, d.contactTick);
   ASSERT_LT(d.contactTick, ret);
-  const motion::JointAngles& stand = motionConfig().stand.postureRad;
+  const model::JointAngles& stand = motionConfig().stand.postureRad;
   const Isometry3d supportInRobot = kin::robotFrameInTorso(m, stand).inverse(Eigen::Isometry) *
                                     kin::soleInTorso(m, support, kin::legAngles(stand, support));
   double minCom = 1.0, minGap = 1.0, minGround = 1.0;
@@ -131,8 +131,8 @@ TEST(WholeBodyKick, TableIIMeetsItsRequirementsByForwardKinematicsOfTheJoints) {
 
 /// The kicking sole's yaw against the support sole's, by FK of the commanded joints.
 double swingYawInSupport(const WholeBodyKick& kick, std::size_t tick) {
-  const motion::JointAngles& q = (*kick.trajectory)[tick];
-  const kin::RobotModel& m = motionConfig().model;
+  const model::JointAngles& q = (*kick.trajectory)[tick];
+  const kin::RobotModel& m = test::realRobot().model;
   const Side swing = kin::otherSide(kick.supportLeg);
   const Isometry3d support =
       kin::soleInTorso(m, kick.supportLeg, kin::legAngles(q, kick.supportLeg));
@@ -146,7 +146,7 @@ double swingYawInSupport(const WholeBodyKick& kick, std::size_t tick) {
 // up to contact, and the diagnostics report it as the joints give it.
 TEST(WholeBodyKick, TheKickingSolesYawDriftToContactIsReportedAndKeptSmall) {
   for (const auto& [tx, ty] : {std::pair{2.0, 0.6}, std::pair{1.7, 0.45}}) {
-    const KickPlanResult r = planKick(motionConfig(), kickConfig(), request(0.15, -0.05, tx, ty));
+    const KickPlanResult r = planKick(body(), kickConfig(), request(0.15, -0.05, tx, ty));
     ASSERT_TRUE(r.ok()) << refusalName(r.reason) << ": " << r.message;
     const KickDiagnostics& d = r.kick.diagnostics;
     double low = 1e9, high = -1e9;
@@ -177,10 +177,9 @@ TEST(WholeBodyKick, TheSearchPrefersLessYawDriftThanTheShapeItChoseWithout) {
   before.swingRollRad = 0.15;
   before.swingPitchRad = -0.04;
   const KickPlanResult old =
-      evaluateKick(motionConfig(), kickConfig(), request(0.15, -0.05, 1.7, 0.45), before, 1);
+      evaluateKick(body(), kickConfig(), request(0.15, -0.05, 1.7, 0.45), before, 1);
   ASSERT_TRUE(old.ok()) << refusalName(old.reason) << ": " << old.message;
-  const KickPlanResult now =
-      planKick(motionConfig(), kickConfig(), request(0.15, -0.05, 1.7, 0.45));
+  const KickPlanResult now = planKick(body(), kickConfig(), request(0.15, -0.05, 1.7, 0.45));
   ASSERT_TRUE(now.ok());
   std::printf("drift before %.3f deg, now %.3f deg\n",
               old.kick.diagnostics.swingYawDriftRad * 180.0 / std::numbers::pi,
@@ -191,7 +190,7 @@ TEST(WholeBodyKick, TheSearchPrefersLessYawDriftThanTheShapeItChoseWithout) {
 TEST(WholeBodyKick, ABallFarAwayIsRefusedAsUnreachableWithAStepSuggested) {
   // Table II moved 0.4 m forward: the ball out of reach, θ the same (19.4°).
   const KickRequest far = request(0.55, -0.05, 2.4, 0.6);
-  const KickPlanResult r = planKick(motionConfig(), kickConfig(), far);
+  const KickPlanResult r = planKick(body(), kickConfig(), far);
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.reason, KickRefusal::Unreachable) << r.message;
   EXPECT_FALSE(r.message.empty());
@@ -202,12 +201,12 @@ TEST(WholeBodyKick, ABallFarAwayIsRefusedAsUnreachableWithAStepSuggested) {
   KickRequest there = far;
   there.ballInRobotM.head<2>() -= r.suggestedOffsetM;
   there.targetInRobotM.head<2>() -= r.suggestedOffsetM;
-  EXPECT_TRUE(planKick(motionConfig(), kickConfig(), there).ok());
+  EXPECT_TRUE(planKick(body(), kickConfig(), there).ok());
 }
 
 // The paper's grid ball (0.12, −0.05) lies 14 mm inside the standing right foot's front.
 TEST(WholeBodyKick, ABallInsideAStandingFootIsRefusedByName) {
-  const KickPlanResult r = planKick(motionConfig(), kickConfig(), request(0.12, -0.05, 1.7, 0.55));
+  const KickPlanResult r = planKick(body(), kickConfig(), request(0.12, -0.05, 1.7, 0.55));
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.reason, KickRefusal::BallInFoot);
   EXPECT_EQ(refusalName(r.reason), "ball-in-foot");
@@ -218,8 +217,7 @@ TEST(WholeBodyKick, ABallInsideAStandingFootIsRefusedByName) {
 }
 
 TEST(WholeBodyKick, ATargetAtTheBallIsRefusedAsGeometry) {
-  const KickPlanResult r =
-      planKick(motionConfig(), kickConfig(), request(0.15, -0.05, 0.15, -0.05));
+  const KickPlanResult r = planKick(body(), kickConfig(), request(0.15, -0.05, 0.15, -0.05));
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.reason, KickRefusal::Geometry);
   EXPECT_FALSE(r.message.empty());
@@ -235,8 +233,8 @@ TEST(WholeBodyKick, AnUnreachableShapeScoresByHowFarItMisses) {
   KickShape b = a;
   b.hipDropM = -0.05;
   const KickRequest q = request(0.15, -0.05, 2.0, 0.6);
-  const KickPlanResult ra = evaluateKick(motionConfig(), kickConfig(), q, a, 3);
-  const KickPlanResult rb = evaluateKick(motionConfig(), kickConfig(), q, b, 3);
+  const KickPlanResult ra = evaluateKick(body(), kickConfig(), q, a, 3);
+  const KickPlanResult rb = evaluateKick(body(), kickConfig(), q, b, 3);
   ASSERT_EQ(ra.reason, KickRefusal::Unreachable) << ra.message;
   ASSERT_EQ(rb.reason, KickRefusal::Unreachable) << rb.message;
   EXPECT_GT(ra.kick.diagnostics.worstMissM, 0.0);

@@ -5,12 +5,12 @@
 #include <cmath>
 
 #include "naokick/kick/sole_clearance.hpp"
-#include "naokick/motion/kinematics/rotation.hpp"
+#include "naokick/model/rotation.hpp"
 
 namespace naokick::kick {
 namespace {
 
-namespace kin = motion::kinematics;
+namespace kin = model;
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 

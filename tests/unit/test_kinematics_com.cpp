@@ -5,12 +5,12 @@
 #include <iostream>
 #include <numbers>
 
-#include "naokick/motion/kinematics/center_of_mass.hpp"
-#include "naokick/motion/kinematics/stand_posture.hpp"
-#include "naokick/motion/kinematics/support_polygon.hpp"
+#include "naokick/model/center_of_mass.hpp"
+#include "naokick/model/stand_posture.hpp"
+#include "naokick/model/support_polygon.hpp"
 #include "test_kinematics_common.hpp"
 
-namespace naokick::motion::kinematics {
+namespace naokick::model {
 namespace {
 
 using test::limits;
@@ -118,4 +118,4 @@ TEST(StandPosture, CoMIsOverTheCentreOfTheFeet) {
 }
 
 }  // namespace
-}  // namespace naokick::motion::kinematics
+}  // namespace naokick::model

@@ -3,11 +3,11 @@
 
 #include <random>
 
-#include "naokick/config/joint_limits.hpp"
-#include "naokick/motion/kinematics/forward_kinematics.hpp"
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/model/forward_kinematics.hpp"
+#include "naokick/model/joint_limits.hpp"
+#include "naokick/model/robot_model.hpp"
 
-namespace naokick::motion::kinematics::test {
+namespace naokick::model::test {
 
 inline const RobotModel& model() {
   static const RobotModel m =
@@ -15,9 +15,9 @@ inline const RobotModel& model() {
   return m;
 }
 
-inline const config::JointLimits& limits() {
-  static const config::JointLimits l =
-      config::loadJointLimits(std::filesystem::path(NAOKICK_CONFIG_DIR) / "joints.yaml");
+inline const model::JointLimits& limits() {
+  static const model::JointLimits l =
+      model::loadJointLimits(std::filesystem::path(NAOKICK_CONFIG_DIR) / "joints.yaml");
   return l;
 }
 
@@ -25,7 +25,7 @@ inline const config::JointLimits& limits() {
 inline LegAngles randomLeg(std::mt19937_64& rng, Side side) {
   LegAngles q{};
   for (std::size_t i = 0; i < kLegJointCount; ++i) {
-    const config::JointLimit& l = limits()[lolaJoint(side, static_cast<LegJoint>(i))];
+    const model::JointLimit& l = limits()[lolaJoint(side, static_cast<LegJoint>(i))];
     q[i] = std::uniform_real_distribution<double>(l.minRad, l.maxRad)(rng);
   }
   return q;
@@ -38,4 +38,4 @@ inline LegAngles mirrored(LegAngles q) {
   return q;
 }
 
-}  // namespace naokick::motion::kinematics::test
+}  // namespace naokick::model::test

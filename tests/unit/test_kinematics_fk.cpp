@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "naokick/motion/kinematics/rotation.hpp"
+#include "naokick/model/rotation.hpp"
 #include "test_kinematics_common.hpp"
 
-namespace naokick::motion::kinematics {
+namespace naokick::model {
 namespace {
 
 using test::model;
@@ -155,4 +155,4 @@ TEST(Rotation, RpyRoundTrip) {
 }
 
 }  // namespace
-}  // namespace naokick::motion::kinematics
+}  // namespace naokick::model

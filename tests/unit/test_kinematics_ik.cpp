@@ -8,11 +8,11 @@
 #include <iostream>
 #include <numbers>
 
-#include "naokick/motion/kinematics/leg_ik.hpp"
-#include "naokick/motion/kinematics/rotation.hpp"
+#include "naokick/model/leg_ik.hpp"
+#include "naokick/model/rotation.hpp"
 #include "test_kinematics_common.hpp"
 
-namespace naokick::motion::kinematics {
+namespace naokick::model {
 namespace {
 
 using test::limits;
@@ -243,4 +243,4 @@ TEST(LegIk, RandomTargetsNeverGiveNaNOrBrokenLimitsAndReachableMeansMet) {
 }
 
 }  // namespace
-}  // namespace naokick::motion::kinematics
+}  // namespace naokick::model

@@ -9,7 +9,7 @@
 #include "temp_config_dir.hpp"
 #include "test_kinematics_common.hpp"
 
-namespace naokick::motion::kinematics {
+namespace naokick::model {
 namespace {
 
 TEST(RobotModel, TheShippedModelLoads) {
@@ -38,7 +38,7 @@ class BrokenModel : public ::testing::Test {
     }
     return "no error";
   }
-  naokick::test::TempConfigDir dir;  // not kinematics::test
+  naokick::test::TempConfigDir dir;  // not model::test
 };
 
 TEST_F(BrokenModel, MissingFieldIsNamed) {
@@ -82,4 +82,4 @@ TEST_F(BrokenModel, MissingFileIsNamed) {
 }
 
 }  // namespace
-}  // namespace naokick::motion::kinematics
+}  // namespace naokick::model

@@ -5,8 +5,8 @@
 
 #include "motion_fixture.hpp"
 #include "naokick/config/config_error.hpp"
-#include "naokick/motion/kinematics/center_of_mass.hpp"
-#include "naokick/motion/kinematics/stand_posture.hpp"
+#include "naokick/model/center_of_mass.hpp"
+#include "naokick/model/stand_posture.hpp"
 #include "temp_config_dir.hpp"
 
 namespace naokick::motion {
@@ -19,7 +19,8 @@ class BrokenConfig : public ::testing::Test {
  protected:
   std::string error() {
     try {
-      loadMotionConfig(dir.path());
+      const model::Robot robot = model::loadRobot(dir.path());
+      (void)loadMotionConfig(robot, dir.path());
     } catch (const config::ConfigError& e) {
       return e.what();
     }
@@ -30,9 +31,10 @@ class BrokenConfig : public ::testing::Test {
 
 TEST(MotionConfig, TheShippedConfigLoadsAndTheStandLegsComeFromTheIK) {
   const MotionConfig& c = test::realConfig();
-  EXPECT_DOUBLE_EQ(c.limits[lola::Joint::RAnkleRoll].maxRad, 0.3979);
+  const model::Robot& robot = test::realRobot();
+  EXPECT_DOUBLE_EQ(robot.limits[lola::Joint::RAnkleRoll].maxRad, 0.3979);
   EXPECT_DOUBLE_EQ(c.stand.stiffness[lola::Joint::RHipPitch], 0.8);
-  EXPECT_DOUBLE_EQ(c.stand.postureRad[lola::Joint::LShoulderPitch], 1.50);  // from motion.yaml
+  EXPECT_DOUBLE_EQ(c.stand.postureRad[lola::Joint::LShoulderPitch], 1.50);  // nao_v6.yaml
   // The legs: bent knees (hips at 0.22 m), mirror-symmetric, soles flat.
   EXPECT_GT(c.stand.postureRad[lola::Joint::LKneePitch], 0.5);
   EXPECT_NEAR(c.stand.postureRad[lola::Joint::LKneePitch],
@@ -40,10 +42,10 @@ TEST(MotionConfig, TheShippedConfigLoadsAndTheStandLegsComeFromTheIK) {
   EXPECT_NEAR(c.stand.postureRad[lola::Joint::LHipRoll], -c.stand.postureRad[lola::Joint::RHipRoll],
               1e-9);
   // With these arms, the whole-body CoM stands over the centre of the feet (issue 3: ≤ 5 mm).
-  const Eigen::Vector3d com = kinematics::comInRobotFrame(c.model, c.stand.postureRad);
-  const Eigen::Vector2d feetCentre(c.model.sole.centreInSoleM(kinematics::Side::Left).x(), 0.0);
+  const Eigen::Vector3d com = model::comInRobotFrame(robot.model, c.stand.postureRad);
+  const Eigen::Vector2d feetCentre(robot.model.sole.centreInSoleM(model::Side::Left).x(), 0.0);
   EXPECT_LT((com.head<2>() - feetCentre).norm(), 0.005) << com.transpose();
-  const auto expected = kinematics::standPosture(c.model, c.limits, c.stand.postureRad);
+  const auto expected = model::standPosture(robot.model, robot.limits, c.stand.postureRad);
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     EXPECT_NEAR(c.stand.postureRad[i], expected[i], 1e-12) << lola::kJointNames[i];
   }
@@ -55,7 +57,7 @@ TEST_F(BrokenConfig, MissingJointIsNamed) {
 }
 
 TEST_F(BrokenConfig, PostureOutsideTheLimitsIsNamed) {
-  dir.replace("motion.yaml", "LShoulderRoll: 0.15", "LShoulderRoll: 2.5");
+  dir.replace("nao_v6.yaml", "LShoulderRoll: 0.15", "LShoulderRoll: 2.5");
   const std::string e = error();
   EXPECT_NE(e.find("stand.upper_body_rad"), std::string::npos) << e;
   EXPECT_NE(e.find("LShoulderRoll = 2.5"), std::string::npos) << e;
@@ -63,10 +65,10 @@ TEST_F(BrokenConfig, PostureOutsideTheLimitsIsNamed) {
 
 TEST_F(BrokenConfig, LegJointsInTheStandAreRefusedAndAnUnreachableStandIsNamed) {
   dir.replace(
-      "motion.yaml", "    HeadYaw: 0.0\n    HeadPitch: 0.0\n    LShoulderPitch: 1.50",
+      "nao_v6.yaml", "    HeadYaw: 0.0\n    HeadPitch: 0.0\n    LShoulderPitch: 1.50",
       "    HeadYaw: 0.0\n    HeadPitch: 0.0\n    LKneePitch: 1.0\n    LShoulderPitch: 1.50");
   EXPECT_NE(error().find("LKneePitch is a leg joint"), std::string::npos) << error();
-  dir.restore("motion.yaml");
+  dir.restore("nao_v6.yaml");
   dir.replace("nao_v6.yaml", "hip_height_m: 0.220", "hip_height_m: 0.300");
   EXPECT_NE(error().find("stand.hip_height_m: 0.3 is outside"), std::string::npos) << error();
 }
@@ -89,31 +91,8 @@ TEST_F(BrokenConfig, TooFastStiffnessRampIsRefused) {
   EXPECT_NE(error().find("faster than safety.stiffness_rate_per_s"), std::string::npos) << error();
 }
 
-TEST_F(BrokenConfig, RealtimeSectionIsReadAndChecked) {
-  const MotionConfig ok = loadMotionConfig(dir.path());
-  EXPECT_EQ(ok.realtime.motionPriority, 40);
-  EXPECT_EQ(ok.realtime.visionPriority, 20);
-  EXPECT_EQ(ok.realtime.motionCpu, -1);
-  EXPECT_TRUE(ok.realtime.lockMemory);
-  EXPECT_EQ(ok.realtime.prefaultStackKib, 256);
-  EXPECT_EQ(ok.realtime.overrunBudgetUs, 1000);
-
-  dir.replace("motion.yaml", "vision_priority: 20", "vision_priority: 40");
-  EXPECT_NE(error().find("realtime.vision_priority: 40 must be below motion_priority 40"),
-            std::string::npos)
-      << error();
-  dir.restore("motion.yaml");
-  dir.replace("motion.yaml", "lock_memory: true", "lock_memory: maybe");
-  EXPECT_NE(error().find("realtime.lock_memory: 'maybe' is not true or false"), std::string::npos)
-      << error();
-  dir.restore("motion.yaml");
-  dir.replace("motion.yaml", "motion_priority: 40", "motion_priority: 120");
-  EXPECT_NE(error().find("realtime.motion_priority: 120 is outside [0, 99]"), std::string::npos)
-      << error();
-}
-
 TEST_F(BrokenConfig, SagSectionIsReadAndChecked) {
-  const MotionConfig ok = loadMotionConfig(dir.path());
+  const MotionConfig ok = loadMotionConfig(test::realRobot(), dir.path());
   EXPECT_TRUE(ok.sag.enabled);
   EXPECT_EQ(ok.sag.latencyFrames, 3);
   EXPECT_TRUE(ok.sag.joints[0]);   // HipRoll

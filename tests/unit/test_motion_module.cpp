@@ -12,6 +12,7 @@ namespace {
 
 using lola::Joint;
 using test::realConfig;
+using test::realRobot;
 
 /// A perfect body: measured = commanded, one frame late.
 struct Body {
@@ -34,7 +35,7 @@ int runUntil(MotionModule& m, Body& body, State s, int maxTicks, Requests req = 
 }
 
 TEST(MotionModule, StaysLimpUntilAskedThenStandsAndSitsOnChestPresses) {
-  MotionModule m(realConfig());
+  MotionModule m(realRobot(), realConfig());
   Body body;
   for (int n = 0; n < 100; ++n) {
     const auto& cmd = m.tick(body.frame, {});
@@ -69,7 +70,7 @@ TEST(MotionModule, StaysLimpUntilAskedThenStandsAndSitsOnChestPresses) {
 
 TEST(MotionModule, StopWhileStandingSitsDownFirstAndStopWhileLimpEndsAtOnce) {
   {
-    MotionModule m(realConfig());
+    MotionModule m(realRobot(), realConfig());
     Body body;
     ASSERT_GT(runUntil(m, body, State::Standing, 2000, {.stand = true, .stop = false}), 0);
     body.follow(m.tick(body.frame, {.stand = true, .stop = true}));
@@ -78,7 +79,7 @@ TEST(MotionModule, StopWhileStandingSitsDownFirstAndStopWhileLimpEndsAtOnce) {
         << "sitting down takes seconds, not a tick";
   }
   {
-    MotionModule m(realConfig());
+    MotionModule m(realRobot(), realConfig());
     Body body;
     m.tick(body.frame, {.stand = false, .stop = true});
     EXPECT_TRUE(m.finished());
@@ -87,7 +88,7 @@ TEST(MotionModule, StopWhileStandingSitsDownFirstAndStopWhileLimpEndsAtOnce) {
 
 TEST(MotionModule, StandUpKeepsStiffnessUnderItsRampAndJointsUnderTheirSpeed) {
   const auto& cfg = realConfig();
-  MotionModule m(cfg);
+  MotionModule m(realRobot(), cfg);
   Body body;
   lola::ActuatorFrame prev = m.tick(body.frame, {});
   body.follow(prev);
@@ -100,7 +101,7 @@ TEST(MotionModule, StandUpKeepsStiffnessUnderItsRampAndJointsUnderTheirSpeed) {
                 cfg.stand.stiffness[i] * std::min(1.0, t / cfg.stand.stiffnessRampS) + 1e-5)
           << lola::kJointNames[i] << " at t = " << t;
       ASSERT_LE(std::abs(cmd.position[i] - prev.position[i]),
-                cfg.limits[i].speedRadPerS * cfg.safety.speedFraction * kCycleS + 1e-5);
+                realRobot().limits[i].maxStepRad(cfg.safety.speedFraction) + 1e-5);
     }
     prev = cmd;
     body.follow(cmd);
@@ -111,7 +112,7 @@ TEST(MotionModule, StandUpKeepsStiffnessUnderItsRampAndJointsUnderTheirSpeed) {
 
 TEST(MotionModule, ReconnectRestartsFromTheMeasuredPoseWithoutAJump) {
   const auto& cfg = realConfig();
-  MotionModule m(cfg);
+  MotionModule m(realRobot(), cfg);
   Body body;
   ASSERT_GT(runUntil(m, body, State::Standing, 2000, {.stand = true, .stop = false}), 0);
   // LoLA restarts: the robot collapsed to the sitting pose and is limp.
@@ -121,7 +122,7 @@ TEST(MotionModule, ReconnectRestartsFromTheMeasuredPoseWithoutAJump) {
   EXPECT_EQ(m.state(), State::StandingUp);
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     EXPECT_LE(std::abs(cmd.position[i] - fresh.frame.position[i]),
-              cfg.limits[i].speedRadPerS * cfg.safety.speedFraction * kCycleS + 1e-5)
+              realRobot().limits[i].maxStepRad(cfg.safety.speedFraction) + 1e-5)
         << lola::kJointNames[i];
     EXPECT_LE(cmd.stiffness[i], cfg.safety.stiffnessRatePerS * kCycleS + 1e-6);
   }
@@ -129,7 +130,7 @@ TEST(MotionModule, ReconnectRestartsFromTheMeasuredPoseWithoutAJump) {
 
 TEST(MotionModule, FaultyFramesHoldThenSitDown) {
   const auto& cfg = realConfig();
-  MotionModule m(cfg);
+  MotionModule m(realRobot(), cfg);
   Body body;
   ASSERT_GT(runUntil(m, body, State::Standing, 2000, {.stand = true, .stop = false}), 0);
   const lola::ActuatorFrame before = m.lastCommand();
@@ -160,7 +161,7 @@ std::unique_ptr<JointTrajectory> kneeDip(const MotionConfig& cfg, std::size_t ti
 
 TEST(MotionModule, PlaysATrajectoryOnceFromStandingAndReturnsToStanding) {
   const auto& cfg = realConfig();
-  MotionModule m(cfg);
+  MotionModule m(realRobot(), cfg);
   Body body;
   const auto dip = kneeDip(cfg, 200);
   ASSERT_TRUE(m.joinsStand(*dip));
@@ -186,7 +187,7 @@ TEST(MotionModule, PlaysATrajectoryOnceFromStandingAndReturnsToStanding) {
 
 TEST(MotionModule, ATrajectoryIsNotPlayedWhileStandingUpAndAPressStopsIt) {
   const auto& cfg = realConfig();
-  MotionModule m(cfg);
+  MotionModule m(realRobot(), cfg);
   Body body;
   const auto dip = kneeDip(cfg, 300);
   Requests req{.stand = true, .stop = false, .play = dip.get()};

@@ -31,7 +31,7 @@ TEST(NoAllocation, TheCounterSeesAllocations) {
 
 TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
   const auto& cfg = test::realConfig();
-  motion::MotionModule module(cfg);
+  motion::MotionModule module(test::realRobot(), cfg);
   lola::FrameDecoder decoder;
   lola::FrameReader reader;
   lola::FrameBuffer sensorBytes;
@@ -43,11 +43,11 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
   // A planned trajectory (a knee dip) to play once standing: the kick's path through the tick,
   // its middle in single support so that the balance and the sag compensation run too (the
   // gyro below is live).
-  auto dip = std::make_unique<motion::JointTrajectory>();
+  auto dip = std::make_unique<model::JointTrajectory>();
   for (int k = 0; k < 300; ++k) {
-    motion::JointAngles q = cfg.stand.postureRad;
+    model::JointAngles q = cfg.stand.postureRad;
     q[lola::Joint::RKneePitch] += 0.1 * std::sin(std::numbers::pi * k / 299.0);
-    dip->push(q, k >= 50 && k < 250 ? motion::Support::Left : motion::Support::Both);
+    dip->push(q, k >= 50 && k < 250 ? model::Support::Left : model::Support::Both);
   }
   body.gyroscope = {1e-3F, 0.0F, 0.0F};
   const motion::Requests requests{.stand = false, .stop = false, .play = dip.get()};

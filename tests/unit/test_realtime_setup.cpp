@@ -7,7 +7,7 @@
 
 #include <thread>
 
-#include "realtime_setup.hpp"
+#include "naokick/app/realtime_setup.hpp"
 
 namespace naokick::app {
 namespace {
@@ -34,7 +34,7 @@ void inThread(F f) {
 
 TEST(RealtimeSetup, MotionPriorityIsFifoWhenAllowedAndSaysSoWhenRefused) {
   inThread([] {
-    motion::RealtimeConfig c;
+    RealtimeConfig c;
     c.lockMemory = false;
     c.motionPriority = 10;
     const auto steps = setUpMotionThread(c);
@@ -54,7 +54,7 @@ TEST(RealtimeSetup, MotionPriorityIsFifoWhenAllowedAndSaysSoWhenRefused) {
 
 TEST(RealtimeSetup, PriorityZeroMeansSchedOther) {
   inThread([] {
-    motion::RealtimeConfig c;
+    RealtimeConfig c;
     c.lockMemory = false;
     c.motionPriority = 0;
     const auto steps = setUpMotionThread(c);
@@ -65,7 +65,7 @@ TEST(RealtimeSetup, PriorityZeroMeansSchedOther) {
 
 TEST(RealtimeSetup, PinningToACpuThatDoesNotExistIsAWarningNotAFailure) {
   inThread([] {
-    motion::RealtimeConfig c;
+    RealtimeConfig c;
     c.lockMemory = false;
     c.motionPriority = 0;
     c.motionCpu = 1000;
@@ -77,7 +77,7 @@ TEST(RealtimeSetup, PinningToACpuThatDoesNotExistIsAWarningNotAFailure) {
 
 TEST(RealtimeSetup, MotionPinnedToOneCpuAndVisionOnTheOthers) {
   if (sysconf(_SC_NPROCESSORS_ONLN) < 2) GTEST_SKIP() << "needs two CPUs";
-  motion::RealtimeConfig c;
+  RealtimeConfig c;
   c.lockMemory = false;
   c.motionPriority = 0;
   c.visionPriority = 0;

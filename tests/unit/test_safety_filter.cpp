@@ -15,7 +15,7 @@ using lola::Joint;
 class SafetyFilterTest : public ::testing::Test {
  protected:
   const MotionConfig& cfg = test::realConfig();
-  SafetyFilter filter{cfg.limits, cfg.safety};
+  SafetyFilter filter{test::realRobot().limits, cfg.safety};
   lola::ActuatorFrame cmd;
 };
 
@@ -29,10 +29,10 @@ TEST_F(SafetyFilterTest, ClampsToLimitsAndNeverStepsFasterThanTheJoint) {
     filter.apply(cmd);
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
       // Exactly inside, also after the double → float rounding of the limit.
-      ASSERT_TRUE(cfg.limits[i].contains(cmd.position[i]))
+      ASSERT_TRUE(test::realRobot().limits[i].contains(cmd.position[i]))
           << lola::kJointNames[i] << " = " << cmd.position[i];
       const double step = std::abs(cmd.position[i] - prev[i]);
-      ASSERT_LE(step, cfg.limits[i].speedRadPerS * cfg.safety.speedFraction * kCycleS + 1e-6);
+      ASSERT_LE(step, test::realRobot().limits[i].maxStepRad(cfg.safety.speedFraction) + 1e-6);
       ASSERT_GE(cmd.stiffness[i], 0.0F);
       ASSERT_LE(cmd.stiffness[i], 1.0F);
     }

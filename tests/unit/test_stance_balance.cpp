@@ -33,7 +33,7 @@ lola::SensorFrame imu(float roll, float pitch, float gyroX = 0.0F, float gyroY =
 }
 
 TEST(StanceBalance, InertUntilTheGyroHasEverMoved) {
-  StanceBalance b(gains(), test::realConfig().model);
+  StanceBalance b(gains(), test::realRobot().model);
   JointAngles q = test::realConfig().stand.postureRad;
   lola::SensorFrame still;  // fakelola --echo: exactly zero
   still.angles = {0.1F, 0.0F};
@@ -44,21 +44,21 @@ TEST(StanceBalance, InertUntilTheGyroHasEverMoved) {
 }
 
 TEST(StanceBalance, NothingInDoubleSupportOrWhenDisabled) {
-  StanceBalance b(gains(), test::realConfig().model);
+  StanceBalance b(gains(), test::realRobot().model);
   JointAngles q = test::realConfig().stand.postureRad;
   const auto s = imu(0.1F, 0.1F);
   b.observe(s);
   EXPECT_EQ(b.apply(q, Support::Both, s), 0.0);
   BalanceConfig off = gains();
   off.enabled = false;
-  StanceBalance d(off, test::realConfig().model);
+  StanceBalance d(off, test::realRobot().model);
   d.observe(s);
   EXPECT_EQ(d.apply(q, Support::Left, s), 0.0);
   EXPECT_EQ(q, test::realConfig().stand.postureRad);
 }
 
 TEST(StanceBalance, RollsTheSupportHipAndPitchesTheAnkleWithTheErrorsSign) {
-  StanceBalance b(gains(), test::realConfig().model);
+  StanceBalance b(gains(), test::realRobot().model);
   const JointAngles stand = test::realConfig().stand.postureRad;
   JointAngles q = stand;
   const auto s = imu(0.05F, -0.02F);  // tilted toward −y (right) and leaning back
@@ -77,7 +77,7 @@ TEST(StanceBalance, RollsTheSupportHipAndPitchesTheAnkleWithTheErrorsSign) {
 }
 
 TEST(StanceBalance, GyroDampsAndTheCorrectionIsBounded) {
-  StanceBalance b(gains(), test::realConfig().model);
+  StanceBalance b(gains(), test::realRobot().model);
   const JointAngles stand = test::realConfig().stand.postureRad;
   JointAngles q = stand;
   const auto s = imu(0.0F, 0.0F, 1.0F, 0.0F);  // turning at 1 rad/s about x

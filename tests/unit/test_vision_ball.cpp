@@ -9,9 +9,9 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "naokick/motion/motion_config.hpp"
+#include "naokick/model/robot.hpp"
 #include "naokick/vision/ball_detector.hpp"
-#include "naokick/vision/scene_renderer.hpp"
+#include "naokick/vision_offline/scene_renderer.hpp"
 
 namespace nv = naokick::vision;
 
@@ -20,13 +20,13 @@ namespace {
 const std::filesystem::path kConfigDir = NAOKICK_CONFIG_DIR;
 
 struct Fixture {
-  naokick::motion::MotionConfig mc = naokick::motion::loadMotionConfig(kConfigDir);
+  naokick::model::Robot robot = naokick::model::loadRobot(kConfigDir);
   nv::CameraConfig cc = nv::loadCameraConfig(kConfigDir / "camera.yaml");
   nv::CameraView view = [this] {
     nv::CameraView v;
     v.calibration = cc.bottom;
     v.cameraInRobot =
-        nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Bottom, 0.0, 0.4363);
+        nv::cameraInRobot(robot.model, robot.standRad, nv::Camera::Bottom, 0.0, 0.4363);
     return v;
   }();
 };
@@ -60,8 +60,7 @@ TEST(VisionRenderer, GoalTruthAndRenderTime) {
   // The top camera, looking at the goal from the penalty mark.
   nv::CameraView top = f.view;
   top.calibration = f.cc.top;
-  top.cameraInRobot =
-      nv::cameraInRobot(f.mc.model, f.mc.stand.postureRad, nv::Camera::Top, 0.0, 0.0);
+  top.cameraInRobot = nv::cameraInRobot(f.robot.model, f.robot.standRad, nv::Camera::Top, 0.0, 0.0);
   const nv::SceneRenderer renderer(top);
   const nv::Scene scene = nv::splScene(2.5, 0.0, 0.0, Eigen::Vector2d(0.3, 0.0));
   const auto t0 = std::chrono::steady_clock::now();

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "naokick/vision/camera_model.hpp"
-#include "naokick/vision/checkerboard_calibration.hpp"
 #include "naokick/vision/projection.hpp"
+#include "naokick/vision_offline/checkerboard_calibration.hpp"
 
 namespace nv = naokick::vision;
 

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "naokick/config/config_error.hpp"
-#include "naokick/motion/motion_config.hpp"
+#include "naokick/model/robot.hpp"
 #include "naokick/vision/camera_model.hpp"
 
 namespace nv = naokick::vision;
@@ -92,9 +92,9 @@ TEST(VisionCamera, CameraFrameToOpenCvFrame) {
 }
 
 TEST(VisionCamera, BottomCameraPoseInRobotFrame) {
-  const naokick::motion::MotionConfig mc = naokick::motion::loadMotionConfig(kConfigDir);
+  const naokick::model::Robot robot = naokick::model::loadRobot(kConfigDir);
   const Eigen::Isometry3d cam =
-      nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Bottom, 0.0, 0.4363);
+      nv::cameraInRobot(robot.model, robot.standRad, nv::Camera::Bottom, 0.0, 0.4363);
   // The head is roughly half a metre above the ground, above the feet, looking down and forward.
   EXPECT_GT(cam.translation().z(), 0.35);
   EXPECT_LT(cam.translation().z(), 0.55);
@@ -107,6 +107,6 @@ TEST(VisionCamera, BottomCameraPoseInRobotFrame) {
   EXPECT_NEAR(down, (39.7 + 25.0) * kDeg, 10.0 * kDeg);
   // Yawing the head turns the optical axis left.
   const Eigen::Isometry3d yawed =
-      nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Bottom, 0.5, 0.4363);
+      nv::cameraInRobot(robot.model, robot.standRad, nv::Camera::Bottom, 0.5, 0.4363);
   EXPECT_GT(yawed.linear().col(0).y(), 0.2);
 }

@@ -13,8 +13,8 @@
 #include "naokick/config/config_error.hpp"
 #include "naokick/dms/mlp_io.hpp"
 #include "naokick/vision/dms_config.hpp"
-#include "naokick/vision/dms_evaluation.hpp"
 #include "naokick/vision/dms_placer.hpp"
+#include "naokick/vision_offline/dms_evaluation.hpp"
 
 namespace nv = naokick::vision;
 namespace fs = std::filesystem;

@@ -5,18 +5,18 @@
 #include <cstdio>
 #include <random>
 
-#include "naokick/motion/motion_config.hpp"
+#include "naokick/model/robot.hpp"
 #include "naokick/vision/goal_post_detector.hpp"
-#include "naokick/vision/scene_renderer.hpp"
+#include "naokick/vision_offline/scene_renderer.hpp"
 
 namespace nv = naokick::vision;
 
 TEST(VisionGoalPosts, BasesNearTheTruth) {
   const std::filesystem::path dir = NAOKICK_CONFIG_DIR;
-  const naokick::motion::MotionConfig mc = naokick::motion::loadMotionConfig(dir);
+  const naokick::model::Robot robot = naokick::model::loadRobot(dir);
   nv::CameraView view;
   view.calibration = nv::loadCameraConfig(dir / "camera.yaml").top;
-  view.cameraInRobot = nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Top, 0.0, 0.0);
+  view.cameraInRobot = nv::cameraInRobot(robot.model, robot.standRad, nv::Camera::Top, 0.0, 0.0);
   const nv::SceneRenderer renderer(view);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> fx(1.5, 2.7), fy(-0.5, 0.5), heading(-0.15, 0.15);
@@ -51,10 +51,10 @@ TEST(VisionGoalPosts, BasesNearTheTruth) {
 
 TEST(VisionGoalPosts, NoGoalNoPosts) {
   const std::filesystem::path dir = NAOKICK_CONFIG_DIR;
-  const naokick::motion::MotionConfig mc = naokick::motion::loadMotionConfig(dir);
+  const naokick::model::Robot robot = naokick::model::loadRobot(dir);
   nv::CameraView view;
   view.calibration = nv::loadCameraConfig(dir / "camera.yaml").top;
-  view.cameraInRobot = nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Top, 0.0, 0.0);
+  view.cameraInRobot = nv::cameraInRobot(robot.model, robot.standRad, nv::Camera::Top, 0.0, 0.0);
   const nv::SceneRenderer renderer(view);
   for (int i = 0; i < 5; ++i) {
     nv::Scene scene = nv::splScene(2.0 - i * 0.3, 0.2 * i, 0.1 * i, Eigen::Vector2d(1.0, 0.0));
@@ -68,11 +68,11 @@ TEST(VisionGoalPosts, NoGoalNoPosts) {
 // aside), and above a field line it stands behind (the line joins its white run from below).
 TEST(VisionGoalPosts, APolesBaseIsItsFootAboveALineInFront) {
   const std::filesystem::path dir = NAOKICK_CONFIG_DIR;
-  const naokick::motion::MotionConfig mc = naokick::motion::loadMotionConfig(dir);
+  const naokick::model::Robot robot = naokick::model::loadRobot(dir);
   nv::CameraView view;
   view.calibration = nv::loadCameraConfig(dir / "camera.yaml").top;
   view.cameraInRobot =
-      nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Top, 0.0, 25.0 * M_PI / 180.0);
+      nv::cameraInRobot(robot.model, robot.standRad, nv::Camera::Top, 0.0, 25.0 * M_PI / 180.0);
   const nv::SceneRenderer renderer(view);
   struct Case {
     Eigen::Vector2d pole;

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "naokick/motion/motion_config.hpp"
+#include "naokick/model/robot.hpp"
 #include "naokick/vision/camera_model.hpp"
 #include "naokick/vision/projection.hpp"
 
@@ -18,13 +18,13 @@ namespace {
 const std::filesystem::path kConfigDir = NAOKICK_CONFIG_DIR;
 
 nv::CameraView dmsView(bool withDistortion) {
-  static const naokick::motion::MotionConfig mc = naokick::motion::loadMotionConfig(kConfigDir);
+  static const naokick::model::Robot robot = naokick::model::loadRobot(kConfigDir);
   static const nv::CameraConfig cc = nv::loadCameraConfig(kConfigDir / "camera.yaml");
   nv::CameraView view;
   view.calibration = cc.bottom;
   if (!withDistortion) view.calibration.distortion = {};
   view.cameraInRobot =
-      nv::cameraInRobot(mc.model, mc.stand.postureRad, nv::Camera::Bottom, 0.0, 0.4363);
+      nv::cameraInRobot(robot.model, robot.standRad, nv::Camera::Bottom, 0.0, 0.4363);
   return view;
 }
 

@@ -20,8 +20,8 @@
 #include "naokick/vision/capture_settings.hpp"
 #include "naokick/vision/frame_health.hpp"
 #include "naokick/vision/image_file_source.hpp"
-#include "naokick/vision/scene_renderer.hpp"
 #include "naokick/vision/v4l2_source.hpp"
+#include "naokick/vision_offline/scene_renderer.hpp"
 
 namespace nv = naokick::vision;
 namespace fs = std::filesystem;

@@ -13,14 +13,15 @@
 #include <numbers>
 
 #include "dms_plots.hpp"
-#include "naokick/config/joint_limits.hpp"
+#include "naokick/config/config_dir.hpp"
 #include "naokick/dms/mlp_io.hpp"
-#include "naokick/vision/checkerboard_calibration.hpp"
+#include "naokick/model/joint_limits.hpp"
+#include "naokick/tool/number_list.hpp"
 #include "naokick/vision/dms_config.hpp"
-#include "naokick/vision/dms_evaluation.hpp"
 #include "naokick/vision/dms_placer.hpp"
-#include "naokick/vision/scene_renderer.hpp"
-#include "number_list.hpp"
+#include "naokick/vision_offline/checkerboard_calibration.hpp"
+#include "naokick/vision_offline/dms_evaluation.hpp"
+#include "naokick/vision_offline/scene_renderer.hpp"
 
 namespace naokick::tool {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "plot_canvas.hpp"
+#include "naokick/tool/plot_canvas.hpp"
 
 namespace naokick::tool {
 namespace {

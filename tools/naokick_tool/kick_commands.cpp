@@ -8,10 +8,13 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "naokick/config/joint_limits.hpp"
+#include "naokick/config/config_dir.hpp"
 #include "naokick/kick/kick_geometry.hpp"
+#include "naokick/kick/plan_summary.hpp"
 #include "naokick/kick/whole_body_kick.hpp"
-#include "number_list.hpp"
+#include "naokick/model/robot.hpp"
+#include "naokick/motion/motion_config.hpp"
+#include "naokick/tool/number_list.hpp"
 #include "path_plot.hpp"
 
 namespace naokick::tool {
@@ -27,8 +30,6 @@ struct KickOptions {
   std::string plot;
 };
 
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
 nlohmann::json rows(const kick::CubicCoefficients& c) {
   nlohmann::json out = nlohmann::json::array();
   for (int i = 0; i < 4; ++i) out.push_back({c(i, 0), c(i, 1), c(i, 2)});
@@ -36,66 +37,26 @@ nlohmann::json rows(const kick::CubicCoefficients& c) {
 }
 
 int runPlanKick(const KickOptions& o) {
-  const auto motion = std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(o.configDir));
+  const model::Robot robot = model::loadRobot(o.configDir);
+  const auto motion =
+      std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(robot, o.configDir));
   const kick::KickConfig config =
       kick::loadKickConfig(std::filesystem::path(o.configDir) / "kick.yaml");
-  const std::vector<double> b = parseNumberList(o.ball, 2, "--ball (x,y in m, {R})");
   kick::KickRequest request;
-  if (!o.goal.empty()) {
-    const std::vector<double> g =
-        parseNumberList(o.goal, 4, "--goal (x1,y1,x2,y2 of the posts in m)");
-    request = kick::kickAtGoal(config, {b[0], b[1]}, {{g[0], g[1]}, {g[2], g[3]}});
-  } else {
-    const std::vector<double> t = parseNumberList(o.target, 2, "--target (x,y in m, {R})");
-    request = kick::kickToward(config, {b[0], b[1]}, {t[0], t[1]});
+  try {
+    request = kick::parseKickRequest(config, {o.ball, o.target, o.goal}, "--");
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
-
-  const kick::KickPlanResult r = kick::planKick(*motion, config, request);
+  const kick::KickBody body{robot, motion->stand.postureRad, motion->safety.speedFraction};
+  const kick::KickPlanResult r = kick::planKick(body, config, request);
   const kick::KickGeometryPlan& g = r.kick.geometry;
   const kick::KickDiagnostics& d = r.kick.diagnostics;
   const auto& seg = g.segments;
-  nlohmann::json j = {
-      {"leg", g.kickingLeg == kick::Side::Left ? "left" : "right"},
-      {"theta", g.thetaRad},
-      {"theta_deg", g.thetaRad * 180.0 / std::numbers::pi},
-      {"ball", vec(request.ballInRobotM)},
-      {"target", vec(request.targetInRobotM)},
-      {"ball_contact", vec(g.ballContactInRobotM)},
-      {"foot_contact", vec(g.footContactAtStandInRobotM)},
-      {"foot_contact_in_sole", vec(g.footContact.contactInSoleM)},
-      {"p0", vec(g.startInRobotM)},
-      {"pk", vec(g.contactInRobotM)},
-      {"pf", vec(g.endInRobotM)},
-      {"t_k", seg.toContactS},
-      {"t_f", seg.afterContactS},
-      {"q1", rows(seg.q1)},
-      {"q2", rows(seg.q2)},
-      {"contact_speed", g.contactSpeedMps},
-      {"reachable", r.ok()},
-      {"reason", kick::refusalName(r.reason)},
-      {"message", r.message},
-      {"min_com_margin_m", d.minComMarginM},
-      {"min_sole_gap_m", d.minSoleGapM},
-      {"min_ground_clearance_m", d.minGroundClearanceM},
-      {"min_kick_ground_clearance_m", d.minKickGroundClearanceM},
-      {"min_joint_slack_rad", d.minJointSlackRad},
-      {"tightest_joint", lola::name(d.tightestJoint)},
-      {"max_speed_ratio", d.maxSpeedRatio},
-      {"fastest_joint", lola::name(d.fastestJoint)},
-      {"contact_error_m", d.contactErrorM},
-      {"contact_normal_error_deg", d.contactNormalErrorRad * 180.0 / std::numbers::pi},
-      {"ticks", d.ticks},
-      {"score", d.score},
-      {"shape",
-       {{"com_forward_m", r.kick.shape.comForwardM},
-        {"com_inward_m", r.kick.shape.comInwardM},
-        {"torso_lean_rad", r.kick.shape.torsoLeanRad},
-        {"torso_pitch_rad", r.kick.shape.torsoPitchRad},
-        {"hip_drop_m", r.kick.shape.hipDropM},
-        {"swing_roll_rad", r.kick.shape.swingRollRad},
-        {"swing_pitch_rad", r.kick.shape.swingPitchRad}}},
-  };
-  if (r.offsetFound) j["suggested_offset_m"] = {r.suggestedOffsetM.x(), r.suggestedOffsetM.y()};
+  nlohmann::json j = kick::planSummary(request, r);
+  j["theta"] = g.thetaRad;
+  j["q1"] = rows(seg.q1);
+  j["q2"] = rows(seg.q2);
 
   if (!o.csv.empty()) {
     std::ofstream csv(o.csv);
@@ -133,7 +94,7 @@ int runPlanKick(const KickOptions& o) {
         j["ball"].dump(), request.targetInRobotM.x(), request.targetInRobotM.y(),
         j["theta_deg"].get<double>(), j["leg"].get<std::string>(), j["ball_contact"].dump(),
         j["foot_contact_in_sole"].dump(), j["p0"].dump(), j["pk"].dump(), j["pf"].dump(),
-        seg.toContactS, seg.afterContactS, g.contactSpeedMps, r.ok() ? "executable" : "refused",
+        seg.toContactS, seg.afterContactS, g.contactSpeedMps, r.ok() ? "accepted" : "refused",
         r.ok() ? "every pose checked" : r.message, d.minComMarginM * 1e3, d.minSoleGapM * 1e3,
         d.minGroundClearanceM * 1e3, d.minKickGroundClearanceM * 1e3, d.minJointSlackRad,
         lola::name(d.tightestJoint), d.maxSpeedRatio * 100.0, lola::name(d.fastestJoint));

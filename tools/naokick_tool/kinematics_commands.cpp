@@ -7,18 +7,19 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "naokick/config/joint_limits.hpp"
-#include "naokick/motion/kinematics/center_of_mass.hpp"
-#include "naokick/motion/kinematics/forward_kinematics.hpp"
-#include "naokick/motion/kinematics/leg_ik.hpp"
-#include "naokick/motion/kinematics/robot_model.hpp"
-#include "naokick/motion/kinematics/rotation.hpp"
-#include "number_list.hpp"
+#include "naokick/config/config_dir.hpp"
+#include "naokick/model/center_of_mass.hpp"
+#include "naokick/model/forward_kinematics.hpp"
+#include "naokick/model/joint_limits.hpp"
+#include "naokick/model/leg_ik.hpp"
+#include "naokick/model/robot_model.hpp"
+#include "naokick/model/rotation.hpp"
+#include "naokick/tool/number_list.hpp"
 
 namespace naokick::tool {
 namespace {
 
-namespace kin = motion::kinematics;
+namespace kin = model;
 
 struct Options {
   std::string configDir = config::defaultConfigDir().string();
@@ -65,8 +66,8 @@ int runFk(const Options& o) {
 int runIk(const Options& o) {
   const kin::RobotModel model =
       kin::loadRobotModel(std::filesystem::path(o.configDir) / "nao_v6.yaml");
-  const config::JointLimits limits =
-      config::loadJointLimits(std::filesystem::path(o.configDir) / "joints.yaml");
+  const model::JointLimits limits =
+      model::loadJointLimits(std::filesystem::path(o.configDir) / "joints.yaml");
   const std::vector<double> v =
       parseNumberList(o.sole, 6, "--sole (x,y,z in m, roll,pitch,yaw in rad)");
   const Eigen::Isometry3d target = kin::poseFromXyzRpy({v[0], v[1], v[2]}, {v[3], v[4], v[5]});

@@ -7,12 +7,12 @@
 #include <iostream>
 
 #include "dms_commands.hpp"
-#include "experiment_command.hpp"
-#include "jitter_command.hpp"
 #include "kick_commands.hpp"
 #include "kinematics_commands.hpp"
 #include "naokick/config/config_error.hpp"
-#include "number_list.hpp"
+#include "naokick/experiment/experiment_command.hpp"
+#include "naokick/jitter/jitter_command.hpp"
+#include "naokick/tool/number_list.hpp"
 #include "render_command.hpp"
 
 int main(int argc, char** argv) {

@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "number_list.hpp"
+#include "naokick/tool/number_list.hpp"
 
 namespace naokick::tool {
 namespace {

@@ -9,10 +9,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "naokick/config/joint_limits.hpp"
-#include "naokick/vision/dms_dataset.hpp"
-#include "naokick/vision/scene_renderer.hpp"
-#include "number_list.hpp"
+#include "naokick/config/config_dir.hpp"
+#include "naokick/model/joint_limits.hpp"
+#include "naokick/tool/number_list.hpp"
+#include "naokick/vision_offline/dms_dataset.hpp"
+#include "naokick/vision_offline/scene_renderer.hpp"
 
 namespace naokick::tool {
 namespace {

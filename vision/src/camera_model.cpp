@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "naokick/config/yaml_reader.hpp"
-#include "naokick/motion/kinematics/center_of_mass.hpp"
+#include "naokick/model/center_of_mass.hpp"
 
 namespace naokick::vision {
 
@@ -39,7 +39,10 @@ CameraCalibration loadCalibration(const config::YamlNode& cam, int width, int he
 }  // namespace
 
 CameraConfig loadCameraConfig(const std::filesystem::path& file) {
-  const config::YamlNode root = config::YamlNode::load(file);
+  return readCameraConfig(config::YamlNode::load(file));
+}
+
+CameraConfig readCameraConfig(const config::YamlNode& root) {
   const config::YamlNode image = root.child("image");
   const int width = static_cast<int>(image.number("width", 16, 4096));
   const int height = static_cast<int>(image.number("height", 16, 4096));
@@ -70,14 +73,13 @@ Eigen::Matrix3d openCvFromCameraRotation() {
   return r;
 }
 
-Eigen::Isometry3d cameraInRobot(const motion::kinematics::RobotModel& model,
-                                const motion::kinematics::JointAngles& posture, Camera camera,
-                                double headYawRad, double headPitchRad) {
-  motion::kinematics::JointAngles q = posture;
+Eigen::Isometry3d cameraInRobot(const model::RobotModel& model, const model::JointAngles& posture,
+                                Camera camera, double headYawRad, double headPitchRad) {
+  model::JointAngles q = posture;
   q[lola::index(lola::Joint::HeadYaw)] = headYawRad;
   q[lola::index(lola::Joint::HeadPitch)] = headPitchRad;
-  return motion::kinematics::robotFrameInTorso(model, q).inverse() *
-         motion::kinematics::cameraInTorso(model, camera, headYawRad, headPitchRad);
+  return model::robotFrameInTorso(model, q).inverse() *
+         model::cameraInTorso(model, camera, headYawRad, headPitchRad);
 }
 
 }  // namespace naokick::vision

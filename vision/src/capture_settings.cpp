@@ -100,7 +100,10 @@ CameraControls loadControls(const config::YamlNode& c) {
 }  // namespace
 
 CaptureSettings loadCaptureSettings(const std::filesystem::path& cameraYaml) {
-  const config::YamlNode root = config::YamlNode::load(cameraYaml);
+  return readCaptureSettings(config::YamlNode::load(cameraYaml));
+}
+
+CaptureSettings readCaptureSettings(const config::YamlNode& root) {
   const config::YamlNode c = root.child("capture");
   rejectUnknownKeys(c, kCaptureKeys);
   CaptureSettings s;

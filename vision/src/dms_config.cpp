@@ -12,6 +12,7 @@ namespace naokick::vision {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 std::string text(const config::YamlNode& node, const std::string& key) {
   const config::YamlNode c = node.child(key);
@@ -50,7 +51,7 @@ void range(const config::YamlNode& node, const std::string& key, double& lo, dou
 }
 
 DmsNetworkConfig loadNetwork(const config::YamlNode& n, const std::string& name,
-                             const std::filesystem::path& dir) {
+                             const config::ConfigDir& dir) {
   DmsNetworkConfig c;
   c.name = name;
   const std::string camera = text(n, "camera");
@@ -93,7 +94,7 @@ DmsNetworkConfig loadNetwork(const config::YamlNode& n, const std::string& name,
   }
 
   const std::filesystem::path weights = text(n, "weights");
-  c.weights = weights.is_absolute() ? weights : dir / weights;
+  c.weights = weights.is_absolute() ? weights : dir.resolve(weights);
   if (n.has("dataset")) {
     const config::YamlNode d = n.child("dataset");
     if (d.has("train")) c.dataset.train = integer(d, "train", 1, 1e6);
@@ -106,6 +107,18 @@ DmsNetworkConfig loadNetwork(const config::YamlNode& n, const std::string& name,
 }
 
 }  // namespace
+
+std::string DmsTask::describe() const {
+  const char* cam = camera == Camera::Top ? "top" : "bottom";
+  if (!headPoseInput) {
+    return fmt::format("{} camera, point height {:.4f} m, head yaw {:.1f}° pitch {:.1f}°", cam,
+                       pointHeightM, headYawRad * kRadToDeg, headPitchRad * kRadToDeg);
+  }
+  return fmt::format(
+      "{} camera, point height {:.4f} m, head yaw {:.1f}..{:.1f}° pitch {:.1f}..{:.1f}°", cam,
+      pointHeightM, headYawMinRad * kRadToDeg, headYawMaxRad * kRadToDeg,
+      headPitchMinRad * kRadToDeg, headPitchMaxRad * kRadToDeg);
+}
 
 const DmsNetworkConfig& DmsConfig::network(const std::string& name) const {
   for (const auto& n : networks) {
@@ -124,13 +137,16 @@ std::optional<HeadAngles> DmsConfig::ballLookHeadPose() const {
 }
 
 DmsConfig loadDmsConfig(const std::filesystem::path& file) {
-  const config::YamlNode root = config::YamlNode::load(file);
+  return readDmsConfig(config::YamlNode::load(file), config::ConfigDir(file.parent_path()));
+}
+
+DmsConfig readDmsConfig(const config::YamlNode& root, const config::ConfigDir& dir) {
   const config::YamlNode nets = root.child("networks");
   if (!nets.node().IsMap() || nets.node().size() == 0) nets.fail("is not a map of networks");
   DmsConfig cfg;
   for (const auto& kv : nets.node()) {
     const auto name = kv.first.as<std::string>();
-    cfg.networks.push_back(loadNetwork(nets.child(name), name, file.parent_path()));
+    cfg.networks.push_back(loadNetwork(nets.child(name), name, dir));
   }
   const config::YamlNode use = root.child("use");
   cfg.ballNetworks = names(use, "ball");

@@ -8,7 +8,7 @@
 #include <system_error>
 #include <utility>
 
-#include "naokick/vision/scene_renderer.hpp"
+#include "naokick/vision/yuyv.hpp"
 
 namespace naokick::vision {
 

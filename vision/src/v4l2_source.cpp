@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "naokick/vision/scene_renderer.hpp"
+#include "naokick/vision/yuyv.hpp"
 
 namespace naokick::vision {
 

@@ -9,9 +9,9 @@ namespace naokick::physics {
 namespace {
 
 using lola::Joint;
-using motion::kinematics::LinkMass;
-using motion::kinematics::Side;
-using motion::kinematics::sideSign;
+using model::LinkMass;
+using model::Side;
+using model::sideSign;
 
 std::string vec(const Eigen::Vector3d& v) {
   return fmt::format("{:.6g} {:.6g} {:.6g}", v.x(), v.y(), v.z());
@@ -233,7 +233,7 @@ class Writer {
   /// sole outline, extruded from the sole up by contourHeightM. MuJoCo takes the convex hull;
   /// the contour is convex (f″ < 0 over its range for the paper's (8)).
   void footMesh(Side side) {
-    const auto range = kick::contourRange(in_.contour, side);
+    const auto range = model::contourRange(in_.contour, side);
     if (!(range.maxM > range.minM)) throw std::invalid_argument("foot contour: empty range of y");
     const double zSole = -in_.robot.footHeightM;
     std::string vertices;
@@ -247,7 +247,7 @@ class Writer {
     constexpr int kSamples = 240;
     for (int k = 0; k <= kSamples; ++k) {
       const double y = range.minM + (range.maxM - range.minM) * k / kSamples;
-      add(kick::evaluateContour(in_.contour, side, y).xSoleM, y);
+      add(model::evaluateContour(in_.contour, side, y).xSoleM, y);
     }
     // Behind the contour's ends, far enough back that the hull's sides are the contour's.
     const double xBack = 0.030;

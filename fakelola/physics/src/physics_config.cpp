@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "naokick/config/yaml_reader.hpp"
+#include "naokick/fakelola/clock.hpp"
 #include "naokick/fakelola/command_delay.hpp"
-#include "naokick/fakelola/cycle.hpp"
 
 namespace naokick::physics {
 
@@ -45,7 +45,7 @@ Motor motorOf(Joint j) {
 }
 
 int PhysicsConfig::stepsPerFrame() const {
-  return static_cast<int>(std::lround(fakelola::kCycleSeconds / timestepS));
+  return static_cast<int>(std::lround(lola::kCycleS / timestepS));
 }
 
 namespace {
@@ -71,7 +71,7 @@ PhysicsConfig loadPhysicsConfig(const std::filesystem::path& file) {
   c.commandDelayFrames = static_cast<int>(delay);
   c.releaseStiffness = sim.number("release_stiffness", 0.0, 1.0);
   c.fallTiltDeg = sim.number("fall_tilt_deg", 5.0, 90.0);
-  const double steps = fakelola::kCycleSeconds / c.timestepS;
+  const double steps = lola::kCycleS / c.timestepS;
   if (std::abs(steps - std::round(steps)) > 1e-6)
     sim.child("timestep_s").fail("must divide the 12 ms frame into whole steps");
 

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "naokick/motion/kinematics/rotation.hpp"
+#include "naokick/model/rotation.hpp"
 #include "naokick/physics/nao_mjcf.hpp"
 
 namespace naokick::physics {
@@ -34,7 +34,7 @@ constexpr std::array<std::array<double, 2>, 4> kLeftFsrXyM{
 }  // namespace
 
 SimBody::SimBody(const std::string& mjcf, const PhysicsConfig& physics,
-                 const config::JointLimits& limits)
+                 const model::JointLimits& limits)
     : physics_(physics), limits_(limits) {
   // Compile from memory: MuJoCo's virtual file system (large: keep it off the stack).
   auto vfs = std::make_unique<mjVFS>();
@@ -223,7 +223,7 @@ Eigen::Isometry3d SimBody::bodyInWorld(int body) const {
 
 Eigen::Vector2f SimBody::torsoAngles() const {
   // LoLA's torso angle x, y, read here (as the balance does) as roll and pitch of Rz·Ry·Rx.
-  return motion::kinematics::rpyFromRotation(torsoInWorld().linear()).head<2>().cast<float>();
+  return model::rpyFromRotation(torsoInWorld().linear()).head<2>().cast<float>();
 }
 
 double SimBody::torsoTiltRad() const {

@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <numbers>
 
-#include "naokick/fakelola/cycle.hpp"
+#include "naokick/fakelola/clock.hpp"
 #include "naokick/fakelola/sitting_pose.hpp"
-#include "naokick/motion/kinematics/center_of_mass.hpp"
-#include "naokick/motion/kinematics/forward_kinematics.hpp"
-#include "naokick/motion/kinematics/rotation.hpp"
+#include "naokick/model/center_of_mass.hpp"
+#include "naokick/model/forward_kinematics.hpp"
+#include "naokick/model/rotation.hpp"
 
 namespace naokick::physics {
 
@@ -114,7 +114,7 @@ bool SimSource::legsStiff(const fakelola::JointCommand& c) const {
 std::span<const char> SimSource::nextFrame(std::uint64_t frame) {
   nextFrame_ = frame + 1;
   const fakelola::JointCommand& cmd = delay_.step();
-  const double frameTimeS = static_cast<double>(frame) * fakelola::kCycleSeconds;
+  const double frameTimeS = static_cast<double>(frame) * lola::kCycleS;
   if (!released_ && legsStiff(cmd)) {
     released_ = true;
     releasedAtS_ = frameTimeS;
@@ -162,18 +162,17 @@ void SimSource::addTraceRow(double timeS, const Eigen::Vector3d& ball,
   const Eigen::Vector2f a = body_.torsoAngles();
   const auto& f = frame_.fsr;
   const auto tilt = [](const Eigen::Isometry3d& t) {
-    return Eigen::Vector2d(motion::kinematics::rpyFromRotation(t.linear()).head<2>());
+    return Eigen::Vector2d(model::rpyFromRotation(t.linear()).head<2>());
   };
   lola::JointArray<double> q{};
   for (std::size_t i = 0; i < q.size(); ++i) q[i] = cmd.position[i];
-  const Eigen::Vector3d planCom =
-      motion::kinematics::comInSole(robot_, q, motion::kinematics::Side::Left);
+  const Eigen::Vector3d planCom = model::comInSole(robot_, q, model::Side::Left);
   Eigen::Isometry3d lSole = body_.footInWorld(true);
   lSole = lSole * Eigen::Translation3d(0.0, 0.0, -robot_.footHeightM);
   const Eigen::Vector3d simCom = lSole.inverse() * body_.comInWorldM();
   // Where the kicking (right) sole is against the support (left) sole: what the joints ask
   // for against what the body does, so a swing's miss can be told from a support foot's tip.
-  namespace kin = motion::kinematics;
+  namespace kin = model;
   const auto xyzYaw = [](const Eigen::Isometry3d& t) {
     return Eigen::Vector4d(t.translation().x(), t.translation().y(), t.translation().z(),
                            kin::rpyFromRotation(t.linear()).z());
@@ -244,11 +243,11 @@ bool SimSource::writeTrace(const std::string& path) const {
 }
 
 void SimSource::runWithoutClient(double seconds) {
-  const auto frames = static_cast<std::uint64_t>(std::ceil(seconds / fakelola::kCycleSeconds));
+  const auto frames = static_cast<std::uint64_t>(std::ceil(seconds / lola::kCycleS));
   withoutClient_ = true;
   // The command delay repeats the last command it was given.
   for (std::uint64_t k = 0; k < frames; ++k) (void)nextFrame(nextFrame_);
-  withoutClientS_ += static_cast<double>(frames) * fakelola::kCycleSeconds;
+  withoutClientS_ += static_cast<double>(frames) * lola::kCycleS;
 }
 
 SimOutcome SimSource::outcome() const {

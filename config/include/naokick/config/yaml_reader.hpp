@@ -4,6 +4,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,11 @@ class YamlNode {
  public:
   /// Loads a file; throws ConfigError if it is missing or not YAML.
   static YamlNode load(const std::filesystem::path& file);
+  /// Loads layers[0] and merges each later file over it: maps key by key, a scalar or a list
+  /// replaced whole. A later file may only set keys the first has, with a value of the same
+  /// kind; otherwise ConfigError names that file and key. A value from a later file names that
+  /// file in its errors.
+  static YamlNode loadLayered(const std::vector<std::filesystem::path>& layers);
 
   YamlNode child(const std::string& key) const;  // throws if missing
   bool has(const std::string& key) const;
@@ -35,11 +42,18 @@ class YamlNode {
   const YAML::Node& node() const { return node_; }
 
  private:
-  YamlNode(YAML::Node node, std::string file, std::string path)
-      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+  /// Key path → the override file its value came from.
+  using Origins = std::map<std::string, std::string>;
+  YamlNode(YAML::Node node, std::string file, std::string path,
+           std::shared_ptr<const Origins> origins = nullptr)
+      : node_(std::move(node)),
+        file_(std::move(file)),
+        path_(std::move(path)),
+        origins_(std::move(origins)) {}
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  std::shared_ptr<const Origins> origins_;
 };
 
 }  // namespace naokick::config

@@ -6,17 +6,17 @@
 
 #include <cstdint>
 
-#include "naokick/config/joint_limits.hpp"
 #include "naokick/fakelola/command_delay.hpp"
 #include "naokick/fakelola/joint_command.hpp"
 #include "naokick/lola/frames.hpp"
+#include "naokick/model/joint_limits.hpp"
 
 namespace naokick::fakelola {
 
 class EchoBody {
  public:
   /// Starts at `start` clamped to the limits, with stiffness 0 commanded.
-  EchoBody(const config::JointLimits& limits, const lola::JointArray<float>& start);
+  EchoBody(const model::JointLimits& limits, const lola::JointArray<float>& start);
 
   /// A valid reply arrived (to the frame last produced). Merged into the newest command.
   void command(const lola::ActuatorFrame& reply, std::uint16_t keyMask);
@@ -32,7 +32,7 @@ class EchoBody {
   const JointCommand& latestCommand() const { return delay_.latest(); }
 
  private:
-  config::JointLimits limits_;
+  model::JointLimits limits_;
   lola::JointArray<float> position_;
   CommandDelay delay_;
 };

@@ -14,12 +14,16 @@ namespace naokick::fakelola {
 
 class EchoSource final : public SensorSource {
  public:
-  EchoSource(const config::JointLimits& limits, ChestPresses presses);
+  EchoSource(const model::JointLimits& limits, ChestPresses presses);
 
   /// Real-time safe: steps the body and encodes the frame into a member buffer.
   std::span<const char> nextFrame(std::uint64_t frame) override;
   void command(const lola::ActuatorFrame& reply, std::uint16_t keyMask) override;
   lola::JointArray<float> measuredPosition() const override { return body_.position(); }
+  void nameRobot(std::string_view bodyId, std::string_view headId) override {
+    frame_.robotConfig[0].assign(bodyId);
+    frame_.robotConfig[2].assign(headId);
+  }
 
   const EchoBody& body() const { return body_; }
   /// The frame last produced, as values.

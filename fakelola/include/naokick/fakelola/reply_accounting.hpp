@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "naokick/fakelola/cycle.hpp"
+#include "naokick/fakelola/clock.hpp"
 #include "naokick/fakelola/reply_outcome.hpp"
 
 namespace naokick::fakelola {

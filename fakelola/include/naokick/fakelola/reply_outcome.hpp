@@ -7,9 +7,9 @@
 #include <optional>
 #include <string_view>
 
-#include "naokick/config/joint_limits.hpp"
 #include "naokick/lola/decode.hpp"
 #include "naokick/lola/frames.hpp"
+#include "naokick/model/joint_limits.hpp"
 
 namespace naokick::fakelola {
 
@@ -34,12 +34,12 @@ ReplyOutcome outcomeOf(lola::DecodeFault fault);
 
 /// The first joint whose Position lies outside its limits (compared in float32), if any.
 std::optional<lola::Joint> firstOutOfLimits(const lola::JointArray<float>& position,
-                                            const config::JointLimits& limits);
+                                            const model::JointLimits& limits);
 
 /// The whole judgement of a framed reply: the decode's fault, then (for a clean decode that
 /// carried Position) the joint limits. Limits are compared in float32, the type on the wire,
 /// so a client that clamps in double and rounds to float is not flagged.
 ReplyOutcome classifyReply(const lola::DecodeResult& result, const lola::ActuatorFrame& frame,
-                           const config::JointLimits& limits);
+                           const model::JointLimits& limits);
 
 }  // namespace naokick::fakelola

@@ -8,10 +8,10 @@
 #include <cstdint>
 #include <span>
 
-#include "naokick/config/joint_limits.hpp"
 #include "naokick/fakelola/reply_outcome.hpp"
 #include "naokick/lola/decode.hpp"
 #include "naokick/lola/frames.hpp"
+#include "naokick/model/joint_limits.hpp"
 
 namespace naokick::fakelola {
 
@@ -24,7 +24,7 @@ struct Reply {
 
 class ReplyStream {
  public:
-  explicit ReplyStream(const config::JointLimits& limits) : limits_(limits) {}
+  explicit ReplyStream(const model::JointLimits& limits) : limits_(limits) {}
 
   /// Where the next read may put bytes. Never empty.
   std::span<char> writable();
@@ -38,7 +38,7 @@ class ReplyStream {
   void clear() { begin_ = end_ = 0; }
 
  private:
-  config::JointLimits limits_;
+  model::JointLimits limits_;
   lola::FrameDecoder decoder_;
   lola::ActuatorFrame frame_;
   std::array<char, 4 * lola::kMaxFrameBytes> buffer_{};

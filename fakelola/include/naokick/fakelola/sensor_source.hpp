@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string_view>
 
 #include "naokick/lola/frames.hpp"
 #include "naokick/lola/joints.hpp"
@@ -19,6 +20,11 @@ class SensorSource {
   virtual void command(const lola::ActuatorFrame& reply, std::uint16_t keyMask) = 0;
   /// The Position of the frame last produced.
   virtual lola::JointArray<float> measuredPosition() const = 0;
+  /// The body and head ids the frames report (RobotConfig); a replayed log keeps its own.
+  virtual void nameRobot(std::string_view bodyId, std::string_view headId) {
+    (void)bodyId;
+    (void)headId;
+  }
 };
 
 }  // namespace naokick::fakelola

@@ -9,9 +9,9 @@
 #include <memory>
 #include <string>
 
-#include "naokick/config/joint_limits.hpp"
 #include "naokick/fakelola/report.hpp"
 #include "naokick/fakelola/sensor_source.hpp"
+#include "naokick/model/joint_limits.hpp"
 
 namespace naokick::fakelola {
 
@@ -34,7 +34,7 @@ class Server {
  public:
   /// Binds the socket (removing a stale socket file first). Throws std::runtime_error naming
   /// the path on failure.
-  Server(ServerOptions options, SensorSource& source, const config::JointLimits& limits);
+  Server(ServerOptions options, SensorSource& source, const model::JointLimits& limits);
   ~Server();
   Server(const Server&) = delete;
   Server& operator=(const Server&) = delete;

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 
 #include "naokick/kick/kick_config.hpp"
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/model/robot_model.hpp"
 
 namespace naokick::kick {
 
@@ -19,7 +19,7 @@ struct BallInFoot {
 
 /// The deeper of the two standing feet (soles at (0, ±feet_apart/2) in {R}) for a ball of
 /// kick.yaml's radius at `ballXyM` in {R}.
-BallInFoot ballInStandingFeet(const KickConfig& config, const motion::kinematics::RobotModel& model,
+BallInFoot ballInStandingFeet(const KickConfig& config, const model::RobotModel& model,
                               const Eigen::Vector2d& ballXyM);
 
 }  // namespace naokick::kick

@@ -1,24 +1,19 @@
 #pragma once
-// The kick's configuration, config/kick.yaml: ball, foot contour, contact height, the naive
-// plan's via points and timing, the goal-target rule, and the numbers the whole-body kick
-// (incline / traction / wrap-up, balance margins) will need. SI units.
+// The kick's configuration, config/kick.yaml: ball, contact height, the naive plan's via points
+// and timing, the goal-target rule, and the numbers the whole-body kick (incline / traction /
+// wrap-up, balance margins) needs. SI units. The foot's front contour is the robot's
+// (model::RobotModel::footFront, nao_v6.yaml).
 
 #include <Eigen/Core>
 #include <filesystem>
-#include <vector>
 
-#include "naokick/kick/foot_contour.hpp"
+#include "naokick/config/yaml_reader.hpp"
+#include "naokick/kick/foot_contact.hpp"
 
 namespace naokick::kick {
 
 struct KickConfig {
   double ballRadiusM = 0.0;
-
-  /// Measured front-contour points (x, y) in the RIGHT foot's sole frame, the degree of the
-  /// fitted polynomial, and the fit itself (done on load).
-  std::vector<Eigen::Vector2d> contourPointsInRightSoleM;
-  int contourDegree = 0;
-  FootContour contour;
 
   /// Height above the sole at which the foot's front meets the ball.
   double contactHeightAboveSoleM = 0.0;
@@ -43,9 +38,10 @@ struct KickConfig {
   double groundClearanceM = 0.0;
 };
 
-/// Loads kick.yaml and fits the contour. Throws config::ConfigError naming the file and the
-/// key at fault (missing, not a number, out of range, a malformed point, a contour that cannot
-/// be fitted). Not real-time safe.
+/// Loads kick.yaml. Throws config::ConfigError naming the file and the key at fault (missing,
+/// not a number, out of range). Not real-time safe.
 KickConfig loadKickConfig(const std::filesystem::path& file);
+/// The same from kick.yaml already read (and layered: config::ConfigDir::load).
+KickConfig readKickConfig(const config::YamlNode& root);
 
 }  // namespace naokick::kick

@@ -6,11 +6,11 @@
 
 #include <Eigen/Core>
 
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/model/robot_model.hpp"
 
 namespace naokick::kick {
 
-using motion::kinematics::Side;
+using model::Side;
 
 /// θ, the angle of the kick direction K from x of {R}: atan2(p_Ty − p_Boy, p_Tx − p_Box).
 /// This is the paper's (5), θ = tan⁻¹((p_Ty − p_Boy)/(p_Tx − p_Box)), with atan2 so that a

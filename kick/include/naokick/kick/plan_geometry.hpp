@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "naokick/kick/cubic_segments.hpp"
-#include "naokick/kick/foot_contour.hpp"
+#include "naokick/kick/foot_contact.hpp"
 #include "naokick/kick/kick_config.hpp"
 #include "naokick/kick/kick_geometry.hpp"
 #include "naokick/kick/kick_request.hpp"
@@ -50,19 +50,23 @@ struct [[nodiscard]] KickGeometryResult {
   [[nodiscard]] bool ok() const { return reason == PlanReason::Ok; }
 };
 
-/// The naive plan for kicking the ball at `ballInRobot` toward `targetInRobot` (both {R}).
-[[nodiscard]] KickGeometryResult planKickGeometry(const KickConfig& config,
+/// The naive plan for kicking the ball at `ballInRobot` toward `targetInRobot` (both {R}), with
+/// the foot whose front is `footFront` (the robot's, model::RobotModel::footFront.contour).
+[[nodiscard]] KickGeometryResult planKickGeometry(const FootContour& footFront,
+                                                  const KickConfig& config,
                                                   const Eigen::Vector3d& ballInRobot,
                                                   const Eigen::Vector3d& targetInRobot,
                                                   const KickFreeParameters& free);
 
-[[nodiscard]] KickGeometryResult planKickGeometry(const KickConfig& config,
+[[nodiscard]] KickGeometryResult planKickGeometry(const FootContour& footFront,
+                                                  const KickConfig& config,
                                                   const KickRequest& request,
                                                   const KickFreeParameters& free);
 
 /// With the target on the goal by the paper's rule: the leg from the ball's side, the target on
 /// the goal's opposite side, inset by config.goalTargetInsetFraction.
-[[nodiscard]] KickGeometryResult planKickAtGoal(const KickConfig& config,
+[[nodiscard]] KickGeometryResult planKickAtGoal(const FootContour& footFront,
+                                                const KickConfig& config,
                                                 const Eigen::Vector3d& ballInRobot,
                                                 const GoalPostsInRobot& goal,
                                                 const KickFreeParameters& free);

@@ -5,12 +5,12 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/model/robot_model.hpp"
 
 namespace naokick::kick {
 
-using motion::kinematics::Side;
-using motion::kinematics::SoleOutline;
+using model::Side;
+using model::SoleOutline;
 
 /// The distance from p to the segment a–b (seen from above). Real-time safe.
 double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,

@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "naokick/kick/kick_body.hpp"
 #include "naokick/kick/kick_config.hpp"
 #include "naokick/kick/kick_request.hpp"
 #include "naokick/kick/plan_geometry.hpp"
-#include "naokick/motion/joint_trajectory.hpp"
-#include "naokick/motion/motion_config.hpp"
+#include "naokick/model/joint_trajectory.hpp"
 
 namespace naokick::kick {
 
@@ -90,7 +90,7 @@ struct WholeBodyKick {
   KickShape shape;
   KickDiagnostics diagnostics;
   Side supportLeg = Side::Left;
-  std::unique_ptr<motion::JointTrajectory> trajectory;  // null when refused
+  std::unique_ptr<model::JointTrajectory> trajectory;  // null when refused
   /// Per tick, the swing foot's contact point by FK of the commanded joints ({R}), for plots.
   std::vector<Eigen::Vector3d> contactPointPathInRobot;
 };
@@ -107,16 +107,16 @@ struct [[nodiscard]] KickPlanResult {
 
 /// One whole-body kick with the given shape, checked at every `stride`-th tick (1 = every tick,
 /// the only setting that may be executed). Not real-time safe (allocates; ~1–3 ms).
-[[nodiscard]] KickPlanResult evaluateKick(const motion::MotionConfig& motion,
-                                          const KickConfig& config, const KickRequest& request,
-                                          const KickShape& shape, std::size_t stride = 1);
+[[nodiscard]] KickPlanResult evaluateKick(const KickBody& body, const KickConfig& config,
+                                          const KickRequest& request, const KickShape& shape,
+                                          std::size_t stride = 1);
 
 /// The kick planned online: searches the shape (a bounded pattern search from two starts over
 /// the free parameters, maximising a soft minimum of the margins, on the right-leg twin of the
 /// request so that mirrored requests get the same shape), then verifies the best one at every tick
 /// on the request itself. A refused kick says why, and where the robot would have to step for it to
 /// fit. Not real-time safe (≈ 0.3 s in a release build, 0.3–0.7 s RelWithDebInfo; docs/kick.md).
-[[nodiscard]] KickPlanResult planKick(const motion::MotionConfig& motion, const KickConfig& config,
+[[nodiscard]] KickPlanResult planKick(const KickBody& body, const KickConfig& config,
                                       const KickRequest& request);
 
 }  // namespace naokick::kick

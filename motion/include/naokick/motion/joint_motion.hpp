@@ -3,15 +3,11 @@
 // and acceleration at both ends), together with a linear stiffness ramp: a JointPath with its
 // one waypoint kept here.
 
-#include "naokick/config/joint_limits.hpp"
+#include "naokick/model/joint_limits.hpp"
 #include "naokick/motion/joint_path.hpp"
 #include "naokick/motion/motion_config.hpp"
 
 namespace naokick::motion {
-
-/// Minimum-jerk blend 10s³ − 15s⁴ + 6s⁵ of s ∈ [0, 1]; its peak slope is 1.875 (at s = ½).
-double minimumJerk(double s);
-inline constexpr double kMinimumJerkPeakSlope = 1.875;
 
 class JointMotion {
  public:
@@ -24,7 +20,7 @@ class JointMotion {
   /// would otherwise exceed `speedFraction` of its no-load speed.
   void start(const JointAngles& from, const JointAngles& to, double minDurationS,
              const JointStiffness& stiffnessFrom, const JointStiffness& stiffnessTo,
-             double stiffnessRampS, const config::JointLimits& limits, double speedFraction);
+             double stiffnessRampS, const model::JointLimits& limits, double speedFraction);
 
   /// Real-time safe. Advances by one cycle and writes the pose and stiffness for the new time.
   void step(JointAngles& position, JointStiffness& stiffness);

@@ -6,7 +6,7 @@
 
 #include <span>
 
-#include "naokick/config/joint_limits.hpp"
+#include "naokick/model/joint_limits.hpp"
 #include "naokick/motion/motion_config.hpp"
 
 namespace naokick::motion {
@@ -19,7 +19,7 @@ class JointPath {
   /// With no waypoints it holds `from`.
   void start(const JointAngles& from, std::span<const JointAngles> waypoints, double minDurationS,
              const JointStiffness& stiffnessFrom, const JointStiffness& stiffnessTo,
-             double stiffnessRampS, const config::JointLimits& limits, double speedFraction);
+             double stiffnessRampS, const model::JointLimits& limits, double speedFraction);
 
   /// Real-time safe. Advances by one cycle and writes the pose and stiffness for the new time.
   void step(JointAngles& position, JointStiffness& stiffness);

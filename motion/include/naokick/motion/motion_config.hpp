@@ -1,20 +1,24 @@
 #pragma once
-// Stand, sit and safety settings from config/motion.yaml, checked against the joint limits
-// before the module ever sets a stiffness.
+// The tick's settings from config/motion.yaml — stand, sit, safety, balance, sag — checked
+// against the robot's body (model::Robot) before the module ever sets a stiffness.
 
 #include <array>
 #include <filesystem>
 #include <string_view>
 #include <vector>
 
-#include "naokick/config/joint_limits.hpp"
+#include "naokick/config/config_dir.hpp"
+#include "naokick/lola/cycle.hpp"
 #include "naokick/lola/joints.hpp"
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/model/joint_angles.hpp"
+#include "naokick/model/robot.hpp"
+#include "naokick/model/side.hpp"
 
 namespace naokick::motion {
 
-using JointAngles = lola::JointArray<double>;
-using JointStiffness = lola::JointArray<double>;
+using model::JointAngles;
+using model::JointStiffness;
+using model::Support;
 
 struct StandConfig {
   JointAngles postureRad;  // legs by IK from model.stand, upper body from motion.yaml
@@ -26,7 +30,7 @@ struct StandConfig {
 struct SitConfig {
   JointAngles postureRad;                 // the crouch: the last waypoint
   std::vector<JointAngles> waypointsRad;  // the path down, each CoM over the feet (sit_down_path)
-  kinematics::StandNumbers crouch;        // hip height, torso pitch, CoM offset of the crouch
+  model::StandNumbers crouch;             // hip height, torso pitch, CoM offset of the crouch
   double durationS = 3.0;
   double stiffnessReleaseS = 0.5;
 };
@@ -35,16 +39,6 @@ struct SafetyConfig {
   double speedFraction = 0.9;      // of the no-load speed, per tick
   double stiffnessRatePerS = 2.0;  // stiffness change per second, at most
   int lostFramesLimp = 25;         // consecutive faulty frames before sitting down
-};
-
-/// The process's real-time set-up, done once before the loop (motion/app/realtime_setup).
-struct RealtimeConfig {
-  int motionPriority = 40;     // SCHED_FIFO priority of the motion thread; 0: SCHED_OTHER
-  int visionPriority = 20;     // SCHED_FIFO of the vision/planning thread, below motion; 0: OTHER
-  int motionCpu = -1;          // pin the motion thread to this CPU (vision then avoids it); -1: any
-  bool lockMemory = true;      // mlockall(MCL_CURRENT | MCL_FUTURE), no heap trimming
-  int prefaultStackKib = 256;  // stack touched once so the loop never faults on it
-  int overrunBudgetUs = 1000;  // a tick (frame in → answer encoded) longer than this is an overrun
 };
 
 /// Feedback of the torso's tilt into the support leg in single support (stance_balance.hpp).
@@ -76,22 +70,19 @@ struct SagConfig {
 };
 
 struct MotionConfig {
-  config::JointLimits limits;
-  kinematics::RobotModel model;
   StandConfig stand;
   SitConfig sit;
   SafetyConfig safety;
-  RealtimeConfig realtime;
   BalanceConfig balance;
   SagConfig sag;
 };
 
-/// Loads joints.yaml, nao_v6.yaml and motion.yaml from `dir` and computes the stand posture's
-/// legs by IK. Throws config::ConfigError naming the file and key at fault, including a posture
-/// outside a joint's limits or a stand the legs cannot reach. Not real-time safe.
-MotionConfig loadMotionConfig(const std::filesystem::path& dir);
+/// Loads motion.yaml from `configDir` and computes the stand posture's and the sit-down's legs
+/// by IK on `robot`. Throws config::ConfigError naming the file and key at fault, including a
+/// posture outside a joint's limits or a stand the legs cannot reach. Not real-time safe.
+MotionConfig loadMotionConfig(const model::Robot& robot, const config::ConfigDir& configDir);
 
-/// The LoLA cycle: one sensor frame every 12 ms (83 Hz).
-inline constexpr double kCycleS = 0.012;
+/// The LoLA cycle, as the tick's code names it.
+using lola::kCycleS;
 
 }  // namespace naokick::motion

@@ -4,25 +4,31 @@
 //
 //   Limp ──stand──► StandingUp ──► Standing ──sit──► SittingDown ──► Releasing ──► Done
 //     │                 └────────────sit───│──────────────▲                          ▲
-//     │                        play ▼      │ end                                     │
+//     │                        play ▼      │ end          │                          │
 //     │                          Playing ──┘ (a planned trajectory, e.g. a kick)      │
+//     │   any active state ──fault──► Holding ──(hold 0.5 s)──┘                       │
 //     └──────────────────────────────────stop (already limp)─────────────────────────┘
 //
-// Limp and Done command the measured pose with stiffness 0: the robot is left as it is.
+// Limp and Done command the measured pose with stiffness 0: the robot is left as it is. A fault
+// (onFault: the tick threw, the answer could not be encoded) holds the last safe command, then
+// sits down and releases whatever was asked: never a dead process with stiff joints.
 
 #include <cstdint>
 #include <string_view>
 
 #include "naokick/lola/frames.hpp"
+#include "naokick/model/joint_trajectory.hpp"
+#include "naokick/model/robot.hpp"
 #include "naokick/motion/joint_motion.hpp"
 #include "naokick/motion/joint_path.hpp"
-#include "naokick/motion/joint_trajectory.hpp"
 #include "naokick/motion/motion_config.hpp"
 #include "naokick/motion/safety_filter.hpp"
 #include "naokick/motion/sag_compensation.hpp"
 #include "naokick/motion/stance_balance.hpp"
 
 namespace naokick::motion {
+
+using model::JointTrajectory;
 
 enum class State : std::uint8_t {
   Limp,
@@ -31,9 +37,14 @@ enum class State : std::uint8_t {
   Playing,
   SittingDown,
   Releasing,
+  Holding,  // after a fault: the last safe command held, then the sit-down
   Done
 };
 std::string_view stateName(State s);
+
+/// What went wrong at the loop's boundary (the first one is kept).
+enum class Fault : std::uint8_t { None, TickThrew, EncodeFailed };
+std::string_view faultName(Fault f);
 
 /// What the outside world asks of this tick (chest presses are read from the frame itself).
 struct Requests {
@@ -46,7 +57,8 @@ struct Requests {
 
 class MotionModule {
  public:
-  explicit MotionModule(const MotionConfig& config);
+  /// Keeps references to both: they must outlive the module (const data, loaded once).
+  MotionModule(const model::Robot& robot, const MotionConfig& config);
 
   /// Real-time. A valid sensor frame arrived: advance one cycle and return the command.
   const lola::ActuatorFrame& tick(const lola::SensorFrame& sensors, const Requests& requests);
@@ -56,6 +68,15 @@ class MotionModule {
   /// Real-time. The socket was lost and is back: the robot may have moved or gone limp, so
   /// the next command starts from the measured pose of the next frame, never from the old one.
   void onReconnect() { resyncPending_ = true; }
+  /// Real-time. Something failed at the loop's boundary: from the next tick on, hold the last
+  /// safe command for kFaultHoldS, then sit down and release — whatever was playing or asked.
+  /// Limp stays limp (and finishes); a sit-down already on its way goes on.
+  void onFault(Fault fault) noexcept;
+  static constexpr double kFaultHoldS = 0.5;
+  /// Real-time. The last resort when even the fault's tick failed: the last safe command, its
+  /// stiffness let down at the safety filter's rate; Done once it is 0 everywhere.
+  const lola::ActuatorFrame& releaseLastSafeCommand() noexcept;
+  Fault fault() const { return fault_; }
 
   State state() const { return state_; }
   /// How many trajectories have been played to their end.
@@ -79,6 +100,7 @@ class MotionModule {
   void advance();
   void finalise();
 
+  const model::Robot& robot_;
   const MotionConfig& config_;
   SafetyFilter safety_;
   StanceBalance balance_;
@@ -98,6 +120,8 @@ class MotionModule {
   bool resyncPending_ = true;  // the first frame is a "reconnect" too
   int faultyInARow_ = 0;
   std::uint64_t ticks_ = 0;
+  Fault fault_ = Fault::None;
+  std::uint64_t holdTicks_ = 0;
 };
 
 }  // namespace naokick::motion

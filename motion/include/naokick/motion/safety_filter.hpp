@@ -4,8 +4,8 @@
 
 #include <cstdint>
 
-#include "naokick/config/joint_limits.hpp"
 #include "naokick/lola/frames.hpp"
+#include "naokick/model/joint_limits.hpp"
 #include "naokick/motion/motion_config.hpp"
 
 namespace naokick::motion {
@@ -19,7 +19,7 @@ struct SafetyCounters {
 
 class SafetyFilter {
  public:
-  SafetyFilter(const config::JointLimits& limits, const SafetyConfig& safety);
+  SafetyFilter(const model::JointLimits& limits, const SafetyConfig& safety);
 
   /// Starts from where the robot is: the next command may move at most one step from here.
   /// Real-time safe.

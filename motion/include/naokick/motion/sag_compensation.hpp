@@ -15,7 +15,7 @@
 #include <cstddef>
 
 #include "naokick/lola/frames.hpp"
-#include "naokick/motion/joint_trajectory.hpp"
+#include "naokick/model/joint_trajectory.hpp"
 #include "naokick/motion/motion_config.hpp"
 
 namespace naokick::motion {

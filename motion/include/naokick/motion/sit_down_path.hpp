@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "naokick/config/joint_limits.hpp"
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/model/joint_limits.hpp"
+#include "naokick/model/robot_model.hpp"
 #include "naokick/motion/motion_config.hpp"
 
 namespace naokick::motion {
@@ -18,11 +18,11 @@ namespace naokick::motion {
 /// `standPosture`'s to `sitUpperBody`'s (its leg entries are ignored). The last is the crouch.
 /// Throws config::ConfigError naming `where` and the waypoint if one is unreachable. Not
 /// real-time safe.
-std::vector<JointAngles> sitDownWaypoints(const kinematics::RobotModel& model,
-                                          const config::JointLimits& limits,
+std::vector<JointAngles> sitDownWaypoints(const model::RobotModel& model,
+                                          const model::JointLimits& limits,
                                           const JointAngles& standPosture,
                                           const JointAngles& sitUpperBody,
-                                          const kinematics::StandNumbers& crouch, int count,
+                                          const model::StandNumbers& crouch, int count,
                                           const std::string& where);
 
 }  // namespace naokick::motion

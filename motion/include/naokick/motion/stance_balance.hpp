@@ -10,15 +10,15 @@
 // zero gyro and angles, and feeding that back would bend the kick. Real-time safe.
 
 #include "naokick/lola/frames.hpp"
-#include "naokick/motion/joint_trajectory.hpp"
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/model/joint_trajectory.hpp"
+#include "naokick/model/robot_model.hpp"
 #include "naokick/motion/motion_config.hpp"
 
 namespace naokick::motion {
 
 class StanceBalance {
  public:
-  StanceBalance(const BalanceConfig& config, const kinematics::RobotModel& model);
+  StanceBalance(const BalanceConfig& config, const model::RobotModel& model);
 
   /// Watches the IMU; call every tick with the sensor frame.
   void observe(const lola::SensorFrame& sensors);
@@ -31,7 +31,7 @@ class StanceBalance {
 
  private:
   BalanceConfig config_;
-  const kinematics::RobotModel& model_;
+  const model::RobotModel& model_;
   bool imuLive_ = false;
   double maxApplied_ = 0.0;
 };

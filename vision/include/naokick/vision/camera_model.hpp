@@ -6,12 +6,13 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 
-#include "naokick/motion/kinematics/forward_kinematics.hpp"
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/config/yaml_reader.hpp"
+#include "naokick/model/forward_kinematics.hpp"
+#include "naokick/model/robot_model.hpp"
 
 namespace naokick::vision {
 
-using motion::kinematics::Camera;
+using model::Camera;
 
 /// Pinhole intrinsics in px (OpenCV convention: u = column, v = row, pixel centres at integers).
 struct Intrinsics {
@@ -62,6 +63,8 @@ double focalFromFov(double fovRad, int pixels);
 
 /// Loads camera.yaml. Throws config::ConfigError naming the file and the key at fault.
 CameraConfig loadCameraConfig(const std::filesystem::path& file);
+/// The same from camera.yaml already read (and layered: config::ConfigDir::load).
+CameraConfig readCameraConfig(const config::YamlNode& root);
 
 /// The project's camera frame (x along the optical axis, y left, z up) to OpenCV's camera frame
 /// (z along the optical axis, x right, y down): (x, y, z) ↦ (−y, −z, x).
@@ -73,9 +76,8 @@ Eigen::Matrix3d openCvFromCameraRotation();
 
 /// The camera frame (project convention) in {R}: robotFrameInTorso(q)⁻¹ · cameraInTorso(...),
 /// with q = `posture` with its HeadYaw and HeadPitch replaced by the given angles.
-Eigen::Isometry3d cameraInRobot(const motion::kinematics::RobotModel& model,
-                                const motion::kinematics::JointAngles& posture, Camera camera,
-                                double headYawRad, double headPitchRad);
+Eigen::Isometry3d cameraInRobot(const model::RobotModel& model, const model::JointAngles& posture,
+                                Camera camera, double headYawRad, double headPitchRad);
 
 /// One camera at one pose: what the projection functions need.
 struct CameraView {

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "naokick/config/yaml_reader.hpp"
+
 namespace naokick::vision {
 
 /// Controls set through OpenCV's V4L2 properties after the format, each only if present. Values
@@ -45,5 +47,7 @@ struct CaptureSettings {
 /// Loads the `capture:` section of camera.yaml. Throws config::ConfigError naming the file and
 /// the key at fault (missing, out of range, not a boolean, an unknown key).
 CaptureSettings loadCaptureSettings(const std::filesystem::path& cameraYaml);
+/// The same from camera.yaml already read (and layered: config::ConfigDir::load).
+CaptureSettings readCaptureSettings(const config::YamlNode& root);
 
 }  // namespace naokick::vision

@@ -10,10 +10,30 @@
 #include <string>
 #include <vector>
 
+#include "naokick/config/config_dir.hpp"
 #include "naokick/dms/training.hpp"
-#include "naokick/vision/dms_dataset.hpp"
+#include "naokick/vision/camera_model.hpp"
+#include "naokick/vision/projection.hpp"
 
 namespace naokick::vision {
+
+/// What one DMS network places: an object of one height seen by one camera, at one head pose
+/// (the paper's α = 0°, β = 25°) or — for the head-pose network — anywhere in a head range.
+struct DmsTask {
+  Camera camera = Camera::Bottom;
+  double pointHeightM = 0.0325;              // the ball centre's height; 0 for a goal-post base
+  double headYawRad = 0.0;                   // the fixed pose (α)
+  double headPitchRad = 0.4363323129985824;  // β = 25°
+  bool headPoseInput = false;                // the network also takes head yaw and pitch
+  double headYawMinRad = 0.0;                // the head range sampled when headPoseInput
+  double headYawMaxRad = 0.0;
+  double headPitchMinRad = 0.0;
+  double headPitchMaxRad = 0.0;
+  double maxDistanceM = 5.0;  // ground points farther than this from {R}'s origin are not sampled
+  double marginPx = 0.0;      // the pixel stays this far inside the image (a whole ball is seen)
+  double pixelNoisePx = 0.1;  // σ of the modelled detector error per pixel axis
+  std::string describe() const;
+};
 
 struct DmsDatasetSizes {
   int train = 425;         // the paper's 425 training pairs
@@ -54,5 +74,8 @@ struct DmsConfig {
 
 /// Loads dms.yaml; every error is a config::ConfigError naming the file and the key.
 DmsConfig loadDmsConfig(const std::filesystem::path& file);
+/// The same from dms.yaml already read (and layered); a relative weights path is resolved in
+/// `dir`, so a robot's override folder may hold its own weights (dms/<network>.yaml).
+DmsConfig readDmsConfig(const config::YamlNode& root, const config::ConfigDir& dir);
 
 }  // namespace naokick::vision

@@ -1,8 +1,9 @@
 #pragma once
 // The NAO v6 as an MJCF scene for MuJoCo, written from the project's own model: the kinematic
 // tree, joint axes and masses of nao_v6.yaml, the limits of joints.yaml, the motors of
-// physics.yaml, and a foot whose front is the planner's contour (kick.yaml's (8)) extruded
-// vertically. Generated, not hand-kept, so the body and the planner cannot drift apart.
+// physics.yaml, and a foot whose front is the model's contour (nao_v6.yaml's foot_front, the
+// paper's (8)) extruded vertically. Generated, not hand-kept, so the body and the planner cannot
+// drift apart.
 //
 // Bodies: one per LoLA joint, its frame aligned with the torso at zero pose (as the kinematics
 // has it), its inertial at the link's CoM with a box inertia of the link's rough size (the only
@@ -15,9 +16,9 @@
 
 #include <string>
 
-#include "naokick/config/joint_limits.hpp"
-#include "naokick/kick/foot_contour.hpp"
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/model/foot_contour.hpp"
+#include "naokick/model/joint_limits.hpp"
+#include "naokick/model/robot_model.hpp"
 #include "naokick/physics/physics_config.hpp"
 
 namespace naokick::physics {
@@ -38,10 +39,10 @@ inline constexpr const char* kGyroSensor = "gyrometer";
 inline constexpr double kSoleBoxFrontM = 0.090;
 
 struct MjcfInputs {
-  const motion::kinematics::RobotModel& robot;
-  const config::JointLimits& limits;
+  const model::RobotModel& robot;
+  const model::JointLimits& limits;
   const PhysicsConfig& physics;
-  const kick::FootContour& contour;
+  const model::FootContour& contour;
   double contourHeightM = 0.040;  // the front's height above the sole
 };
 

@@ -11,8 +11,8 @@
 #include <optional>
 #include <string>
 
-#include "naokick/config/joint_limits.hpp"
 #include "naokick/lola/joints.hpp"
+#include "naokick/model/joint_limits.hpp"
 #include "naokick/physics/physics_config.hpp"
 #include "naokick/physics/servo.hpp"
 
@@ -39,7 +39,7 @@ struct BallImpact {
 class SimBody {
  public:
   /// Loads `mjcf`; throws std::runtime_error with MuJoCo's message if it does not compile.
-  SimBody(const std::string& mjcf, const PhysicsConfig& physics, const config::JointLimits& limits);
+  SimBody(const std::string& mjcf, const PhysicsConfig& physics, const model::JointLimits& limits);
   ~SimBody();
   SimBody(const SimBody&) = delete;
   SimBody& operator=(const SimBody&) = delete;
@@ -93,7 +93,7 @@ class SimBody {
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
   PhysicsConfig physics_;
-  config::JointLimits limits_;
+  model::JointLimits limits_;
   // Per LoLA joint: MuJoCo joint id (−1 for the hands), its qpos and dof addresses.
   std::array<int, lola::kJointCount> jointId_{};
   std::array<int, lola::kJointCount> qposAdr_{};

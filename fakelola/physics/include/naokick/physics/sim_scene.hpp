@@ -1,24 +1,22 @@
 #pragma once
 // Everything the simulated body is made from, loaded from one config directory: the robot
-// model (nao_v6.yaml), the joint limits (joints.yaml), the physics (physics.yaml), the foot
-// contour (kick.yaml), the stand posture, and the MJCF scene written from them.
+// model (nao_v6.yaml, the foot's front contour included), the joint limits (joints.yaml), the
+// physics (physics.yaml), the stand posture, and the MJCF scene written from them.
 
 #include <filesystem>
 #include <string>
 
-#include "naokick/config/joint_limits.hpp"
-#include "naokick/kick/kick_config.hpp"
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/model/joint_limits.hpp"
+#include "naokick/model/robot_model.hpp"
 #include "naokick/physics/physics_config.hpp"
 #include "naokick/physics/sim_body.hpp"
 
 namespace naokick::physics {
 
 struct SimScene {
-  motion::kinematics::RobotModel robot;
-  config::JointLimits limits;
+  model::RobotModel robot;
+  model::JointLimits limits;
   PhysicsConfig physics;
-  kick::KickConfig kick;
   /// The stand posture (arms hanging, legs by IK) and the torso placed so that {R} of the
   /// stand is the world frame: the soles flat on the ground around the origin.
   BodyPose stand;

@@ -17,7 +17,7 @@
 #include "naokick/fakelola/command_delay.hpp"
 #include "naokick/fakelola/sensor_source.hpp"
 #include "naokick/lola/encode.hpp"
-#include "naokick/motion/kinematics/robot_model.hpp"
+#include "naokick/model/robot_model.hpp"
 #include "naokick/physics/sim_body.hpp"
 #include "naokick/physics/sim_scene.hpp"
 
@@ -51,6 +51,10 @@ class SimSource final : public fakelola::SensorSource {
   std::span<const char> nextFrame(std::uint64_t frame) override;
   void command(const lola::ActuatorFrame& reply, std::uint16_t keyMask) override;
   lola::JointArray<float> measuredPosition() const override { return frame_.position; }
+  void nameRobot(std::string_view bodyId, std::string_view headId) override {
+    frame_.robotConfig[0].assign(bodyId);
+    frame_.robotConfig[2].assign(headId);
+  }
 
   SimOutcome outcome() const;
   /// Goes on simulating `seconds` after the client has gone, the last command held: LoLA
@@ -102,7 +106,7 @@ class SimSource final : public fakelola::SensorSource {
   };
   std::vector<TraceRow> trace_;
   std::size_t traceCapacity_ = 0;
-  motion::kinematics::RobotModel robot_;
+  model::RobotModel robot_;
 };
 
 }  // namespace naokick::physics

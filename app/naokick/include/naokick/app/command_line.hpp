@@ -1,0 +1,41 @@
+#pragma once
+// naokick's command line: what a person asks of one run, read and checked before anything else.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "naokick/app/auto_kick.hpp"
+#include "naokick/app/naokick_config.hpp"
+#include "naokick/kick/plan_summary.hpp"
+
+namespace naokick::app {
+
+struct CommandLine {
+  std::string socketPath = "/tmp/robocup";
+  std::string configDir;
+  std::string recordPath;  // frame log of every sensor and actuator frame
+  std::string reportPath;  // the run's report as JSON
+  bool stand = false;      // stand at once instead of waiting for the chest button
+  bool once = false;       // after standing (and the kick) sit down and exit
+  std::uint64_t maxFrames = 0;
+  kick::KickRequestText kick;  // --kick-ball with --kick-target or --kick-goal
+  bool autoKick = false;       // --auto: the paper's flow
+  AutoKickOptions autoOptions;
+  bool noRealtime = false;
+  std::optional<int> realtimePriority;
+  std::optional<int> motionCpu;
+  std::optional<int> overrunBudgetUs;
+
+  bool kickRequested() const { return !kick.ball.empty(); }
+};
+
+/// Reads and checks argv. Returns the code to exit with (0 after --help, 2 for a bad command
+/// line, with the reason printed), or nothing to go on.
+std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& out);
+
+/// The command line's say over the config: real-time priority, CPU, overrun budget,
+/// --no-realtime, and --auto's head pose.
+void applyCommandLine(const CommandLine& cl, NaokickConfig& config);
+
+}  // namespace naokick::app

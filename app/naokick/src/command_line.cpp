@@ -1,0 +1,133 @@
+#include "naokick/app/command_line.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+
+#include "naokick/config/config_dir.hpp"
+
+namespace naokick::app {
+namespace {
+
+struct KickOptions {
+  CLI::Option* ball;
+  CLI::Option* target;
+  CLI::Option* goal;
+  CLI::Option* autoFlag;
+  CLI::Option* camera;
+  CLI::Option* images;
+};
+
+void addRunOptions(CLI::App& cli, CommandLine& o) {
+  cli.add_option("--lola", o.socketPath, "LoLA socket path")->capture_default_str();
+  cli.add_option("--config", o.configDir, "folder with the YAML config files")
+      ->capture_default_str();
+  cli.add_flag("--stand", o.stand, "stand up at once instead of waiting for a chest-button press");
+  cli.add_option("--record", o.recordPath,
+                 "record every sensor and actuator frame to this frame log");
+  cli.add_option("--report", o.reportPath, "write the run's report as JSON here");
+  cli.add_option("--max-frames", o.maxFrames,
+                 "sit down and exit after this many frames (0: never)");
+  cli.add_flag("--once", o.once, "after standing (and the kick, if any) sit down and exit");
+}
+
+KickOptions addKickOptions(CLI::App& cli, CommandLine& o) {
+  KickOptions k{};
+  k.ball =
+      cli.add_option("--kick-ball", o.kick.ball, "kick the ball at x,y in {R} (m) once standing");
+  k.target = cli.add_option("--kick-target", o.kick.target, "toward the target x,y in {R} (m)");
+  k.goal = cli.add_option(
+      "--kick-goal", o.kick.goal,
+      "toward the goal with posts x1,y1,x2,y2 in {R} (m), target by the paper's rule");
+  k.target->excludes(k.goal);
+  k.autoFlag = cli.add_flag(
+      "--auto", o.autoKick,
+      "the paper's flow: stand with the head at the DMS pose, find ball and goal in the camera "
+      "images, place them with the DMS, plan and kick (or report the offset to walk)");
+  AutoKickOptions& a = o.autoOptions;
+  k.camera = cli.add_option("--camera", a.bottomCamera, "--auto: bottom camera V4L2 device");
+  k.images = cli.add_option("--images", a.bottomImages,
+                            "--auto: bottom camera images (a 640×480 image or a folder of them)");
+  cli.add_option("--top-camera", a.topCamera, "--auto: top camera V4L2 device (the goal)");
+  cli.add_option("--top-images", a.topImages, "--auto: top camera images (the goal)");
+  k.camera->excludes(k.images);
+  k.ball->excludes(k.autoFlag);
+  return k;
+}
+
+template <typename T>
+void optionalInt(CLI::App& cli, const char* name, std::optional<int>& out, const char* help,
+                 T check) {
+  cli.add_option_function<int>(
+         name, [&out](const int& v) { out = v; }, help)
+      ->check(check);
+}
+
+void addRealtimeOptions(CLI::App& cli, CommandLine& o) {
+  optionalInt(cli, "--realtime-priority", o.realtimePriority,
+              "SCHED_FIFO priority of the motion thread, 0 for SCHED_OTHER (default: "
+              "realtime.motion_priority in realtime.yaml)",
+              CLI::Range(0, 99));
+  optionalInt(cli, "--cpu", o.motionCpu,
+              "pin the motion thread to this CPU, -1 for any (default: realtime.motion_cpu in "
+              "realtime.yaml)",
+              CLI::Range(-1, 1023));
+  auto* off =
+      cli.add_flag("--no-realtime", o.noRealtime,
+                   "skip the real-time set-up (SCHED_FIFO, mlockall, stack, affinity) altogether");
+  off->excludes("--realtime-priority");
+  optionalInt(cli, "--overrun-budget-us", o.overrunBudgetUs,
+              "count a tick longer than this as an overrun (default: realtime.overrun_budget_us "
+              "in realtime.yaml)",
+              CLI::Range(1, 12000));
+}
+
+/// What CLI11's own checks cannot say: which options need which.
+std::optional<std::string> misuse(const CommandLine& o) {
+  const bool ball = !o.kick.ball.empty();
+  const bool target = !o.kick.target.empty() || !o.kick.goal.empty();
+  if (ball && !target) return "--kick-ball needs --kick-target or --kick-goal";
+  if (!o.autoKick && !ball && target)
+    return "--kick-target and --kick-goal need --kick-ball or --auto";
+  const AutoKickOptions& a = o.autoOptions;
+  if (!o.autoKick && (!a.bottomCamera.empty() || !a.bottomImages.empty()))
+    return "--camera and --images belong to --auto";
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& out) {
+  CLI::App cli{"naokick: NAOqi-free motion module for the NAO v6 (talks to LoLA)"};
+  out.configDir = config::defaultConfigDir().string();
+  addRunOptions(cli, out);
+  addKickOptions(cli, out);
+  addRealtimeOptions(cli, out);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+  if (const auto why = misuse(out)) {
+    spdlog::error("{}", *why);
+    return 2;
+  }
+  out.autoOptions.target.target = out.kick.target;
+  out.autoOptions.target.goal = out.kick.goal;
+  return std::nullopt;
+}
+
+void applyCommandLine(const CommandLine& cl, NaokickConfig& config) {
+  RealtimeConfig& rt = config.realtime;
+  if (cl.realtimePriority) {
+    rt.motionPriority = *cl.realtimePriority;
+    rt.visionPriority = std::max(std::min(rt.visionPriority, *cl.realtimePriority - 1), 0);
+  }
+  if (cl.motionCpu) rt.motionCpu = *cl.motionCpu;
+  if (cl.overrunBudgetUs) rt.overrunBudgetUs = *cl.overrunBudgetUs;
+  if (cl.noRealtime) turnOffRealtime(rt);
+  if (cl.autoKick) lookAtTheBall(config);
+}
+
+}  // namespace naokick::app

@@ -1,0 +1,172 @@
+#include "naokick/app/run_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "naokick/lola/encode.hpp"
+
+namespace naokick::app {
+
+using Clock = std::chrono::steady_clock;
+
+std::string_view exitReasonName(ExitReason r) {
+  switch (r) {
+    case ExitReason::Finished:
+      return "finished";
+    case ExitReason::LostLoLAWhileStopping:
+      return "lost-lola-while-stopping";
+    case ExitReason::EncodeFailed:
+      return "encode-failed";
+    case ExitReason::Fault:
+      return "fault";
+  }
+  return "?";
+}
+
+namespace {
+
+/// The loop's own state between frames.
+struct Loop {
+  lola::Client& client;
+  motion::MotionModule& module;
+  EventLog& events;
+  const LoopOptions& options;
+  LoopReport& report;
+  lola::FrameBuffer out;
+  motion::Requests requests;  // what the next tick is asked (AutoKick sets `play` after a tick)
+  Clock::time_point lostSince{};
+  std::uint64_t frame = 0;
+
+  /// Encodes and sends one answer, timing the tick from `t0`. False when nothing could be encoded.
+  bool answer(const lola::ActuatorFrame& cmd, Clock::time_point t0) {
+    if (!lola::encodeActuator(cmd, out)) {
+      module.onFault(motion::Fault::EncodeFailed);
+      if (!lola::encodeActuator(module.releaseLastSafeCommand(), out)) {
+        report.reason = ExitReason::EncodeFailed;
+        return false;
+      }
+    }
+    const auto tickUs = static_cast<std::uint64_t>(
+        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - t0).count());
+    report.tickMicros.record(tickUs);
+    report.worstTickUs = std::max(report.worstTickUs, tickUs);
+    if (tickUs > options.overrunBudgetUs) {
+      ++report.overruns;
+      // The first few, then every power of two: a slow machine must not flood the log.
+      if (report.overruns <= 10 || (report.overruns & (report.overruns - 1)) == 0)
+        events.post({EventKind::Overrun, frame, module.state(), module.state(), tickUs});
+    }
+    if (!client.send(out.bytes())) ++report.sendFailures;
+    if (options.recorder != nullptr) {
+      options.recorder->push(lola::Direction::Sensor, client.lastFrameBytes());
+      options.recorder->push(lola::Direction::Actuator, out.bytes());
+    }
+    ++report.framesAnswered;
+    return true;
+  }
+
+  /// --once: the job is done when the kick has been played (or there is none) and the robot
+  /// stands again.
+  bool onceDone() const {
+    if (!options.once || module.state() != motion::State::Standing) return false;
+    if (options.autoKick != nullptr) {
+      const AutoOutcome o = options.autoKick->outcome();
+      return o == AutoOutcome::Refused || o == AutoOutcome::GaveUp ||
+             (o == AutoOutcome::Planned && module.playsCompleted() > 0);
+    }
+    return options.kick == nullptr || module.playsCompleted() > 0;
+  }
+
+  bool stopAsked() const {
+    const bool signalled = options.stop != nullptr && options.stop->load(std::memory_order_relaxed);
+    return signalled || (options.maxFrames != 0 && frame >= options.maxFrames) || onceDone();
+  }
+
+  /// One valid frame: tick (behind the error boundary), answer, and let --auto see the result.
+  bool onFrame(const lola::SensorFrame& sensors, Clock::time_point t0) {
+    lostSince = {};
+    const lola::ActuatorFrame& cmd =
+        guardedTick(module, report,
+                    [&]() -> const lola::ActuatorFrame& { return module.tick(sensors, requests); });
+    if (!answer(cmd, t0)) return false;
+    // An input from this tick for the next: the plan it hands over is played one tick later.
+    if (options.autoKick != nullptr) options.autoKick->afterTick(sensors, module.state(), requests);
+    return true;
+  }
+
+  /// A frame that failed to decode is answered too, with the module's safe command.
+  bool onFaultyFrame(Clock::time_point t0) {
+    ++report.faultyFrames;
+    events.post(
+        {EventKind::FaultyFrame, frame, module.state(), module.state(), report.faultyFrames});
+    return answer(guardedTick(module, report,
+                              [&]() -> const lola::ActuatorFrame& {
+                                return module.tickWithoutSensors(requests);
+                              }),
+                  t0);
+  }
+
+  /// Without LoLA nothing can be made safe; once asked to stop, give it a second to return.
+  bool lostTooLong(Clock::time_point t0) {
+    if (!requests.stop || client.connected()) return false;
+    if (lostSince == Clock::time_point{}) lostSince = t0;
+    if (t0 - lostSince <= std::chrono::seconds(1)) return false;
+    report.reason = ExitReason::LostLoLAWhileStopping;
+    return true;
+  }
+
+  void run(lola::SensorFrame& sensors) {
+    requests.stand = options.standAtStart;
+    requests.play = options.kick;
+    bool pending = options.firstFrame != nullptr;
+    if (pending) {
+      sensors = *options.firstFrame;
+      events.post({EventKind::Connected, frame, module.state(), module.state(), 0});
+    }
+    for (;;) {
+      requests.stop = stopAsked();
+      const motion::State before = module.state();
+      const lola::ReceiveStatus status =
+          pending ? lola::ReceiveStatus::Frame : client.receive(sensors);
+      pending = false;
+      const auto t0 = Clock::now();
+      switch (status) {
+        case lola::ReceiveStatus::Connected:
+          module.onReconnect();
+          events.post({EventKind::Connected, frame, before, before, 0});
+          continue;
+        case lola::ReceiveStatus::Disconnected:
+          lostSince = t0;
+          events.post({EventKind::Disconnected, frame, before, before, 0});
+          continue;
+        case lola::ReceiveStatus::Timeout:
+          if (lostTooLong(t0)) return;
+          continue;
+        case lola::ReceiveStatus::FaultyFrame:
+          if (!onFaultyFrame(t0)) return;
+          break;
+        case lola::ReceiveStatus::Frame:
+          if (!onFrame(sensors, t0)) return;
+          break;
+      }
+      ++frame;
+      if (module.state() != before)
+        events.post({EventKind::StateChanged, frame, before, module.state(), 0});
+      if (module.finished()) {
+        if (module.fault() != motion::Fault::None) report.reason = ExitReason::Fault;
+        return;
+      }
+    }
+  }
+};
+
+}  // namespace
+
+void runLoop(lola::Client& client, motion::MotionModule& module, EventLog& events,
+             const LoopOptions& options, LoopReport& report) {
+  lola::SensorFrame sensors;
+  Loop loop{client, module, events, options, report, {}, {}, {}, 0};
+  loop.run(sensors);
+}
+
+}  // namespace naokick::app

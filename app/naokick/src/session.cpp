@@ -1,0 +1,131 @@
+#include "naokick/app/session.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace naokick::app {
+namespace {
+
+nlohmann::json histogramJson(const motion::LatencyHistogram& h) {
+  return {{"count", h.count()},          {"p50", h.percentile(0.5)}, {"p99", h.percentile(0.99)},
+          {"p999", h.percentile(0.999)}, {"max", h.max()},           {"mean", h.mean()}};
+}
+
+nlohmann::json configJson(const config::ConfigDir& dir) {
+  nlohmann::json overrides = nlohmann::json::array();
+  for (const auto& o : dir.overrides()) overrides.push_back(o.string());
+  return {{"dir", dir.defaults().string()}, {"overrides", overrides}};
+}
+
+/// Plans the kick asked for on the command line before anything moves: a refused plan is
+/// reported and the robot just stands.
+PlannedKick plannedKick(const CommandLine& cl, const NaokickConfig& c) {
+  if (!cl.kickRequested()) return {};
+  const kick::KickRequest request = kick::parseKickRequest(c.kick, cl.kick, "--kick-");
+  PlannedKick k = planKickRequest(request, c.kickBody(), c.kick);
+  spdlog::info("{}", k.text);
+  return k;
+}
+
+}  // namespace
+
+Session::Session(const CommandLine& cl, const config::ConfigDir& dir)
+    : cl_(cl), config_(loadNaokickConfig(dir)) {
+  applyCommandLine(cl, *config_);
+  if (cl.autoKick) vision_ = std::make_unique<AutoKick>(cl.autoOptions, *config_);
+  kick_ = plannedKick(cl, *config_);
+  if (!cl.recordPath.empty()) recorder_ = std::make_unique<lola::FrameLogWriter>(cl.recordPath);
+  module_ = std::make_unique<motion::MotionModule>(config_->robot, config_->motion);
+  if (kick_.trajectory && !module_->joinsStand(*kick_.trajectory)) {
+    spdlog::error(
+        "kick: the planned trajectory does not start and end on the stand posture; not played");
+    kick_.trajectory.reset();
+  }
+}
+
+Session::~Session() = default;
+
+void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool>& stop,
+                  const lola::SensorFrame* firstFrame, std::vector<RealtimeStep> steps) {
+  realtimeSteps_ = std::move(steps);
+  LoopOptions options;
+  options.standAtStart = cl_.stand;
+  options.recorder = recorder_.get();
+  options.stop = &stop;
+  options.maxFrames = cl_.maxFrames;
+  options.kick = kick_.trajectory.get();
+  options.once = cl_.once;
+  options.autoKick = vision_.get();
+  options.overrunBudgetUs = static_cast<std::uint64_t>(config_->realtime.overrunBudgetUs);
+  options.firstFrame = firstFrame;
+  // The vision thread sets its own policy and CPUs first thing (setUpVisionThread).
+  if (vision_) vision_->start();
+  runLoop(client, *module_, events, options, report_);
+  if (vision_) vision_->stop();
+  recorder_.reset();  // flushes
+}
+
+std::string Session::summaryLine(const lola::ClientStats& cs) const {
+  const auto& stiff = module_->lastCommand().stiffness;
+  return fmt::format(
+      "naokick: {} frames answered, {} faulty, {} dropped as stale, {} connects, tick p50 {} us "
+      "p99 {} us max {} us, {} overruns (> {} us), final state {}, final max stiffness {:.3f}, "
+      "fault: {}, exit: {}",
+      report_.framesAnswered, report_.faultyFrames, cs.reader.dropped, cs.connects,
+      report_.tickMicros.percentile(0.5), report_.tickMicros.percentile(0.99),
+      report_.tickMicros.max(), report_.overruns, config_->realtime.overrunBudgetUs,
+      motion::stateName(module_->state()), *std::max_element(stiff.begin(), stiff.end()),
+      motion::faultName(module_->fault()), exitReasonName(report_.reason));
+}
+
+nlohmann::json Session::report(const lola::ClientStats& cs) const {
+  const auto& stiff = module_->lastCommand().stiffness;
+  const auto& sc = module_->safety().counters();
+  nlohmann::json j = {
+      {"frames_answered", report_.framesAnswered},
+      {"faulty_frames", report_.faultyFrames},
+      {"send_failures", report_.sendFailures},
+      {"stale_frames_dropped", cs.reader.dropped},
+      {"resyncs", cs.reader.resyncs},
+      {"connects", cs.connects},
+      {"disconnects", cs.disconnects},
+      {"tick_us", histogramJson(report_.tickMicros)},
+      {"overruns",
+       {{"count", report_.overruns},
+        {"budget_us", config_->realtime.overrunBudgetUs},
+        {"worst_us", report_.worstTickUs}}},
+      {"realtime", stepsJson(realtimeSteps_)},
+      {"config", configJson(config_->dir)},
+      {"final_state", motion::stateName(module_->state())},
+      {"final_max_stiffness", *std::max_element(stiff.begin(), stiff.end())},
+      {"safety",
+       {{"clamped", sc.clamped},
+        {"rate_limited", sc.rateLimited},
+        {"non_finite", sc.nonFinite},
+        {"stiffness_limited", sc.stiffnessLimited}}},
+      {"fault", motion::faultName(module_->fault())},
+      {"tick_exceptions", report_.tickExceptions},
+      {"exit", exitReasonName(report_.reason)},
+      {"kicks_played", module_->playsCompleted()},
+  };
+  if (cl_.kickRequested()) j["kick"] = kick_.summary;
+  if (vision_) j["auto"] = vision_->summary();
+  return j;
+}
+
+std::optional<lola::SensorFrame> waitForFirstFrame(lola::Client& client,
+                                                   const std::atomic<bool>& stop) {
+  lola::SensorFrame frame;
+  while (!stop.load(std::memory_order_relaxed)) {
+    if (client.receive(frame) == lola::ReceiveStatus::Frame) return frame;
+  }
+  return std::nullopt;
+}
+
+config::RobotIds robotIds(const lola::SensorFrame& frame) {
+  return {std::string(frame.robotConfig[0].view()), std::string(frame.robotConfig[2].view())};
+}
+
+}  // namespace naokick::app

@@ -1,0 +1,191 @@
+#include "naokick/model/robot_model.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string>
+
+#include "naokick/config/yaml_reader.hpp"
+
+namespace naokick::model {
+namespace {
+
+using config::YamlNode;
+
+/// A list of three finite numbers, e.g. `com_m: [0.01, 0, -0.02]`.
+Eigen::Vector3d vector3(const YamlNode& parent, const std::string& key) {
+  const std::vector<double> v = parent.numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+/// A configured axis, normalised, that must be the one the FK/IK are written for.
+Eigen::Vector3d axis(const YamlNode& axes, const std::string& key,
+                     const Eigen::Vector3d& expected) {
+  const Eigen::Vector3d v = vector3(axes, key);
+  if (v.norm() < 1e-6) axes.child(key).fail("is not a direction (zero length)");
+  const Eigen::Vector3d u = v.normalized();
+  if ((u - expected).norm() > 1e-3) {
+    axes.child(key).fail(fmt::format(
+        "({}, {}, {}): the analytic kinematics are written for ({:.4f}, {:.4f}, {:.4f})", v.x(),
+        v.y(), v.z(), expected.x(), expected.y(), expected.z()));
+  }
+  return u;
+}
+
+LinkMass link(const YamlNode& masses, const std::string& key) {
+  const YamlNode l = masses.child(key);
+  LinkMass m;
+  m.massKg = l.number("mass_kg", 0.0, 5.0);
+  m.comM = vector3(l, "com_m");
+  if (m.comM.norm() > 0.3)
+    l.child("com_m").fail("is more than 0.3 m from its joint: not in metres?");
+  return m;
+}
+
+LinkMass mirrored(LinkMass m) {
+  m.comM.y() = -m.comM.y();
+  return m;
+}
+
+}  // namespace
+
+double totalMassKg(const RobotModel& model) {
+  double sum = model.torso.massKg + model.neck.massKg + model.head.massKg;
+  for (const auto& side : model.arm) {
+    for (const LinkMass& l : side) sum += l.massKg;
+  }
+  for (const auto& side : model.leg) {
+    for (const LinkMass& l : side) sum += l.massKg;
+  }
+  return sum;
+}
+
+namespace {
+
+void loadLinks(const YamlNode& links, RobotModel& m) {
+  m.hipOffsetYM = links.number("hip_offset_y_m", 0.01, 0.2);
+  m.hipOffsetZM = links.number("hip_offset_z_m", 0.01, 0.3);
+  m.thighLengthM = links.number("thigh_length_m", 0.01, 0.5);
+  m.tibiaLengthM = links.number("tibia_length_m", 0.01, 0.5);
+  m.footHeightM = links.number("foot_height_m", 0.0, 0.2);
+  m.neckOffsetZM = links.number("neck_offset_z_m", 0.0, 0.3);
+  m.shoulderOffsetYM = links.number("shoulder_offset_y_m", 0.0, 0.3);
+  m.shoulderOffsetZM = links.number("shoulder_offset_z_m", 0.0, 0.3);
+  m.upperArmLengthM = links.number("upper_arm_length_m", 0.0, 0.3);
+  m.elbowOffsetYM = links.number("elbow_offset_y_m", 0.0, 0.1);
+  m.lowerArmLengthM = links.number("lower_arm_length_m", 0.0, 0.3);
+  m.handOffsetXM = links.number("hand_offset_x_m", 0.0, 0.3);
+  m.handOffsetZM = links.number("hand_offset_z_m", -0.1, 0.1);
+}
+
+void loadCameras(const YamlNode& cameras, RobotModel& m) {
+  for (auto [key, mount] : {std::pair{"top", &m.topCamera}, std::pair{"bottom", &m.bottomCamera}}) {
+    const YamlNode c = cameras.child(key);
+    mount->xM = c.number("x_m", -0.2, 0.2);
+    mount->zM = c.number("z_m", -0.2, 0.2);
+    mount->pitchDownRad = c.number("pitch_down_rad", -1.6, 1.6);
+  }
+}
+
+/// The axes the IK is written for are checked, not read: only HipYawPitch's may differ.
+void loadAxes(const YamlNode& axes, RobotModel& m) {
+  const double h = std::sqrt(0.5);
+  m.hipYawPitchAxis[0] = axis(axes, "LHipYawPitch", {0.0, h, -h});
+  m.hipYawPitchAxis[1] = axis(axes, "RHipYawPitch", {0.0, h, h});
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  for (const auto& [name, expected] :
+       {std::pair{"HipRoll", x}, std::pair{"HipPitch", y}, std::pair{"KneePitch", y},
+        std::pair{"AnklePitch", y}, std::pair{"AnkleRoll", x}, std::pair{"HeadYaw", z},
+        std::pair{"HeadPitch", y}, std::pair{"ShoulderPitch", y}, std::pair{"ShoulderRoll", z},
+        std::pair{"ElbowYaw", x}, std::pair{"ElbowRoll", z}, std::pair{"WristYaw", x}}) {
+    axis(axes, name, expected);
+  }
+}
+
+void loadMasses(const YamlNode& masses, RobotModel& m) {
+  m.torso = link(masses, "torso");
+  m.neck = link(masses, "neck");
+  m.head = link(masses, "head");
+  const char* armLinks[kArmLinkCount] = {"shoulder", "biceps", "elbow", "forearm", "hand"};
+  for (std::size_t i = 0; i < kArmLinkCount; ++i) {
+    m.arm[0][i] = link(masses, armLinks[i]);
+    m.arm[1][i] = mirrored(m.arm[0][i]);
+  }
+  const char* legLinks[kLegLinkCount] = {"pelvis", "hip", "thigh", "tibia", "ankle", "foot"};
+  for (std::size_t i = 0; i < kLegLinkCount; ++i) {
+    m.leg[0][i] = link(masses, legLinks[i]);
+    m.leg[1][i] = mirrored(m.leg[0][i]);
+  }
+}
+
+void loadSoleAndStand(const YamlNode& sole, const YamlNode& stand, RobotModel& m) {
+  m.sole.frontM = sole.number("front_m", 0.0, 0.3);
+  m.sole.backM = sole.number("back_m", 0.0, 0.3);
+  m.sole.innerM = sole.number("inner_m", 0.0, 0.2);
+  m.sole.outerM = sole.number("outer_m", 0.0, 0.2);
+  const double legM = m.thighLengthM + m.tibiaLengthM + m.footHeightM;
+  m.stand.hipHeightM = stand.number("hip_height_m", m.footHeightM, legM);
+  m.stand.feetApartM = stand.number("feet_apart_m", 0.0, 0.4);
+  m.stand.torsoPitchRad = stand.number("torso_pitch_rad", -0.8, 0.8);
+  m.stand.comForwardM = stand.number("com_forward_m", -0.1, 0.1);
+}
+
+std::vector<Eigen::Vector2d> frontPoints(const YamlNode& list) {
+  if (!list.node().IsSequence()) list.fail("is not a list of [x_m, y_m] points");
+  std::vector<Eigen::Vector2d> points;
+  for (std::size_t i = 0; i < list.node().size(); ++i) {
+    const YAML::Node p = list.node()[i];
+    if (!p.IsSequence() || p.size() != 2) {
+      list.fail(fmt::format("point {} is not a pair [x_m, y_m]", i));
+    }
+    Eigen::Vector2d v;
+    for (std::size_t j = 0; j < 2; ++j) {
+      try {
+        v[static_cast<Eigen::Index>(j)] = p[j].as<double>();
+      } catch (const YAML::Exception&) {
+        list.fail(fmt::format("point {} element {} is not a number", i, j));
+      }
+    }
+    if (!v.allFinite()) list.fail(fmt::format("point {} is not finite", i));
+    // The contour is a few centimetres ahead of and beside the ankle: anything else is not metres.
+    if (v.x() < -0.05 || v.x() > 0.25 || std::abs(v.y()) > 0.1) {
+      list.fail(fmt::format("point {} ({}, {}) is not on a NAO foot's front: not in metres?", i,
+                            v.x(), v.y()));
+    }
+    points.push_back(v);
+  }
+  return points;
+}
+
+FootFront loadFootFront(const YamlNode& front) {
+  FootFront f;
+  const double degree = front.number("degree", 1.0, 8.0);
+  if (degree != std::floor(degree)) front.child("degree").fail("is not a whole number");
+  f.degree = static_cast<int>(degree);
+  f.pointsInRightSoleM = frontPoints(front.child("points_in_right_sole_m"));
+  FootContourFit fit = fitFootContour(f.pointsInRightSoleM, f.degree);
+  if (!fit.ok()) front.child("points_in_right_sole_m").fail("cannot be fitted: " + fit.message);
+  f.contour = std::move(fit.contour);
+  return f;
+}
+
+}  // namespace
+
+RobotModel loadRobotModel(const std::filesystem::path& file) {
+  return readRobotModel(YamlNode::load(file));
+}
+
+RobotModel readRobotModel(const YamlNode& root) {
+  RobotModel m;
+  loadLinks(root.child("links"), m);
+  loadCameras(root.child("cameras"), m);
+  loadAxes(root.child("axes"), m);
+  loadMasses(root.child("masses"), m);
+  loadSoleAndStand(root.child("sole"), root.child("stand"), m);
+  m.footFront = loadFootFront(root.child("foot_front"));
+  return m;
+}
+
+}  // namespace naokick::model
