@@ -32,6 +32,15 @@ if(NOT NAOKICK_SANITIZE)  # ASan brings its own operator new
   gtest_discover_tests(no_allocation_tests)
 endif()
 
+# app/naokick and its config: per-robot override folders chosen by the ids LoLA reports and
+# layered over the defaults, what a test robot's camera extrinsic and own DMS weights change,
+# and the tick's error boundary.
+add_executable(app_unit_tests unit/test_config_layers.cpp unit/test_robot_overrides.cpp
+  unit/test_tick_boundary.cpp unit/test_realtime_config.cpp)
+target_link_libraries(app_unit_tests PRIVATE naokick::app naokick::vision_offline GTest::gtest_main)
+target_compile_definitions(app_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(app_unit_tests)
+
 # naokick's real-time set-up and the tick's error boundary (app/naokick).
 add_executable(realtime_setup_tests unit/test_realtime_setup.cpp)
 target_link_libraries(realtime_setup_tests PRIVATE naokick::app GTest::gtest_main)

@@ -177,6 +177,11 @@ void MotionModule::onFault(Fault fault) noexcept {
   }
 }
 
+bool MotionModule::released() const {
+  const auto& s = safety_.lastStiffness();
+  return std::all_of(s.begin(), s.end(), [](float v) { return v == 0.0F; });
+}
+
 void MotionModule::finalise() {
   for (std::size_t i = 0; i < lola::kJointCount; ++i) {
     command_.position[i] = static_cast<float>(position_[i]);
@@ -184,10 +189,7 @@ void MotionModule::finalise() {
   }
   safety_.apply(command_);
   // Done only once a command of stiffness 0 everywhere has actually passed the filter.
-  if (state_ == State::Releasing && motion_.done()) {
-    const auto& s = safety_.lastStiffness();
-    if (std::all_of(s.begin(), s.end(), [](float v) { return v == 0.0F; })) state_ = State::Done;
-  }
+  if (state_ == State::Releasing && motion_.done() && released()) state_ = State::Done;
   ++ticks_;
 }
 
@@ -272,8 +274,7 @@ const lola::ActuatorFrame& MotionModule::releaseLastSafeCommand() noexcept {
   command_.position = safety_.lastPosition();
   command_.stiffness.fill(0.0F);
   safety_.apply(command_);  // lets the stiffness down no faster than its rate
-  const auto& s = safety_.lastStiffness();
-  if (std::all_of(s.begin(), s.end(), [](float v) { return v == 0.0F; })) state_ = State::Done;
+  if (released()) state_ = State::Done;
   return command_;
 }
 

@@ -161,3 +161,69 @@ TEST(StandSit, TicksOverTheBudgetAreCountedAndLogged) {
 
 }  // namespace
 }  // namespace naokick::test
+
+namespace naokick::test {
+namespace {
+
+/// A copy of the shipped config with an override folder for the test robot's head: its own
+/// overrun budget (realtime.yaml), which the run's report shows.
+fs::path configWithTestRobot(const fs::path& dir, const std::string& override) {
+  const fs::path config = dir / "config";
+  fs::copy(NAOKICK_CONFIG_DIR, config, fs::copy_options::recursive);
+  fs::create_directories(config / "robots/head/TESTHEAD01");
+  std::ofstream(config / "robots/head/TESTHEAD01/realtime.yaml") << override;
+  return config;
+}
+
+struct RobotRun {
+  int naokickExit = -1;
+  std::string log;
+  nlohmann::json report;
+};
+
+RobotRun runAsTestRobot(const fs::path& dir, const fs::path& config) {
+  const fs::path sock = dir / "lola.sock";
+  ChildProcess fake({NAOKICK_FAKELOLA, "--echo", "--socket", sock.string(), "--robot-ids",
+                     "TESTBODY01,TESTHEAD01", "--exit-on-disconnect", "--frames", "3000",
+                     "--config", config.string()},
+                    (dir / "fake.txt").string());
+  RobotRun run;
+  if (!waitForSocket(sock, 5s)) return run;
+  ChildProcess nao(
+      {NAOKICK_BINARY, "--lola", sock.string(), "--stand", "--max-frames", "200", "--no-realtime",
+       "--report", (dir / "nao.json").string(), "--config", config.string()},
+      (dir / "nao.txt").string());
+  run.naokickExit = nao.waitFor(60s).value_or(-1);
+  fake.waitFor(10s);
+  run.log = readText(dir / "nao.txt");
+  if (fs::exists(dir / "nao.json")) run.report = readJsonFile(dir / "nao.json");
+  return run;
+}
+
+// LoLA names the robot (RobotConfig's body and head ids): naokick layers that robot's override
+// folder over the defaults before the first command, and names a broken one instead of moving.
+TEST(RobotConfig, TheOverrideFolderOfTheRobotLoLANamesIsTakenAndABrokenOneStopsNaokick) {
+  const fs::path dir = scratchDir("robot-config");
+  const fs::path config = configWithTestRobot(dir, "realtime:\n  overrun_budget_us: 777\n");
+  const RobotRun ok = runAsTestRobot(dir, config);
+  ASSERT_EQ(ok.naokickExit, 0) << ok.log;
+  ASSERT_EQ(ok.report["config"]["overrides"].size(), 1U) << ok.report.dump();
+  EXPECT_NE(ok.report["config"]["overrides"][0].get<std::string>().find("robots/head/TESTHEAD01"),
+            std::string::npos);
+  EXPECT_NE(ok.log.find("robot TESTBODY01 / TESTHEAD01: 1 override folder(s)"), std::string::npos)
+      << ok.log;
+  EXPECT_EQ(ok.report["overruns"]["budget_us"].get<int>(), 777) << "the robot's, not 1000";
+  EXPECT_EQ(ok.report["final_state"], "done") << ok.report.dump();
+
+  std::ofstream(config / "robots/head/TESTHEAD01/realtime.yaml")
+      << "realtime:\n  overrun_budget_us: soon\n";
+  const RobotRun broken = runAsTestRobot(dir, config);
+  EXPECT_EQ(broken.naokickExit, 2) << broken.log;
+  EXPECT_NE(broken.log.find("robots/head/TESTHEAD01/realtime.yaml: realtime.overrun_budget_us: "
+                            "'soon' is not a number"),
+            std::string::npos)
+      << broken.log;
+}
+
+}  // namespace
+}  // namespace naokick::test

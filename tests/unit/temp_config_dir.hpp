@@ -67,6 +67,16 @@ class TempConfigDir {
     write(name, text);
     return true;
   }
+  /// Copies the shipped sub-folder `name` (e.g. "dms", the networks' weights) in as well.
+  void copyShippedFolder(const std::string& name) const {
+    std::filesystem::copy(shipped() / name, file(name), std::filesystem::copy_options::recursive);
+  }
+  /// Writes `text` to `name` below this folder, making the folders on the way (an override
+  /// folder's file, say "robots/head/TEST/camera.yaml").
+  void writeNew(const std::string& name, const std::string& text) const {
+    std::filesystem::create_directories(file(name).parent_path());
+    write(name, text);
+  }
   /// Copies the shipped file `name` again, undoing write() and replace().
   void restore(const std::string& name) const {
     std::filesystem::copy_file(shipped() / name, file(name),

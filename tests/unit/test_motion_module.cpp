@@ -140,6 +140,78 @@ TEST(MotionModule, FaultyFramesHoldThenSitDown) {
   EXPECT_EQ(m.state(), State::SittingDown);
 }
 
+/// A fault while a kick plays: the last safe command is held for kFaultHoldS, then the robot
+/// sits down and lets go, every command inside the limits and the joint speeds.
+TEST(MotionModule, AFaultHoldsTheLastSafeCommandThenSitsDownAndReleases) {
+  const auto& cfg = realConfig();
+  MotionModule m(realRobot(), cfg);
+  Body body;
+  ASSERT_GT(runUntil(m, body, State::Standing, 2000, {.stand = true, .stop = false}), 0);
+  const lola::ActuatorFrame before = m.lastCommand();
+  m.onFault(Fault::TickThrew);
+  EXPECT_EQ(m.state(), State::Holding);
+  EXPECT_EQ(m.fault(), Fault::TickThrew);
+  const auto holdTicks = static_cast<int>(std::ceil(MotionModule::kFaultHoldS / kCycleS));
+  lola::ActuatorFrame prev = before;
+  int n = 0;
+  for (; n < 3000 && !m.finished(); ++n) {
+    // Whatever is asked meanwhile (stand, a play) is not taken up.
+    const lola::ActuatorFrame cmd = m.tick(body.frame, {.stand = true, .stop = false});
+    if (n < holdTicks - 1) {
+      EXPECT_EQ(m.state(), State::Holding) << n;
+      EXPECT_EQ(cmd.position, before.position) << n;
+    }
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      ASSERT_TRUE(realRobot().limits[i].contains(cmd.position[i])) << lola::kJointNames[i];
+      ASSERT_LE(std::abs(cmd.position[i] - prev.position[i]),
+                realRobot().limits[i].maxStepRad(cfg.safety.speedFraction) + 1e-5)
+          << lola::kJointNames[i] << " at tick " << n;
+    }
+    prev = cmd;
+    body.follow(cmd);
+  }
+  EXPECT_TRUE(m.finished()) << stateName(m.state());
+  EXPECT_GT(n, holdTicks + 100) << "held, then a sit-down of seconds";
+  for (float s : m.lastCommand().stiffness) EXPECT_EQ(s, 0.0F);
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    EXPECT_NEAR(body.frame.position[i], cfg.sit.postureRad[i], 1e-4) << lola::kJointNames[i];
+  }
+}
+
+TEST(MotionModule, AFaultWhileLimpFinishesAndTheFirstFaultIsKept) {
+  MotionModule m(realRobot(), realConfig());
+  Body body;
+  body.follow(m.tick(body.frame, {}));
+  m.onFault(Fault::EncodeFailed);
+  m.onFault(Fault::TickThrew);
+  EXPECT_TRUE(m.finished());
+  EXPECT_EQ(m.fault(), Fault::EncodeFailed);
+  EXPECT_EQ(faultName(m.fault()), "encode-failed");
+}
+
+/// The last resort: the last safe pose, the stiffness let down at its rate until it is 0.
+TEST(MotionModule, TheLastResortLetsTheStiffnessDownAtItsRate) {
+  const auto& cfg = realConfig();
+  MotionModule m(realRobot(), cfg);
+  Body body;
+  ASSERT_GT(runUntil(m, body, State::Standing, 2000, {.stand = true, .stop = false}), 0);
+  const lola::ActuatorFrame before = m.lastCommand();
+  lola::ActuatorFrame prev = before;
+  int n = 0;
+  for (; n < 1000 && !m.finished(); ++n) {
+    const lola::ActuatorFrame& cmd = m.releaseLastSafeCommand();
+    EXPECT_EQ(cmd.position, before.position);
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      ASSERT_LE(prev.stiffness[i] - cmd.stiffness[i],
+                cfg.safety.stiffnessRatePerS * kCycleS + 1e-6);
+    }
+    prev = cmd;
+  }
+  EXPECT_TRUE(m.finished());
+  EXPECT_GT(n, 10);
+  for (float s : m.lastCommand().stiffness) EXPECT_EQ(s, 0.0F);
+}
+
 }  // namespace
 }  // namespace naokick::motion
 

@@ -29,7 +29,20 @@ TEST(NoAllocation, TheCounterSeesAllocations) {
   EXPECT_EQ(seen, 1U) << "the counting operator new is in effect";
 }
 
-TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
+struct TickRun {
+  std::uint64_t allocations = 0;
+  int frames = 0;
+  bool finished = false;
+  std::uint64_t playsCompleted = 0;
+  bool imuLive = false;
+  double maxSagCorrectionRad = 0.0;
+};
+
+/// Stand (chest press at frame 10), play a knee dip, sit (press at frame 1200) — or, from
+/// `faultAtFrame` on, the fault's hold and sit-down — decode → tick → encode every frame, with
+/// the allocations counted.
+TickRun standPlaySit(int faultAtFrame) {
+  TickRun run;
   const auto& cfg = test::realConfig();
   motion::MotionModule module(test::realRobot(), cfg);
   lola::FrameDecoder decoder;
@@ -57,34 +70,55 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
   int frames = 0;
   for (; frames < 3000 && !module.finished(); ++frames) {
     body.touch[0] = (frames == 10 || frames == 1200) ? 1.0F : 0.0F;
+    if (frames == faultAtFrame) module.onFault(motion::Fault::TickThrew);
     // robot side: encode the sensor frame, deliver it in two short reads
-    ASSERT_TRUE(lola::encodeSensor(body, sensorBytes));
+    if (!lola::encodeSensor(body, sensorBytes)) return run;
     const auto bytes = sensorBytes.bytes();
     auto w = reader.writable();
     std::copy(bytes.begin(), bytes.begin() + 300, w.begin());
     reader.commit(300);
-    ASSERT_EQ(reader.takeNewest(decoder, decoded), lola::TakeResult::Nothing);
+    if (reader.takeNewest(decoder, decoded) != lola::TakeResult::Nothing) return run;
     w = reader.writable();
     std::copy(bytes.begin() + 300, bytes.end(), w.begin());
     reader.commit(bytes.size() - 300);
-    ASSERT_EQ(reader.takeNewest(decoder, decoded), lola::TakeResult::Frame);
+    if (reader.takeNewest(decoder, decoded) != lola::TakeResult::Frame) return run;
     // module side: the tick and the answer
     const lola::ActuatorFrame& cmd = module.tick(decoded, requests);
-    ASSERT_TRUE(lola::encodeActuator(cmd, actuatorBytes));
+    if (!lola::encodeActuator(cmd, actuatorBytes)) return run;
     // robot side again: read the command
-    ASSERT_TRUE(decoder.decodeActuator(actuatorBytes.bytes(), echoed).ok());
+    if (!decoder.decodeActuator(actuatorBytes.bytes(), echoed).ok()) return run;
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
       if (echoed.stiffness[i] > 0.0F) body.position[i] = echoed.position[i];
     }
   }
-  const std::uint64_t allocations = counting->count();
+  run.allocations = counting->count();
   counting.reset();
-  EXPECT_TRUE(module.finished()) << "stood up and sat down within " << frames << " frames";
-  EXPECT_EQ(module.playsCompleted(), 1U) << "the trajectory was played in between";
-  EXPECT_GT(frames, 500);
-  EXPECT_EQ(allocations, 0U);
-  EXPECT_TRUE(module.balance().imuLive());
-  EXPECT_GT(module.sag().maxCorrectionRad(), 0.0) << "the sag compensation ran in the ticks";
+  run.frames = frames;
+  run.finished = module.finished();
+  run.playsCompleted = module.playsCompleted();
+  run.imuLive = module.balance().imuLive();
+  run.maxSagCorrectionRad = module.sag().maxCorrectionRad();
+  return run;
+}
+
+TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
+  const TickRun run = standPlaySit(-1);
+  EXPECT_TRUE(run.finished) << "stood up and sat down within " << run.frames << " frames";
+  EXPECT_EQ(run.playsCompleted, 1U) << "the trajectory was played in between";
+  EXPECT_GT(run.frames, 500);
+  EXPECT_EQ(run.allocations, 0U);
+  EXPECT_TRUE(run.imuLive);
+  EXPECT_GT(run.maxSagCorrectionRad, 0.0) << "the sag compensation ran in the ticks";
+}
+
+/// A fault in the middle of the play: the hold, the sit-down and the release allocate nothing.
+TEST(NoAllocation, DecodeTickEncodeThroughAFaultWhilePlaying) {
+  const TickRun run = standPlaySit(500);
+  EXPECT_TRUE(run.finished) << "held, sat down and released within " << run.frames << " frames";
+  EXPECT_EQ(run.playsCompleted, 0U) << "the fault stopped the play";
+  EXPECT_LT(run.frames, 1200) << "done before the second chest press";
+  EXPECT_GT(run.frames, 500 + 42 + 100) << "the hold and a sit-down of seconds";
+  EXPECT_EQ(run.allocations, 0U);
 }
 
 }  // namespace

@@ -367,10 +367,11 @@ TEST(VisionCalibration, DropsABoardFoundOneRowOff) {
   EXPECT_NEAR(r.calibration.intrinsics.cx, trueCamera().intrinsics.cx, 0.5);
 }
 
-// The spread of the baseline over 30 seeds (about 25 s; for docs/calibration-baseline.md):
-//   build/default/bin/vision_calibration_tests --gtest_also_run_disabled_tests
-//       --gtest_filter='*SpreadOverSeeds'   (one command line)
-TEST(VisionCalibration, DISABLED_SpreadOverSeeds) {
+// The spread of the baseline over 30 seeds (about 25 s; the figures of
+// docs/calibration-baseline.md), held to the bounds that page states: the intrinsics within
+// 0.5 px in every seed, the distortion alone below 0.2 px in most:
+//   build/default/bin/vision_calibration_tests --gtest_filter='*OverThirtySeeds*'
+TEST(VisionCalibration, OverThirtySeedsTheIntrinsicsAndTheDistortionStayInTheirBounds) {
   for (const bool fixK3 : {false, true}) {
     std::vector<double> fullMax, fullMean, distMax, principal, focal, rms, seconds;
     int belowFullMax = 0, belowDistMax = 0, outliers = 0, notFound = 0;
@@ -416,5 +417,12 @@ TEST(VisionCalibration, DISABLED_SpreadOverSeeds) {
         "  whole-model max < 0.2 px in %d of %d seeds; distortion-only max < 0.2 px in %d; "
         "%d boards not found, %d outliers dropped in all\n",
         belowFullMax, kSeeds, belowDistMax, notFound, outliers);
+    // The page's bounds, with room for another libopencv's rounding.
+    EXPECT_LT(*std::max_element(focal.begin(), focal.end()), 0.5);
+    EXPECT_LT(*std::max_element(principal.begin(), principal.end()), 0.5);
+    EXPECT_LT(*std::max_element(distMax.begin(), distMax.end()), 0.35);
+    EXPECT_GE(belowDistMax, fixK3 ? 28 : 25) << "distortion-only max < 0.2 px";
+    EXPECT_LT(*std::max_element(rms.begin(), rms.end()), 0.05);
+    EXPECT_LE(notFound, 10) << "of 600 boards";
   }
 }

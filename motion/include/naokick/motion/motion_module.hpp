@@ -99,6 +99,8 @@ class MotionModule {
   void holdMeasured(const lola::SensorFrame& sensors);
   void advance();
   void finalise();
+  /// The stiffness that last passed the filter is 0 on every joint.
+  bool released() const;
 
   const model::Robot& robot_;
   const MotionConfig& config_;
