@@ -267,3 +267,10 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME experiment.one_kick COMMAND experiment_one_kick_test)
   set_tests_properties(experiment.one_kick PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS experiment)
 endif()
+
+# The tree's own rules: the folders' include arrows run one way (scripts/check-layers); README
+# fits a screen, every doc link resolves, no table is split (scripts/check-docs).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME tree.layers COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check-layers)
+add_test(NAME tree.docs COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check-docs)
+set_tests_properties(tree.layers tree.docs PROPERTIES LABELS tree)
