@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <limits>
+#include <numbers>
 
 #include "naokick/kick/ball_clearance.hpp"
 #include "naokick/kick/sole_clearance.hpp"
@@ -223,8 +226,9 @@ struct Builder {
   bool unreachable() const { return worstMissM > 0.0; }
 
   /// While searching (stride > 1) only every stride-th tick of a phase and its last one are
-  /// computed, except in the kick phase (fastest joints, lowest sole), and t_k always; the
-  /// others are skipped and the speed judged over the gap.
+  /// computed (in the phases the table marks `Strided`: all but the kick, whose joints are the
+  /// fastest and sole the lowest, and which holds t_k); the others are skipped and the speed
+  /// judged over the gap.
   bool wants(std::size_t i, std::size_t n) const {
     return stride == 1 || i % stride == 0 || i == n;
   }
@@ -318,6 +322,210 @@ struct Builder {
   }
 };
 
+/// The ticks each phase lasts: whole ticks, so that a tick lands on t_k.
+struct PhaseTicks {
+  std::size_t incline = 0;  // return lasts as long
+  std::size_t traction = 0;
+  std::size_t toContact = 0;     // the kick phase up to t_k …
+  std::size_t afterContact = 0;  // … and after it
+  std::size_t wrapUp = 0;
+  [[nodiscard]] std::size_t kick() const { return toContact + afterContact; }
+};
+
+/// The swing sole turns over the last three quarters of traction (it lifts clear of the ground
+/// first) and over the first three quarters of wrap-up (it is flat before it lands).
+constexpr double kTractionTurnStart = 0.25;
+constexpr double kWrapUpTurnEnd = 0.75;
+/// The swing sole's extra height mid-traction and mid-wrap-up, per metre of foot clearance.
+constexpr double kLiftPerFootClearance = 2.0;
+
+/// What the phases' poses are made of. Read: the frame, the plan and the poses the phases start
+/// and end at. Carried from tick to tick: the torso's place (each balanced pose starts its search
+/// where the last one found the balance) and the kick phase's range of the swing sole's yaw.
+struct PhaseState {
+  const KickFrame& f;
+  const KickGeometryPlan& g;
+  KickDiagnostics& d;
+  bool explain = false;  // say why a pose is unreachable (the verifying pass)
+  PhaseTicks ticks;
+  Vector3d offsetInRobot;   // R_sole · ˢp_c: from the swing sole to its contact point
+  Pose stand;               // the first and the last tick
+  Isometry3d swingStart;    // the swing sole at p_Rc,0: traction's end, the kick's start
+  Isometry3d swingEnd;      // … at p_Rc,f: the kick's end, wrap-up's start
+  double liftM = 0.0;       // extra height mid-traction and mid-wrap-up
+  Eigen::Vector2d torsoXY;  // the single-support torso's place, carried from tick to tick
+  Pose settled;             // single support with the swing foot still down: incline's end
+  double yawLowRad = std::numeric_limits<double>::max();
+  double yawHighRad = -std::numeric_limits<double>::max();
+};
+
+/// Incline: the torso from the stand to the settled single-support pose, both feet down. Its
+/// tick 0 is the stand itself.
+Pose inclinePose(PhaseState& st, std::size_t i, std::size_t n) {
+  if (i == 0) return st.stand;
+  const double s = model::minimumJerk(static_cast<double>(i) / static_cast<double>(n));
+  return legsFor(st.f, blend(st.f.torsoAtStand, st.settled.torso, s, s), st.f.swingSoleAtStand,
+                 st.explain);
+}
+
+/// Traction: the swing sole from the ground to p_Rc,0 (lifting first, turning later).
+Pose tractionPose(PhaseState& st, std::size_t i, std::size_t n) {
+  const double s = static_cast<double>(i) / static_cast<double>(n);
+  const double turn = (s - kTractionTurnStart) / (1.0 - kTractionTurnStart);
+  Isometry3d sole = blend(st.f.swingSoleAtStand, st.swingStart, model::minimumJerk(s),
+                          model::minimumJerk(std::clamp(turn, 0.0, 1.0)));
+  sole.translation().z() += st.liftM * bump(s);
+  return balancedPose(st.f, sole, st.torsoXY, st.explain);
+}
+
+/// Kick: the contact point along q1 to p_Bc at t_k, then along q2; the sole keeps its
+/// orientation.
+Pose kickPose(PhaseState& st, std::size_t i, std::size_t /*n*/) {
+  const CubicSegments& seg = st.g.segments;
+  const std::size_t nToContact = st.ticks.toContact;
+  const double t = i <= nToContact
+                       ? seg.toContactS * static_cast<double>(i) / static_cast<double>(nToContact)
+                       : seg.toContactS + seg.afterContactS * static_cast<double>(i - nToContact) /
+                                              static_cast<double>(st.ticks.afterContact);
+  Isometry3d sole = st.swingStart;
+  sole.translation() = positionAt(seg, t) - st.offsetInRobot;
+  return balancedPose(st.f, sole, st.torsoXY, st.explain);
+}
+
+/// The kick phase's records: the swing sole's yaw drift up to t_k; at t_k its tick, the shared
+/// HipYawPitch's yaw cost, and how far the commanded joints' contact point and normal miss p_Bc
+/// and K.
+void recordKickTick(PhaseState& st, const Pose& p, std::size_t i, std::size_t tick) {
+  KickDiagnostics& d = st.d;
+  if (i <= st.ticks.toContact) {
+    st.yawLowRad = std::min(st.yawLowRad, p.swingYawErrorRad);
+    st.yawHighRad = std::max(st.yawHighRad, p.swingYawErrorRad);
+    d.swingYawDriftRad = st.yawHighRad - st.yawLowRad;
+  }
+  if (i != st.ticks.toContact) return;
+  const KickFrame& f = st.f;
+  d.contactTick = tick;
+  d.swingYawErrorRad = p.swingYawErrorRad;
+  const Isometry3d actual =
+      p.torso * kin::soleInTorso(f.body.robot.model, f.swing, kin::legAngles(p.q, f.swing));
+  const FootContact fc =
+      solveFootContact(f.body.robot.model.footFront.contour, f.swing, actual.linear(),
+                       st.g.kickDirectionInRobot, f.config.contactHeightAboveSoleM);
+  if (fc.ok()) {
+    d.contactErrorM = (actual * fc.contactInSoleM - st.g.ballContactInRobotM).norm();
+    d.contactNormalErrorRad = fc.normalToKickRad;
+  } else {
+    d.contactErrorM = 1.0;
+    d.contactNormalErrorRad = std::numbers::pi;
+  }
+}
+
+/// Wrap-up: the swing sole back down to its stand place (turning first, landing flat).
+Pose wrapUpPose(PhaseState& st, std::size_t i, std::size_t n) {
+  const double s = static_cast<double>(i) / static_cast<double>(n);
+  Isometry3d sole = blend(st.swingEnd, st.f.swingSoleAtStand, model::minimumJerk(s),
+                          model::minimumJerk(std::clamp(s / kWrapUpTurnEnd, 0.0, 1.0)));
+  sole.translation().z() += st.liftM * bump(s);
+  return balancedPose(st.f, sole, st.torsoXY, st.explain);
+}
+
+/// Return: the torso back to the stand, both feet down. Its last tick is the stand itself.
+Pose returnPose(PhaseState& st, std::size_t i, std::size_t n) {
+  if (i == n) return st.stand;
+  const double s = model::minimumJerk(static_cast<double>(i) / static_cast<double>(n));
+  Isometry3d settledTorso = st.settled.torso;
+  settledTorso.translation().head<2>() = st.torsoXY;  // where wrap-up left it (≈ settled's)
+  return legsFor(st.f, blend(settledTorso, st.f.torsoAtStand, s, s), st.f.swingSoleAtStand,
+                 st.explain);
+}
+
+/// Which of a phase's ticks i = 1 … n a property holds on.
+enum class OnTicks : std::uint8_t { None, Last, AllButLast, All };
+
+bool holdsOn(OnTicks which, std::size_t i, std::size_t n) {
+  switch (which) {
+    case OnTicks::None:
+      return false;
+    case OnTicks::Last:
+      return i == n;
+    case OnTicks::AllButLast:
+      return i < n;
+    case OnTicks::All:
+      return true;
+  }
+  return false;
+}
+
+/// While searching (stride > 1), which of a phase's ticks are computed: every stride-th and the
+/// last (Builder::wants), or every one.
+enum class WhileSearching : std::uint8_t { Strided, EveryTick };
+
+/// One phase of the kick: its ticks, the pose at each, and which checks judge them.
+struct PhaseRow {
+  Phase phase;
+  std::size_t ticks;      // n: the pose is asked for i = firstTick … n, with progress i / n
+  std::size_t firstTick;  // 1, or 0 where the phase's first tick is the stand (incline)
+  Pose (*pose)(PhaseState&, std::size_t i, std::size_t n);
+  OnTicks singleSupport;  // on one foot: the CoM margin and the sole gap are judged
+  OnTicks midSwing;       // … and the swing sole's ground clearance
+  WhileSearching computed;
+  /// What the phase records beyond the checks, given the pose and its trajectory index; or null.
+  void (*record)(PhaseState&, const Pose&, std::size_t i, std::size_t tick);
+};
+
+/// The kick, phase by phase. The last incline tick already stands on one foot (the CoM is over
+/// the support sole); wrap-up's last tick, the touch-down, is not judged for ground clearance;
+/// the kick phase, the fastest and the lowest, is computed at every tick even while searching.
+std::array<PhaseRow, kPhaseCount> phaseTable(const PhaseTicks& n) {
+  using enum OnTicks;
+  using enum WhileSearching;
+  // clang-format off
+  return {{
+    // phase          ticks       i0 pose          single mid-swing   searching  record
+    {Phase::Incline,  n.incline,  0, inclinePose,  Last,  None,       Strided,   nullptr},
+    {Phase::Traction, n.traction, 1, tractionPose, All,   All,        Strided,   nullptr},
+    {Phase::Kick,     n.kick(),   1, kickPose,     All,   All,        EveryTick, recordKickTick},
+    {Phase::WrapUp,   n.wrapUp,   1, wrapUpPose,   All,   AllButLast, Strided,   nullptr},
+    {Phase::Return,   n.incline,  1, returnPose,   None,  None,       Strided,   nullptr},
+  }};
+  // clang-format on
+}
+
+/// The phases' shared state at the kick's start: the stand, the swing sole at p_Rc,0 and p_Rc,f,
+/// and the settled single-support pose incline ends on (which places the torso for traction).
+PhaseState startPhases(const KickFrame& f, KickPlanResult& out, bool explain,
+                       const Vector3d& offsetInRobot, const Eigen::Matrix3d& swingRotation) {
+  const KickGeometryPlan& g = out.kick.geometry;
+  const KickConfig& c = f.config;
+  Pose stand;
+  stand.q = f.body.standRad;
+  stand.torso = f.torsoAtStand;
+  stand.reachable = true;
+  Isometry3d swingStart = Isometry3d::Identity();
+  swingStart.linear() = swingRotation;
+  swingStart.translation() = g.startInRobotM - offsetInRobot;
+  Isometry3d swingEnd = swingStart;
+  swingEnd.translation() = g.endInRobotM - offsetInRobot;
+  Eigen::Vector2d torsoXY = f.torsoAtStand.translation().head<2>();
+  const Pose settled = balancedPose(f, f.swingSoleAtStand, torsoXY, explain);
+  return {.f = f,
+          .g = g,
+          .d = out.kick.diagnostics,
+          .explain = explain,
+          .ticks = {.incline = ticksFor(c.inclineS),
+                    .traction = ticksFor(c.tractionS),
+                    .toContact = ticksFor(g.segments.toContactS),
+                    .afterContact = ticksFor(g.segments.afterContactS),
+                    .wrapUp = ticksFor(c.wrapUpS)},
+          .offsetInRobot = offsetInRobot,
+          .stand = stand,
+          .swingStart = swingStart,
+          .swingEnd = swingEnd,
+          .liftM = std::max(0.0, c.footClearanceM * kLiftPerFootClearance),
+          .torsoXY = torsoXY,
+          .settled = settled};
+}
+
 /// Builds and judges the whole kick once, with the swing sole's contact offset `offsetInRobot`
 /// (R_sole · ˢp_c) used to place the sole on the contact point's path.
 void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool keep,
@@ -335,126 +543,26 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
   }
   Builder b(f, stride, keep, out);
   const KickGeometryPlan& g = out.kick.geometry;
-  const bool explain = stride == 1;
+  PhaseState st = startPhases(f, out, stride == 1, offsetInRobot, swingRotation);
 
-  Eigen::Vector2d torsoXY = f.torsoAtStand.translation().head<2>();
-  // The single-support torso with the swing foot still at its stand place: where incline ends.
-  const Pose settled = balancedPose(f, f.swingSoleAtStand, torsoXY, explain);
-
-  Isometry3d swingStart = Isometry3d::Identity();
-  swingStart.linear() = swingRotation;
-  swingStart.translation() = g.startInRobotM - offsetInRobot;
-  Isometry3d swingEnd = swingStart;
-  swingEnd.translation() = g.endInRobotM - offsetInRobot;
-
-  const KickConfig& c = f.config;
-  const std::size_t nIncline = ticksFor(c.inclineS);
-  const std::size_t nTraction = ticksFor(c.tractionS);
-  const std::size_t nToContact = ticksFor(g.segments.toContactS);
-  const std::size_t nAfter = ticksFor(g.segments.afterContactS);
-  const std::size_t nWrap = ticksFor(c.wrapUpS);
-  const double lift = std::max(0.0, c.footClearanceM * 2.0);  // extra height mid-traction
-
-  // Tick 0: the stand itself.
-  Pose stand;
-  stand.q = f.body.standRad;
-  stand.torso = f.torsoAtStand;
-  stand.reachable = true;
-  d.phaseStart[static_cast<std::size_t>(Phase::Incline)] = b.tick;
-  b.add(stand, Phase::Incline, false, false);
-
-  // Incline: torso from the stand to the settled single-support pose, both feet down.
-  for (std::size_t i = 1; i <= nIncline && !b.failed(); ++i) {
-    if (!b.wants(i, nIncline)) {
-      b.skip();
-      continue;
-    }
-    const double s = model::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
-    b.add(legsFor(f, blend(f.torsoAtStand, settled.torso, s, s), f.swingSoleAtStand, explain),
-          Phase::Incline, i == nIncline, false);
-  }
-  // Traction: the swing sole from the ground to p_Rc,0 (lifting first, turning later).
-  d.phaseStart[static_cast<std::size_t>(Phase::Traction)] = b.tick;
-  for (std::size_t i = 1; i <= nTraction && !b.failed(); ++i) {
-    if (!b.wants(i, nTraction)) {
-      b.skip();
-      continue;
-    }
-    const double s = static_cast<double>(i) / static_cast<double>(nTraction);
-    Isometry3d sole = blend(f.swingSoleAtStand, swingStart, model::minimumJerk(s),
-                            model::minimumJerk(std::clamp((s - 0.25) / 0.75, 0.0, 1.0)));
-    sole.translation().z() += lift * bump(s);
-    b.add(balancedPose(f, sole, torsoXY, explain), Phase::Traction, true, true);
-  }
-  // Kick: the contact point along q1 then q2; the sole keeps its orientation.
-  d.phaseStart[static_cast<std::size_t>(Phase::Kick)] = b.tick;
-  double yawLow = std::numeric_limits<double>::max();
-  double yawHigh = -std::numeric_limits<double>::max();
-  for (std::size_t i = 1; i <= nToContact + nAfter && !b.failed(); ++i) {
-    const double t =
-        i <= nToContact
-            ? g.segments.toContactS * static_cast<double>(i) / static_cast<double>(nToContact)
-            : g.segments.toContactS + g.segments.afterContactS *
-                                          static_cast<double>(i - nToContact) /
-                                          static_cast<double>(nAfter);
-    Isometry3d sole = swingStart;
-    sole.translation() = positionAt(g.segments, t) - offsetInRobot;
-    const Pose p = balancedPose(f, sole, torsoXY, explain);
-    if (i <= nToContact) {
-      yawLow = std::min(yawLow, p.swingYawErrorRad);
-      yawHigh = std::max(yawHigh, p.swingYawErrorRad);
-      d.swingYawDriftRad = yawHigh - yawLow;
-    }
-    if (i == nToContact) {
-      d.contactTick = b.tick;
-      d.swingYawErrorRad = p.swingYawErrorRad;
-      const Isometry3d actual =
-          p.torso * kin::soleInTorso(f.body.robot.model, f.swing, kin::legAngles(p.q, f.swing));
-      const FootContact fc =
-          solveFootContact(f.body.robot.model.footFront.contour, f.swing, actual.linear(),
-                           g.kickDirectionInRobot, c.contactHeightAboveSoleM);
-      if (fc.ok()) {
-        d.contactErrorM = (actual * fc.contactInSoleM - g.ballContactInRobotM).norm();
-        d.contactNormalErrorRad = fc.normalToKickRad;
-      } else {
-        d.contactErrorM = 1.0;
-        d.contactNormalErrorRad = std::numbers::pi;
+  for (const PhaseRow& row : phaseTable(st.ticks)) {
+    d.phaseStart[static_cast<std::size_t>(row.phase)] = b.tick;
+    for (std::size_t i = row.firstTick; i <= row.ticks && !b.failed(); ++i) {
+      if (row.computed == WhileSearching::Strided && !b.wants(i, row.ticks)) {
+        b.skip();
+        continue;
       }
+      const Pose p = row.pose(st, i, row.ticks);
+      if (row.record != nullptr) row.record(st, p, i, b.tick);
+      b.add(p, row.phase, holdsOn(row.singleSupport, i, row.ticks),
+            holdsOn(row.midSwing, i, row.ticks));
     }
-    b.add(p, Phase::Kick, true, true);
-  }
-  // Wrap-up: the swing sole back down to its stand place.
-  d.phaseStart[static_cast<std::size_t>(Phase::WrapUp)] = b.tick;
-  for (std::size_t i = 1; i <= nWrap && !b.failed(); ++i) {
-    if (!b.wants(i, nWrap)) {
-      b.skip();
-      continue;
-    }
-    const double s = static_cast<double>(i) / static_cast<double>(nWrap);
-    Isometry3d sole = blend(swingEnd, f.swingSoleAtStand, model::minimumJerk(s),
-                            model::minimumJerk(std::clamp(s / 0.75, 0.0, 1.0)));
-    sole.translation().z() += lift * bump(s);
-    b.add(balancedPose(f, sole, torsoXY, explain), Phase::WrapUp, true, i < nWrap);
-  }
-  // Return: the torso back to the stand, both feet down.
-  d.phaseStart[static_cast<std::size_t>(Phase::Return)] = b.tick;
-  Isometry3d settledTorso = settled.torso;
-  settledTorso.translation().head<2>() = torsoXY;  // where wrap-up left it (≈ settledXY)
-  for (std::size_t i = 1; i <= nIncline && !b.failed(); ++i) {
-    if (!b.wants(i, nIncline)) {
-      b.skip();
-      continue;
-    }
-    const double s = model::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
-    Pose p = i == nIncline ? stand
-                           : legsFor(f, blend(settledTorso, f.torsoAtStand, s, s),
-                                     f.swingSoleAtStand, explain);
-    b.add(p, Phase::Return, false, false);
   }
   d.ticks = b.tick;
   d.contactSpeedMps = g.contactSpeedMps;
   if (b.failed()) return;
 
+  const KickConfig& c = f.config;
   // Judge the figures against the requirements. The score is the smallest normalised margin of
   // what is worth maximising (CoM margin, sole gap, speed headroom, joint slack or, for an
   // unreachable pose, minus its miss); the requirements that only have to be met (ground,

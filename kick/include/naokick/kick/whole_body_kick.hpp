@@ -10,6 +10,8 @@
 // chosen point of the support sole (static balance, the model's own CoM, arms included).
 
 #include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +41,7 @@ struct KickShape {
 KickShape defaultShape(const KickConfig& config);
 
 enum class Phase : std::uint8_t { Incline, Traction, Kick, WrapUp, Return };
+inline constexpr std::size_t kPhaseCount = 5;
 std::string_view phaseName(Phase p);
 
 enum class KickRefusal : std::uint8_t {
@@ -72,8 +75,8 @@ struct KickDiagnostics {
   double swingYawErrorRad = 0.0;       // the shared HipYawPitch's cost at contact
   double swingYawDriftRad = 0.0;       // how far it turns from the kick phase's start to contact
   double contactSpeedMps = 0.0;
-  std::size_t contactTick = 0;              // trajectory index at t_k
-  std::array<std::size_t, 5> phaseStart{};  // trajectory index where each Phase begins
+  std::size_t contactTick = 0;                        // trajectory index at t_k
+  std::array<std::size_t, kPhaseCount> phaseStart{};  // trajectory index where each Phase begins
   std::size_t ticks = 0;
   /// Unreachable poses: how far the worst one misses (m, plus 5 cm per rad past a limit); 0 when
   /// every pose is reachable.
