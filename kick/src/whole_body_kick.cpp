@@ -93,6 +93,14 @@ constexpr double kJointScoreMPerRad = 0.05;
 constexpr double kYawScoreMPerRad = 0.05;
 constexpr double kYawDriftLimitRad = 4.0 * std::numbers::pi / 180.0;
 constexpr double kSpeedScoreM = 0.02;
+// The contact counts 0.25 mm per mm of miss and 0.05 m per rad of normal error (0.9 mm per
+// degree): steep enough that the search trades the swing sole's roll against its pitch to keep
+// the contour's normal horizontal (a roll alone tilts it out of the plane).
+constexpr double kContactScorePerM = 0.25;
+constexpr double kNormalScoreMPerRad = kJointScoreMPerRad;
+/// A requirement that only has to be met (ground, contact) stands in the score as this while it
+/// holds: never the smallest margin, and too far above it to pull the soft minimum.
+constexpr double kRequirementMetM = 1.0;
 
 /// The search's soft minimum: −τ·log Σ exp(−mᵢ/τ), which lies within τ·log n below the
 /// smallest margin and rises with every margin. τ = 1 mm: margins 5 mm above the smallest pull
@@ -526,6 +534,104 @@ PhaseState startPhases(const KickFrame& f, KickPlanResult& out, bool explain,
           .settled = settled};
 }
 
+/// A built kick's margins, each in metres and ≥ 0 exactly when its requirement holds.
+struct Margins {
+  double comM = 0.0;       // CoM to the support sole's edge, past margins.com_margin_m
+  double soleGapM = 0.0;   // the soles apart, past margins.foot_clearance_m
+  double groundM = 0.0;    // the swing sole above the ground (in the kick, past its clearance)
+  double speedM = 0.0;     // the fastest joint's headroom to its allowed speed
+  double reachM = 0.0;     // the joints' slack to their limits, or minus the worst miss
+  double yawDriftM = 0.0;  // the swing sole's yaw drift to contact, below kYawDriftLimitRad
+  double contactM = 0.0;   // the contact point's miss and its normal's error, inside tolerance
+};
+
+Margins marginsOf(const KickDiagnostics& d, const KickConfig& c, double reachScoreM) {
+  Margins m;
+  m.comM = d.minComMarginM - c.comMarginM;
+  m.soleGapM = d.minSoleGapM - c.footClearanceM;
+  m.groundM = std::min(d.minGroundClearanceM + kGroundToleranceM,
+                       d.minKickGroundClearanceM - c.groundClearanceM);
+  m.speedM = kSpeedScoreM * (1.0 - d.maxSpeedRatio);
+  m.contactM = std::min(kContactScorePerM * (kContactToleranceM - d.contactErrorM),
+                        kNormalScoreMPerRad * (kNormalToleranceRad - d.contactNormalErrorRad));
+  m.reachM = reachScoreM;
+  m.yawDriftM = kYawScoreMPerRad * (kYawDriftLimitRad - d.swingYawDriftRad);
+  return m;
+}
+
+/// The score is the smallest margin of what is worth maximising (CoM margin, sole gap, speed
+/// headroom, joint slack or, for an unreachable pose, minus its miss, yaw drift); the
+/// requirements that only have to be met (ground, contact) count only when they fail. The
+/// search climbs the soft minimum of the same margins.
+void score(const Margins& m, KickDiagnostics& d) {
+  const std::initializer_list<double> margins = {m.comM,
+                                                 m.soleGapM,
+                                                 m.speedM,
+                                                 m.reachM,
+                                                 m.yawDriftM,
+                                                 m.groundM < 0.0 ? m.groundM : kRequirementMetM,
+                                                 m.contactM < 0.0 ? m.contactM : kRequirementMetM};
+  d.score = std::min(margins);
+  d.searchScore = softMinM(margins);
+}
+
+/// The first requirement the kick fails, in the order a refusal names them; None if it passes.
+KickRefusal refusalFor(const Margins& m, const KickDiagnostics& d, bool unreachable) {
+  if (unreachable) return KickRefusal::Unreachable;
+  if (m.comM < 0.0) return KickRefusal::ComMargin;
+  if (m.soleGapM < 0.0) return KickRefusal::FootCollision;
+  if (m.groundM < 0.0) return KickRefusal::GroundContact;
+  if (d.maxSpeedRatio > 1.0) return KickRefusal::JointSpeed;
+  if (m.contactM < 0.0) return KickRefusal::ContactMiss;
+  return KickRefusal::None;
+}
+
+/// What a refusal of a built kick says: the figure that failed and what it needs.
+std::string refusalMessage(KickRefusal r, const KickDiagnostics& d, const KickConfig& c,
+                           const std::string& worstUnreachable) {
+  switch (r) {
+    case KickRefusal::Unreachable:
+      return worstUnreachable;
+    case KickRefusal::ComMargin:
+      return fmt::format("the CoM comes {:.1f} mm from the support sole's edge (needs {:.1f} mm)",
+                         d.minComMarginM * 1e3, c.comMarginM * 1e3);
+    case KickRefusal::FootCollision:
+      return fmt::format("the soles come {:.1f} mm apart (needs {:.1f} mm)", d.minSoleGapM * 1e3,
+                         c.footClearanceM * 1e3);
+    case KickRefusal::GroundContact:
+      return d.minGroundClearanceM < 0.0
+                 ? fmt::format("the swing sole dips {:.1f} mm into the ground",
+                               -d.minGroundClearanceM * 1e3)
+                 : fmt::format(
+                       "in the kick the swing sole comes {:.1f} mm above the ground (needs "
+                       "{:.1f} mm)",
+                       d.minKickGroundClearanceM * 1e3, c.groundClearanceM * 1e3);
+    case KickRefusal::JointSpeed:
+      return fmt::format("{} would move at {:.0f} % of its allowed speed",
+                         lola::name(d.fastestJoint), d.maxSpeedRatio * 100.0);
+    case KickRefusal::ContactMiss:
+      return fmt::format(
+          "the foot meets the ball {:.2f} mm from p_Bc with its normal {:.2f}° off K",
+          d.contactErrorM * 1e3, d.contactNormalErrorRad * 180.0 / std::numbers::pi);
+    case KickRefusal::None:
+    case KickRefusal::Geometry:
+    case KickRefusal::TooLong:
+    case KickRefusal::BallInFoot:
+      break;  // none of a built kick's margins: nothing to say here
+  }
+  return {};
+}
+
+/// The built kick judged against the requirements: its score, and its refusal if it fails one.
+void judge(const Builder& b, const KickConfig& c, KickPlanResult& out) {
+  KickDiagnostics& d = out.kick.diagnostics;
+  d.worstMissM = b.worstMissM;
+  const Margins m = marginsOf(d, c, b.reachScoreM);
+  score(m, d);
+  out.reason = refusalFor(m, d, b.unreachable());
+  out.message = refusalMessage(out.reason, d, c, b.worstWhy);
+}
+
 /// Builds and judges the whole kick once, with the swing sole's contact offset `offsetInRobot`
 /// (R_sole · ˢp_c) used to place the sole on the contact point's path.
 void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool keep,
@@ -542,7 +648,6 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
     out.kick.contactPointPathInRobot.clear();
   }
   Builder b(f, stride, keep, out);
-  const KickGeometryPlan& g = out.kick.geometry;
   PhaseState st = startPhases(f, out, stride == 1, offsetInRobot, swingRotation);
 
   for (const PhaseRow& row : phaseTable(st.ticks)) {
@@ -559,67 +664,8 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
     }
   }
   d.ticks = b.tick;
-  d.contactSpeedMps = g.contactSpeedMps;
-  if (b.failed()) return;
-
-  const KickConfig& c = f.config;
-  // Judge the figures against the requirements. The score is the smallest normalised margin of
-  // what is worth maximising (CoM margin, sole gap, speed headroom, joint slack or, for an
-  // unreachable pose, minus its miss); the requirements that only have to be met (ground,
-  // contact) count only when they fail.
-  const double comSlack = d.minComMarginM - c.comMarginM;
-  const double gapSlack = d.minSoleGapM - c.footClearanceM;
-  const double groundSlack = std::min(d.minGroundClearanceM + kGroundToleranceM,
-                                      d.minKickGroundClearanceM - c.groundClearanceM);
-  const double speedSlack = kSpeedScoreM * (1.0 - d.maxSpeedRatio);
-  // The contact counts 0.25 mm per mm of miss and 0.05 m per rad of normal error (0.9 mm per
-  // degree): steep enough that the search trades the swing sole's roll against its pitch to keep
-  // the contour's normal horizontal (a roll alone tilts it out of the plane).
-  const double contactSlack =
-      std::min(0.25 * (kContactToleranceM - d.contactErrorM),
-               kJointScoreMPerRad * (kNormalToleranceRad - d.contactNormalErrorRad));
-  d.worstMissM = b.worstMissM;
-  const double yawSlack = kYawScoreMPerRad * (kYawDriftLimitRad - d.swingYawDriftRad);
-  const std::initializer_list<double> margins = {comSlack,
-                                                 gapSlack,
-                                                 speedSlack,
-                                                 b.reachScoreM,
-                                                 yawSlack,
-                                                 groundSlack < 0.0 ? groundSlack : 1.0,
-                                                 contactSlack < 0.0 ? contactSlack : 1.0};
-  d.score = std::min(margins);
-  d.searchScore = softMinM(margins);
-  if (b.unreachable()) {
-    out.reason = KickRefusal::Unreachable;
-    out.message = b.worstWhy;
-  } else if (comSlack < 0.0) {
-    out.reason = KickRefusal::ComMargin;
-    out.message =
-        fmt::format("the CoM comes {:.1f} mm from the support sole's edge (needs {:.1f} mm)",
-                    d.minComMarginM * 1e3, c.comMarginM * 1e3);
-  } else if (gapSlack < 0.0) {
-    out.reason = KickRefusal::FootCollision;
-    out.message = fmt::format("the soles come {:.1f} mm apart (needs {:.1f} mm)",
-                              d.minSoleGapM * 1e3, c.footClearanceM * 1e3);
-  } else if (groundSlack < 0.0) {
-    out.reason = KickRefusal::GroundContact;
-    out.message = d.minGroundClearanceM < 0.0
-                      ? fmt::format("the swing sole dips {:.1f} mm into the ground",
-                                    -d.minGroundClearanceM * 1e3)
-                      : fmt::format(
-                            "in the kick the swing sole comes {:.1f} mm above the ground (needs "
-                            "{:.1f} mm)",
-                            d.minKickGroundClearanceM * 1e3, c.groundClearanceM * 1e3);
-  } else if (d.maxSpeedRatio > 1.0) {
-    out.reason = KickRefusal::JointSpeed;
-    out.message = fmt::format("{} would move at {:.0f} % of its allowed speed",
-                              lola::name(d.fastestJoint), d.maxSpeedRatio * 100.0);
-  } else if (contactSlack < 0.0) {
-    out.reason = KickRefusal::ContactMiss;
-    out.message =
-        fmt::format("the foot meets the ball {:.2f} mm from p_Bc with its normal {:.2f}° off K",
-                    d.contactErrorM * 1e3, d.contactNormalErrorRad * 180.0 / std::numbers::pi);
-  }
+  d.contactSpeedMps = out.kick.geometry.contactSpeedMps;
+  if (!b.failed()) judge(b, f.config, out);
 }
 
 }  // namespace
