@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "naokick/kick/ball_clearance.hpp"
 #include "naokick/kick/sole_clearance.hpp"
@@ -668,55 +669,59 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
   if (!b.failed()) judge(b, f.config, out);
 }
 
-}  // namespace
+/// The swing sole's orientation in the air. Roll positive lifts the inner edge: for the right
+/// foot (inner side +y) that is a roll about −x, so the sign follows the side.
+Eigen::Matrix3d swingSoleRotation(const KickShape& shape, Side swing) {
+  const double s = kin::sideSign(swing);
+  return kin::rotZ(0.0) * kin::rotY(shape.swingPitchRad) * kin::rotX(s * shape.swingRollRad);
+}
 
-KickPlanResult evaluateKick(const KickBody& body, const KickConfig& config,
-                            const KickRequest& request, const KickShape& shape,
-                            std::size_t stride) {
-  KickPlanResult out;
-  out.kick.shape = shape;
-  const kin::RobotModel& m = body.robot.model;
-
-  // The geometry (θ, leg, p_Bc, cubics) for this shape's via points, contact solved flat first.
+/// The geometry (θ, leg, p_Bc, cubics) for this shape's via points, the contact solved for the
+/// sole's orientation in the air.
+KickGeometryResult geometryFor(const kin::RobotModel& m, const KickConfig& config,
+                               const KickRequest& request, const KickShape& shape,
+                               const Eigen::Matrix3d& swingRotation) {
   KickFreeParameters free = defaultFreeParameters(config, m.stand.feetApartM);
   free.startOffsetAlongKUpM = shape.startOffsetAlongKUpM;
   free.endOffsetAlongKUpM = shape.endOffsetAlongKUpM;
   // Whole ticks to contact and after it, so that a tick lands on t_k.
   free.toContactS = static_cast<double>(ticksFor(config.toContactS)) * kCycleS;
   free.afterContactS = static_cast<double>(ticksFor(config.afterContactS)) * kCycleS;
-  const Side swing = kickingLeg(request.ballInRobotM);
-  const double s = kin::sideSign(swing);
-  // Roll positive lifts the inner edge: for the right foot (inner side +y) that is a roll about
-  // −x, so the sign follows the side.
-  const Eigen::Matrix3d swingRotation =
-      kin::rotZ(0.0) * kin::rotY(shape.swingPitchRad) * kin::rotX(s * shape.swingRollRad);
   free.swingSoleRotationInRobot = swingRotation;
-  const KickGeometryResult geometry = planKickGeometry(
-      m.footFront.contour, config, request.ballInRobotM, request.targetInRobotM, free);
-  if (!geometry.ok()) {
-    out.reason = KickRefusal::Geometry;
-    out.message = fmt::format("{}: {}", reasonName(geometry.reason), geometry.message);
-    out.kick.diagnostics.score = -10.0;
-    out.kick.diagnostics.searchScore = -10.0;
-    return out;
-  }
-  out.kick.geometry = geometry.plan;
-  out.kick.supportLeg = kin::otherSide(swing);
+  return planKickGeometry(m.footFront.contour, config, request.ballInRobotM, request.targetInRobotM,
+                          free);
+}
 
-  // A ball the robot stands in is not kicked from here; the step search may find a stance.
-  constexpr double kBallInFootToleranceM = 0.0005;
-  const BallInFoot inFoot = ballInStandingFeet(config, m, request.ballInRobotM.head<2>());
+/// A kick refused before any pose is built scores below every built one.
+constexpr double kRefusedBeforePosesScore = -10.0;
+
+void refuseBeforePoses(KickPlanResult& out, KickRefusal reason, std::string message) {
+  out.reason = reason;
+  out.message = std::move(message);
+  out.kick.diagnostics.score = kRefusedBeforePosesScore;
+  out.kick.diagnostics.searchScore = kRefusedBeforePosesScore;
+}
+
+/// A ball the robot stands in (deeper than this) is not kicked from here; the step search may
+/// find a stance.
+constexpr double kBallInFootToleranceM = 0.0005;
+
+/// The refusal's text for a ball inside a standing foot, or nothing when it lies clear.
+std::optional<std::string> ballInFootMessage(const kin::RobotModel& m, const KickConfig& config,
+                                             const Vector3d& ballInRobotM) {
+  const BallInFoot inFoot = ballInStandingFeet(config, m, ballInRobotM.head<2>());
   if (inFoot.depthM > kBallInFootToleranceM) {
-    out.reason = KickRefusal::BallInFoot;
-    out.message =
-        fmt::format("the ball at ({:.3f}, {:.3f}) is {:.1f} mm inside the standing {} foot",
-                    request.ballInRobotM.x(), request.ballInRobotM.y(), inFoot.depthM * 1000.0,
-                    inFoot.foot == Side::Right ? "right" : "left");
-    out.kick.diagnostics.score = -10.0;
-    out.kick.diagnostics.searchScore = -10.0;
-    return out;
+    return fmt::format("the ball at ({:.3f}, {:.3f}) is {:.1f} mm inside the standing {} foot",
+                       ballInRobotM.x(), ballInRobotM.y(), inFoot.depthM * 1000.0,
+                       inFoot.foot == Side::Right ? "right" : "left");
   }
+  return std::nullopt;
+}
 
+/// The stand, the soles and the single-support targets of the shape: everything a build reads.
+KickFrame kickFrame(const KickBody& body, const KickConfig& config, Side swing,
+                    const KickShape& shape) {
+  const kin::RobotModel& m = body.robot.model;
   const JointAngles& stand = body.standRad;
   const Isometry3d torsoAtStand = kin::robotFrameInTorso(m, stand).inverse(Eigen::Isometry);
   KickFrame f{body,
@@ -742,31 +747,81 @@ KickPlanResult evaluateKick(const KickBody& body, const KickConfig& config,
                     kin::rotX(-kin::sideSign(f.support) * shape.torsoLeanRad) *
                     torsoAtStand.linear();
   f.torsoHeightM = torsoAtStand.translation().z() - shape.hipDropM;
+  return f;
+}
 
-  if (stride == 1) out.kick.trajectory = std::make_unique<model::JointTrajectory>();
-  const bool keep = stride == 1;
-  // The contact offset: start from the flat-foot solve, then twice from the orientation the
-  // legs actually give the swing sole at t_k (the shared HipYawPitch costs it some yaw).
+/// The contour point that faces K in the orientation the legs actually give the swing sole at
+/// t_k, with the sole placed by `offsetInRobot`; and that orientation.
+struct ContactAtTk {
+  FootContact contact;
+  Eigen::Matrix3d soleRotationInRobot;
+};
+
+ContactAtTk contactAtTk(const KickFrame& f, const KickGeometryPlan& g,
+                        const Eigen::Matrix3d& swingRotation, const Vector3d& offsetInRobot) {
+  const kin::RobotModel& m = f.body.robot.model;
+  Eigen::Vector2d xy = f.torsoAtStand.translation().head<2>();
+  Isometry3d sole = Isometry3d::Identity();
+  sole.linear() = swingRotation;
+  sole.translation() = g.ballContactInRobotM - offsetInRobot;
+  const Pose p = balancedPose(f, sole, xy, false);
+  const Isometry3d actual = p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
+  return {solveFootContact(m.footFront.contour, f.swing, actual.linear(), g.kickDirectionInRobot,
+                           f.config.contactHeightAboveSoleM),
+          actual.linear()};
+}
+
+/// The verifying build keeps the trajectory of its third pass; while searching, two passes are
+/// enough to rank shapes.
+constexpr int kContactPasses = 3;
+constexpr int kSearchContactPasses = 2;
+
+/// Builds the kick with the contact offset solved in passes: the first from the flat-foot
+/// solve, each later one from the orientation the legs gave the swing sole at t_k in the pass
+/// before (the shared HipYawPitch costs it some yaw).
+void buildWithContactPasses(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool keep,
+                            const Eigen::Matrix3d& swingRotation) {
   Vector3d offset = swingRotation * out.kick.geometry.footContact.contactInSoleM;
-  for (int pass = 0; pass < 3; ++pass) {
-    buildKick(f, out, stride, keep && pass == 2, offset, swingRotation);
-    if (keep && pass == 2) break;  // the trajectory is built with this offset: keep them together
+  for (int pass = 0; pass < kContactPasses; ++pass) {
+    const bool last = pass == kContactPasses - 1;
+    buildKick(f, out, stride, keep && last, offset, swingRotation);
+    if (keep && last) break;  // the trajectory is built with this offset: keep them together
     if (out.reason == KickRefusal::Unreachable || out.reason == KickRefusal::TooLong) break;
-    // Where is the sole at contact, and which contour point faces K in that orientation?
-    Eigen::Vector2d xy = torsoAtStand.translation().head<2>();
-    Isometry3d sole = Isometry3d::Identity();
-    sole.linear() = swingRotation;
-    sole.translation() = out.kick.geometry.ballContactInRobotM - offset;
-    const Pose p = balancedPose(f, sole, xy, false);
-    const Isometry3d actual = p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
-    const FootContact fc =
-        solveFootContact(m.footFront.contour, f.swing, actual.linear(),
-                         out.kick.geometry.kickDirectionInRobot, config.contactHeightAboveSoleM);
-    if (!fc.ok()) break;
-    out.kick.geometry.footContact = fc;
-    offset = actual.linear() * fc.contactInSoleM;
-    if (!keep && pass == 1) break;  // while searching, two passes are enough to rank shapes
+    const ContactAtTk atTk = contactAtTk(f, out.kick.geometry, swingRotation, offset);
+    if (!atTk.contact.ok()) break;
+    out.kick.geometry.footContact = atTk.contact;
+    offset = atTk.soleRotationInRobot * atTk.contact.contactInSoleM;
+    if (!keep && pass == kSearchContactPasses - 1) break;
   }
+}
+
+}  // namespace
+
+KickPlanResult evaluateKick(const KickBody& body, const KickConfig& config,
+                            const KickRequest& request, const KickShape& shape,
+                            std::size_t stride) {
+  KickPlanResult out;
+  out.kick.shape = shape;
+  const kin::RobotModel& m = body.robot.model;
+  const Side swing = kickingLeg(request.ballInRobotM);
+  const Eigen::Matrix3d swingRotation = swingSoleRotation(shape, swing);
+  const KickGeometryResult geometry = geometryFor(m, config, request, shape, swingRotation);
+  if (!geometry.ok()) {
+    refuseBeforePoses(out, KickRefusal::Geometry,
+                      fmt::format("{}: {}", reasonName(geometry.reason), geometry.message));
+    return out;
+  }
+  out.kick.geometry = geometry.plan;
+  out.kick.supportLeg = kin::otherSide(swing);
+  if (auto inFoot = ballInFootMessage(m, config, request.ballInRobotM)) {
+    refuseBeforePoses(out, KickRefusal::BallInFoot, std::move(*inFoot));
+    return out;
+  }
+
+  const KickFrame f = kickFrame(body, config, swing, shape);
+  const bool keep = stride == 1;
+  if (keep) out.kick.trajectory = std::make_unique<model::JointTrajectory>();
+  buildWithContactPasses(f, out, stride, keep, swingRotation);
   if (!out.ok()) out.kick.trajectory.reset();
   return out;
 }
