@@ -257,17 +257,30 @@ struct Builder {
   /// Records one tick's pose; `singleSupport` turns on the balance and clearance checks.
   void add(const Pose& p, Phase phase, bool singleSupport, bool midSwing) {
     if (failed()) return;
-    KickDiagnostics& d = out.kick.diagnostics;
-    if (!p.reachable) {
-      reachScoreM = std::min(reachScoreM, -p.missM);
-      if (p.missM > worstMissM) {
-        worstMissM = p.missM;
-        worstWhy = fmt::format("{} at t = {:.3f} s: {}", phaseName(phase),
-                               static_cast<double>(tick) * kCycleS,
-                               p.why.empty() ? "a leg cannot reach its sole" : p.why);
-      }
+    if (!p.reachable) noteMiss(p, phase);
+    judgeJointSlack(p);
+    if (singleSupport) judgeSingleSupport(p, phase, midSwing);
+    if (haveLast) judgeSpeed(p);
+    last = p.q;
+    haveLast = true;
+    sinceLast = 1;
+    if (keep && !keepPose(p, singleSupport)) return;
+    ++tick;
+  }
+
+ private:
+  void noteMiss(const Pose& p, Phase phase) {
+    reachScoreM = std::min(reachScoreM, -p.missM);
+    if (p.missM > worstMissM) {
+      worstMissM = p.missM;
+      worstWhy = fmt::format("{} at t = {:.3f} s: {}", phaseName(phase),
+                             static_cast<double>(tick) * kCycleS,
+                             p.why.empty() ? "a leg cannot reach its sole" : p.why);
     }
-    const kin::RobotModel& m = f.body.robot.model;
+  }
+
+  void judgeJointSlack(const Pose& p) {
+    KickDiagnostics& d = out.kick.diagnostics;
     for (std::size_t i = lola::index(lola::Joint::LHipYawPitch);
          i <= lola::index(lola::Joint::RAnkleRoll); ++i) {
       const auto& l = f.body.robot.limits[i];
@@ -278,56 +291,62 @@ struct Builder {
       }
       if (p.reachable) reachScoreM = std::min(reachScoreM, kJointScoreMPerRad * slack);
     }
-    if (singleSupport) {
-      const Vector3d com = p.torso * kin::comInTorso(m, p.q);
-      const Vector3d inSole = f.supportSole.inverse(Eigen::Isometry) * com;
-      d.minComMarginM =
-          std::min(d.minComMarginM, kin::soleEdgeMarginM(m.sole, f.support, inSole.head<2>()));
-      const Isometry3d swingActual =
-          p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
-      d.minSoleGapM =
-          std::min(d.minSoleGapM, soleGapM(m.sole, f.support, f.supportSole, f.swing, swingActual));
-      if (midSwing) {
-        const double h = soleHeightAboveGroundM(m.sole, f.swing, swingActual);
-        if (h < d.minGroundClearanceM) {
-          d.minGroundClearanceM = h;
-          d.lowestSwingTick = tick;
-        }
-        if (phase == Phase::Kick)
-          d.minKickGroundClearanceM = std::min(d.minKickGroundClearanceM, h);
+  }
+
+  /// On one foot: the CoM over the support sole, the soles apart and, mid-swing, the swing sole
+  /// above the ground.
+  void judgeSingleSupport(const Pose& p, Phase phase, bool midSwing) {
+    KickDiagnostics& d = out.kick.diagnostics;
+    const kin::RobotModel& m = f.body.robot.model;
+    const Vector3d com = p.torso * kin::comInTorso(m, p.q);
+    const Vector3d inSole = f.supportSole.inverse(Eigen::Isometry) * com;
+    d.minComMarginM =
+        std::min(d.minComMarginM, kin::soleEdgeMarginM(m.sole, f.support, inSole.head<2>()));
+    const Isometry3d swingActual =
+        p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
+    d.minSoleGapM =
+        std::min(d.minSoleGapM, soleGapM(m.sole, f.support, f.supportSole, f.swing, swingActual));
+    if (!midSwing) return;
+    const double h = soleHeightAboveGroundM(m.sole, f.swing, swingActual);
+    if (h < d.minGroundClearanceM) {
+      d.minGroundClearanceM = h;
+      d.lowestSwingTick = tick;
+    }
+    if (phase == Phase::Kick) d.minKickGroundClearanceM = std::min(d.minKickGroundClearanceM, h);
+  }
+
+  /// Every joint's step from the last computed pose against what it may move in the ticks since.
+  void judgeSpeed(const Pose& p) {
+    KickDiagnostics& d = out.kick.diagnostics;
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      const double allowed =
+          f.body.robot.limits[i].maxStepRad(f.body.speedFraction, static_cast<double>(sinceLast));
+      const double ratio = std::abs(p.q[i] - last[i]) / allowed;
+      if (ratio > d.maxSpeedRatio) {
+        d.maxSpeedRatio = ratio;
+        d.fastestJoint = static_cast<lola::Joint>(i);
       }
     }
-    if (haveLast) {
-      for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-        const double allowed =
-            f.body.robot.limits[i].maxStepRad(f.body.speedFraction, static_cast<double>(sinceLast));
-        const double ratio = std::abs(p.q[i] - last[i]) / allowed;
-        if (ratio > d.maxSpeedRatio) {
-          d.maxSpeedRatio = ratio;
-          d.fastestJoint = static_cast<lola::Joint>(i);
-        }
-      }
+  }
+
+  /// Appends the pose to the trajectory and its contact point to the path; false (and refused)
+  /// when the trajectory is full.
+  bool keepPose(const Pose& p, bool singleSupport) {
+    const model::Support support =
+        !singleSupport
+            ? model::Support::Both
+            : (f.support == kin::Side::Left ? model::Support::Left : model::Support::Right);
+    if (!out.kick.trajectory->push(p.q, support)) {
+      refuse(KickRefusal::TooLong,
+             fmt::format("the kick needs more than {} ticks", model::JointTrajectory::kCapacity),
+             0.0);
+      return false;
     }
-    last = p.q;
-    haveLast = true;
-    sinceLast = 1;
-    if (keep) {
-      const model::Support support =
-          !singleSupport
-              ? model::Support::Both
-              : (f.support == kin::Side::Left ? model::Support::Left : model::Support::Right);
-      if (!out.kick.trajectory->push(p.q, support)) {
-        refuse(KickRefusal::TooLong,
-               fmt::format("the kick needs more than {} ticks", model::JointTrajectory::kCapacity),
-               0.0);
-        return;
-      }
-      const Isometry3d swingActual =
-          p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
-      out.kick.contactPointPathInRobot.push_back(swingActual *
-                                                 out.kick.geometry.footContact.contactInSoleM);
-    }
-    ++tick;
+    const Isometry3d swingActual =
+        p.torso * kin::soleInTorso(f.body.robot.model, f.swing, kin::legAngles(p.q, f.swing));
+    out.kick.contactPointPathInRobot.push_back(swingActual *
+                                               out.kick.geometry.footContact.contactInSoleM);
+    return true;
   }
 };
 
