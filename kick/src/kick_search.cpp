@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "naokick/kick/whole_body_kick.hpp"
@@ -100,7 +102,6 @@ struct Searcher {
     const int stop = evaluations + budget;
     while (evaluations < stop) {
       bool any = false;
-      bool improved = false;
       for (std::size_t i = 0; i < kAxes.size() && evaluations < stop; ++i) {
         const Axis& a = kAxes[i];
         if (step[i] < a.step * kMinStepFraction) continue;
@@ -121,14 +122,9 @@ struct Searcher {
           }
           if (moved) break;
         }
-        if (moved) {
-          improved = true;
-        } else {
-          step[i] *= 0.5;
-        }
+        if (!moved) step[i] *= 0.5;
       }
       if (!any) break;
-      (void)improved;
     }
     return {x, fx};
   }
@@ -147,75 +143,121 @@ std::array<KickShape, 2> starts(const KickConfig& config) {
   return out;
 }
 
-}  // namespace
+/// A shape the search found and its search score.
+using FoundShape = std::pair<KickShape, double>;
 
-KickPlanResult planKick(const KickBody& body, const KickConfig& config,
-                        const KickRequest& request) {
-  // The shape is searched for the right-leg twin of the request (y → −y when the left leg kicks):
-  // the shape is side-relative, so both legs get the same search and a mirrored request the
-  // same shape; it is then verified (and if need be polished) on the request itself, with the
-  // real, slightly asymmetric model.
+/// The request for the right leg: y → −y when the left leg kicks. The shape is side-relative,
+/// so both legs get the same search and a mirrored request the same shape.
+KickRequest rightLegTwin(const KickRequest& request) {
   KickRequest twin = request;
   if (request.ballInRobotM.y() > 0.0) {
     twin.ballInRobotM.y() = -twin.ballInRobotM.y();
     twin.targetInRobotM.y() = -twin.targetInRobotM.y();
   }
-  Searcher search{body, config, twin};
-  search.nominalContactSpeedMps =
-      evaluateKick(body, config, request, defaultShape(config), kSearchStride)
-          .kick.geometry.contactSpeedMps;
-  std::vector<std::pair<KickShape, double>> found;
-  for (const KickShape& start : starts(config)) {
+  return twin;
+}
+
+/// A climb from each start, best first.
+std::vector<FoundShape> searchShapes(Searcher& search) {
+  std::vector<FoundShape> found;
+  for (const KickShape& start : starts(search.config)) {
     found.push_back(search.climb(start, kEvaluationsPerStart));
   }
   std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
     return a.second > b.second + kImprovementM;
   });
+  return found;
+}
 
-  // Verify at every tick, best first; the first one that passes is the kick. (The search score
-  // lies below the smallest margin, so a shape it rates just below 0 may still pass.)
+/// `other` replaces `best` when it passes or scores higher.
+void keepBetter(KickPlanResult& best, KickPlanResult other) {
+  if (other.ok() || other.kick.diagnostics.score > best.kick.diagnostics.score) {
+    best = std::move(other);
+  }
+}
+
+/// The found shapes verified at every tick on the request itself, best first; the first that
+/// passes is the kick. (The search score lies below the smallest margin, so a shape it rates
+/// just below 0 may still pass.) If none does, the best is polished at every tick: the search's
+/// stride can hide a short peak.
+KickPlanResult verifyShapes(const Searcher& search, const KickRequest& request,
+                            const std::vector<FoundShape>& found) {
+  const KickBody& body = search.body;
+  const KickConfig& config = search.config;
   KickPlanResult result = evaluateKick(body, config, request, found.front().first, 1);
   for (std::size_t i = 1; i < found.size() && !result.ok(); ++i) {
-    KickPlanResult other = evaluateKick(body, config, request, found[i].first, 1);
-    if (other.ok() || other.kick.diagnostics.score > result.kick.diagnostics.score) {
-      result = std::move(other);
-    }
+    keepBetter(result, evaluateKick(body, config, request, found[i].first, 1));
   }
   if (!result.ok() && result.reason != KickRefusal::Geometry) {
-    // Polish the best shape at every tick, on the request itself: the search's stride can hide
-    // a short peak.
     Searcher polish{body, config, request, search.nominalContactSpeedMps, 1};
     const KickShape polished =
         polish.climb(result.kick.shape, kPolishEvaluations, kPolishStepScale).first;
-    KickPlanResult other = evaluateKick(body, config, request, polished, 1);
-    if (other.ok() || other.kick.diagnostics.score > result.kick.diagnostics.score) {
-      result = std::move(other);
-    }
+    keepBetter(result, evaluateKick(body, config, request, polished, 1));
   }
-  if (result.ok() || result.reason == KickRefusal::Geometry) return result;
+  return result;
+}
 
-  // Refused: where would the robot have to stand? Steps of 2 cm up to 6 cm around here, nearest
-  // first, then around the spot that puts the ball where the Table II kick has it, (0.15, ∓0.05)
-  // from {R}. The steps are ordered in the kicking side's frame so mirrored requests find
-  // mirrored steps. Each step is tried with the shapes found here and the two starts.
-  const double side = request.ballInRobotM.y() < 0.0 ? 1.0 : -1.0;  // +1: right leg kicks
-  std::vector<Eigen::Vector2d> local;
-  for (int ix = -3; ix <= 3; ++ix) {
-    for (int iy = -3; iy <= 3; ++iy) local.emplace_back(0.02 * ix, 0.02 * iy);
-  }
-  std::stable_sort(local.begin(), local.end(),
-                   [](const auto& a, const auto& b) { return a.norm() < b.norm() - 1e-12; });
-  const Eigen::Vector2d nominal(0.15, -0.05 * side);
-  const Eigen::Vector2d toNominal = request.ballInRobotM.head<2>() - nominal;
-  std::vector<Eigen::Vector2d> steps;
-  for (const Eigen::Vector2d& l : local) {
-    if (l.norm() > 0.0) steps.emplace_back(l.x(), side * l.y());
-  }
-  if (toNominal.norm() > 0.07) {
-    for (const Eigen::Vector2d& l : local) {
-      steps.emplace_back(toNominal.x() + l.x(), toNominal.y() + side * l.y());
+// The step search: a grid of steps around here, then around the step that puts the ball where
+// the paper's Table II kick has it.
+constexpr double kStepGridM = 0.02;  // steps of 2 cm …
+constexpr int kStepGridReach = 3;    // … up to 6 cm along each axis
+/// The Table II ball in {R} for the right leg, (0.15, −0.05); the left leg's is its mirror.
+constexpr double kTableIIBallXM = 0.15;
+constexpr double kTableIIBallRightYM = -0.05;
+/// A ball farther than this from the Table II spot is also tried from around that spot.
+constexpr double kFarFromTableIISpotM = 0.07;
+bool farFromTableIISpot(const Eigen::Vector2d& toSpot) {
+  return toSpot.norm() > kFarFromTableIISpotM;
+}
+/// Steps whose lengths differ by less than this keep their grid order.
+constexpr double kStepLengthTieM = 1e-12;
+
+/// +1 when the right leg kicks (the ball at y < 0), −1 when the left one does.
+double rightLegSign(const KickRequest& request) {
+  return request.ballInRobotM.y() < 0.0 ? 1.0 : -1.0;
+}
+
+/// The step that puts the ball on the Table II spot for its kicking leg.
+Eigen::Vector2d stepToTableIISpot(const KickRequest& request) {
+  const Eigen::Vector2d spot(kTableIIBallXM, kTableIIBallRightYM * rightLegSign(request));
+  return request.ballInRobotM.head<2>() - spot;
+}
+
+/// The steps to try, nearest first: around here, then (for a ball far from it) around the step
+/// that puts the ball on the Table II spot. They are ordered in the kicking side's frame so that
+/// mirrored requests find mirrored steps.
+std::vector<Eigen::Vector2d> stepsToTry(const KickRequest& request,
+                                        const Eigen::Vector2d& toTableIISpot) {
+  const double side = rightLegSign(request);
+  std::vector<Eigen::Vector2d> grid;
+  for (int ix = -kStepGridReach; ix <= kStepGridReach; ++ix) {
+    for (int iy = -kStepGridReach; iy <= kStepGridReach; ++iy) {
+      grid.emplace_back(kStepGridM * ix, kStepGridM * iy);
     }
   }
+  std::stable_sort(grid.begin(), grid.end(), [](const auto& a, const auto& b) {
+    return a.norm() < b.norm() - kStepLengthTieM;
+  });
+  std::vector<Eigen::Vector2d> steps;
+  for (const Eigen::Vector2d& cell : grid) {
+    if (cell.norm() > 0.0) steps.emplace_back(cell.x(), side * cell.y());
+  }
+  if (farFromTableIISpot(toTableIISpot)) {
+    for (const Eigen::Vector2d& cell : grid) {
+      steps.emplace_back(toTableIISpot.x() + cell.x(), toTableIISpot.y() + side * cell.y());
+    }
+  }
+  return steps;
+}
+
+/// Where the robot would have to step for a refused kick to fit: the first step of
+/// stepsToTry at which one of the shapes found here (or the two starts) scores ≥ 0; failing
+/// that, far from the Table II spot, the step to it with the shape searched anew there and
+/// verified at every tick. Empty when neither fits.
+std::optional<Eigen::Vector2d> suggestStep(const Searcher& search, const KickRequest& request,
+                                           const std::vector<FoundShape>& found) {
+  const KickBody& body = search.body;
+  const KickConfig& config = search.config;
   std::vector<KickShape> shapes;
   for (const auto& [shape, score] : found) shapes.push_back(shape);
   for (const KickShape& s : starts(config)) shapes.push_back(s);
@@ -228,28 +270,41 @@ KickPlanResult planKick(const KickBody& body, const KickConfig& config,
     }
     return false;
   };
-  for (const Eigen::Vector2d& step : steps) {
-    if (fitsAt(step)) {
-      result.suggestedOffsetM = step;
-      result.offsetFound = true;
-      break;
-    }
+  const Eigen::Vector2d toSpot = stepToTableIISpot(request);
+  for (const Eigen::Vector2d& step : stepsToTry(request, toSpot)) {
+    if (fitsAt(step)) return step;
   }
-  if (!result.offsetFound && toNominal.norm() > 0.07) {
-    // Far from here the shapes found here mean little: search the shape again at the step that
-    // puts the ball on the Table II spot, and take it if it fits at every tick.
-    const KickRequest there = shifted(request, toNominal);
-    Searcher again{body, config, there, search.nominalContactSpeedMps};
-    for (const KickShape& start : starts(config)) {
-      const KickShape shape = again.climb(start, kEvaluationsAtStep).first;
-      if (evaluateKick(body, config, there, shape, 1).ok()) {
-        result.suggestedOffsetM = toNominal;
-        result.offsetFound = true;
-        break;
-      }
-    }
+  if (!farFromTableIISpot(toSpot)) return std::nullopt;
+  // Far from here the shapes found here mean little: search the shape again at the step that
+  // puts the ball on the Table II spot, and take it if it fits at every tick.
+  const KickRequest there = shifted(request, toSpot);
+  Searcher again{body, config, there, search.nominalContactSpeedMps};
+  for (const KickShape& start : starts(config)) {
+    const KickShape shape = again.climb(start, kEvaluationsAtStep).first;
+    if (evaluateKick(body, config, there, shape, 1).ok()) return toSpot;
   }
-  if (result.offsetFound) {
+  return std::nullopt;
+}
+
+}  // namespace
+
+KickPlanResult planKick(const KickBody& body, const KickConfig& config,
+                        const KickRequest& request) {
+  // The shape is searched for the right-leg twin of the request, then verified (and if need be
+  // polished) on the request itself, with the real, slightly asymmetric model.
+  const KickRequest twin = rightLegTwin(request);
+  Searcher search{body, config, twin};
+  search.nominalContactSpeedMps =
+      evaluateKick(body, config, request, defaultShape(config), kSearchStride)
+          .kick.geometry.contactSpeedMps;
+  const std::vector<FoundShape> found = searchShapes(search);
+  KickPlanResult result = verifyShapes(search, request, found);
+  if (result.ok() || result.reason == KickRefusal::Geometry) return result;
+
+  // Refused: where would the robot have to stand?
+  if (const std::optional<Eigen::Vector2d> step = suggestStep(search, request, found)) {
+    result.suggestedOffsetM = *step;
+    result.offsetFound = true;
     result.message += fmt::format("; stepping by ({:+.2f}, {:+.2f}) m would let it fit",
                                   result.suggestedOffsetM.x(), result.suggestedOffsetM.y());
   } else {
