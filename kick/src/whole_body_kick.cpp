@@ -3,9 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <limits>
+#include <numbers>
+#include <optional>
 
 #include "naokick/kick/ball_clearance.hpp"
 #include "naokick/kick/sole_clearance.hpp"
@@ -90,6 +94,14 @@ constexpr double kJointScoreMPerRad = 0.05;
 constexpr double kYawScoreMPerRad = 0.05;
 constexpr double kYawDriftLimitRad = 4.0 * std::numbers::pi / 180.0;
 constexpr double kSpeedScoreM = 0.02;
+// The contact counts 0.25 mm per mm of miss and 0.05 m per rad of normal error (0.9 mm per
+// degree): steep enough that the search trades the swing sole's roll against its pitch to keep
+// the contour's normal horizontal (a roll alone tilts it out of the plane).
+constexpr double kContactScorePerM = 0.25;
+constexpr double kNormalScoreMPerRad = kJointScoreMPerRad;
+/// A requirement that only has to be met (ground, contact) stands in the score as this while it
+/// holds: never the smallest margin, and too far above it to pull the soft minimum.
+constexpr double kRequirementMetM = 1.0;
 
 /// The search's soft minimum: −τ·log Σ exp(−mᵢ/τ), which lies within τ·log n below the
 /// smallest margin and rises with every margin. τ = 1 mm: margins 5 mm above the smallest pull
@@ -223,8 +235,9 @@ struct Builder {
   bool unreachable() const { return worstMissM > 0.0; }
 
   /// While searching (stride > 1) only every stride-th tick of a phase and its last one are
-  /// computed, except in the kick phase (fastest joints, lowest sole), and t_k always; the
-  /// others are skipped and the speed judged over the gap.
+  /// computed (in the phases the table marks `Strided`: all but the kick, whose joints are the
+  /// fastest and sole the lowest, and which holds t_k); the others are skipped and the speed
+  /// judged over the gap.
   bool wants(std::size_t i, std::size_t n) const {
     return stride == 1 || i % stride == 0 || i == n;
   }
@@ -244,17 +257,30 @@ struct Builder {
   /// Records one tick's pose; `singleSupport` turns on the balance and clearance checks.
   void add(const Pose& p, Phase phase, bool singleSupport, bool midSwing) {
     if (failed()) return;
-    KickDiagnostics& d = out.kick.diagnostics;
-    if (!p.reachable) {
-      reachScoreM = std::min(reachScoreM, -p.missM);
-      if (p.missM > worstMissM) {
-        worstMissM = p.missM;
-        worstWhy = fmt::format("{} at t = {:.3f} s: {}", phaseName(phase),
-                               static_cast<double>(tick) * kCycleS,
-                               p.why.empty() ? "a leg cannot reach its sole" : p.why);
-      }
+    if (!p.reachable) noteMiss(p, phase);
+    judgeJointSlack(p);
+    if (singleSupport) judgeSingleSupport(p, phase, midSwing);
+    if (haveLast) judgeSpeed(p);
+    last = p.q;
+    haveLast = true;
+    sinceLast = 1;
+    if (keep && !keepPose(p, singleSupport)) return;
+    ++tick;
+  }
+
+ private:
+  void noteMiss(const Pose& p, Phase phase) {
+    reachScoreM = std::min(reachScoreM, -p.missM);
+    if (p.missM > worstMissM) {
+      worstMissM = p.missM;
+      worstWhy = fmt::format("{} at t = {:.3f} s: {}", phaseName(phase),
+                             static_cast<double>(tick) * kCycleS,
+                             p.why.empty() ? "a leg cannot reach its sole" : p.why);
     }
-    const kin::RobotModel& m = f.body.robot.model;
+  }
+
+  void judgeJointSlack(const Pose& p) {
+    KickDiagnostics& d = out.kick.diagnostics;
     for (std::size_t i = lola::index(lola::Joint::LHipYawPitch);
          i <= lola::index(lola::Joint::RAnkleRoll); ++i) {
       const auto& l = f.body.robot.limits[i];
@@ -265,58 +291,366 @@ struct Builder {
       }
       if (p.reachable) reachScoreM = std::min(reachScoreM, kJointScoreMPerRad * slack);
     }
-    if (singleSupport) {
-      const Vector3d com = p.torso * kin::comInTorso(m, p.q);
-      const Vector3d inSole = f.supportSole.inverse(Eigen::Isometry) * com;
-      d.minComMarginM =
-          std::min(d.minComMarginM, kin::soleEdgeMarginM(m.sole, f.support, inSole.head<2>()));
-      const Isometry3d swingActual =
-          p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
-      d.minSoleGapM =
-          std::min(d.minSoleGapM, soleGapM(m.sole, f.support, f.supportSole, f.swing, swingActual));
-      if (midSwing) {
-        const double h = soleHeightAboveGroundM(m.sole, f.swing, swingActual);
-        if (h < d.minGroundClearanceM) {
-          d.minGroundClearanceM = h;
-          d.lowestSwingTick = tick;
-        }
-        if (phase == Phase::Kick)
-          d.minKickGroundClearanceM = std::min(d.minKickGroundClearanceM, h);
+  }
+
+  /// On one foot: the CoM over the support sole, the soles apart and, mid-swing, the swing sole
+  /// above the ground.
+  void judgeSingleSupport(const Pose& p, Phase phase, bool midSwing) {
+    KickDiagnostics& d = out.kick.diagnostics;
+    const kin::RobotModel& m = f.body.robot.model;
+    const Vector3d com = p.torso * kin::comInTorso(m, p.q);
+    const Vector3d inSole = f.supportSole.inverse(Eigen::Isometry) * com;
+    d.minComMarginM =
+        std::min(d.minComMarginM, kin::soleEdgeMarginM(m.sole, f.support, inSole.head<2>()));
+    const Isometry3d swingActual =
+        p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
+    d.minSoleGapM =
+        std::min(d.minSoleGapM, soleGapM(m.sole, f.support, f.supportSole, f.swing, swingActual));
+    if (!midSwing) return;
+    const double h = soleHeightAboveGroundM(m.sole, f.swing, swingActual);
+    if (h < d.minGroundClearanceM) {
+      d.minGroundClearanceM = h;
+      d.lowestSwingTick = tick;
+    }
+    if (phase == Phase::Kick) d.minKickGroundClearanceM = std::min(d.minKickGroundClearanceM, h);
+  }
+
+  /// Every joint's step from the last computed pose against what it may move in the ticks since.
+  void judgeSpeed(const Pose& p) {
+    KickDiagnostics& d = out.kick.diagnostics;
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      const double allowed =
+          f.body.robot.limits[i].maxStepRad(f.body.speedFraction, static_cast<double>(sinceLast));
+      const double ratio = std::abs(p.q[i] - last[i]) / allowed;
+      if (ratio > d.maxSpeedRatio) {
+        d.maxSpeedRatio = ratio;
+        d.fastestJoint = static_cast<lola::Joint>(i);
       }
     }
-    if (haveLast) {
-      for (std::size_t i = 0; i < lola::kJointCount; ++i) {
-        const double allowed =
-            f.body.robot.limits[i].maxStepRad(f.body.speedFraction, static_cast<double>(sinceLast));
-        const double ratio = std::abs(p.q[i] - last[i]) / allowed;
-        if (ratio > d.maxSpeedRatio) {
-          d.maxSpeedRatio = ratio;
-          d.fastestJoint = static_cast<lola::Joint>(i);
-        }
-      }
+  }
+
+  /// Appends the pose to the trajectory and its contact point to the path; false (and refused)
+  /// when the trajectory is full.
+  bool keepPose(const Pose& p, bool singleSupport) {
+    const model::Support support =
+        !singleSupport
+            ? model::Support::Both
+            : (f.support == kin::Side::Left ? model::Support::Left : model::Support::Right);
+    if (!out.kick.trajectory->push(p.q, support)) {
+      refuse(KickRefusal::TooLong,
+             fmt::format("the kick needs more than {} ticks", model::JointTrajectory::kCapacity),
+             0.0);
+      return false;
     }
-    last = p.q;
-    haveLast = true;
-    sinceLast = 1;
-    if (keep) {
-      const model::Support support =
-          !singleSupport
-              ? model::Support::Both
-              : (f.support == kin::Side::Left ? model::Support::Left : model::Support::Right);
-      if (!out.kick.trajectory->push(p.q, support)) {
-        refuse(KickRefusal::TooLong,
-               fmt::format("the kick needs more than {} ticks", model::JointTrajectory::kCapacity),
-               0.0);
-        return;
-      }
-      const Isometry3d swingActual =
-          p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
-      out.kick.contactPointPathInRobot.push_back(swingActual *
-                                                 out.kick.geometry.footContact.contactInSoleM);
-    }
-    ++tick;
+    const Isometry3d swingActual =
+        p.torso * kin::soleInTorso(f.body.robot.model, f.swing, kin::legAngles(p.q, f.swing));
+    out.kick.contactPointPathInRobot.push_back(swingActual *
+                                               out.kick.geometry.footContact.contactInSoleM);
+    return true;
   }
 };
+
+/// The ticks each phase lasts: whole ticks, so that a tick lands on t_k.
+struct PhaseTicks {
+  std::size_t incline = 0;  // return lasts as long
+  std::size_t traction = 0;
+  std::size_t toContact = 0;     // the kick phase up to t_k …
+  std::size_t afterContact = 0;  // … and after it
+  std::size_t wrapUp = 0;
+  [[nodiscard]] std::size_t kick() const { return toContact + afterContact; }
+};
+
+/// The swing sole turns over the last three quarters of traction (it lifts clear of the ground
+/// first) and over the first three quarters of wrap-up (it is flat before it lands).
+constexpr double kTractionTurnStart = 0.25;
+constexpr double kWrapUpTurnEnd = 0.75;
+/// The swing sole's extra height mid-traction and mid-wrap-up, per metre of foot clearance.
+constexpr double kLiftPerFootClearance = 2.0;
+
+/// What the phases' poses are made of. Read: the frame, the plan and the poses the phases start
+/// and end at. Carried from tick to tick: the torso's place (each balanced pose starts its search
+/// where the last one found the balance) and the kick phase's range of the swing sole's yaw.
+struct PhaseState {
+  const KickFrame& f;
+  const KickGeometryPlan& g;
+  KickDiagnostics& d;
+  bool explain = false;  // say why a pose is unreachable (the verifying pass)
+  PhaseTicks ticks;
+  Vector3d offsetInRobot;   // R_sole · ˢp_c: from the swing sole to its contact point
+  Pose stand;               // the first and the last tick
+  Isometry3d swingStart;    // the swing sole at p_Rc,0: traction's end, the kick's start
+  Isometry3d swingEnd;      // … at p_Rc,f: the kick's end, wrap-up's start
+  double liftM = 0.0;       // extra height mid-traction and mid-wrap-up
+  Eigen::Vector2d torsoXY;  // the single-support torso's place, carried from tick to tick
+  Pose settled;             // single support with the swing foot still down: incline's end
+  double yawLowRad = std::numeric_limits<double>::max();
+  double yawHighRad = -std::numeric_limits<double>::max();
+};
+
+/// Incline: the torso from the stand to the settled single-support pose, both feet down. Its
+/// tick 0 is the stand itself.
+Pose inclinePose(PhaseState& st, std::size_t i, std::size_t n) {
+  if (i == 0) return st.stand;
+  const double s = model::minimumJerk(static_cast<double>(i) / static_cast<double>(n));
+  return legsFor(st.f, blend(st.f.torsoAtStand, st.settled.torso, s, s), st.f.swingSoleAtStand,
+                 st.explain);
+}
+
+/// Traction: the swing sole from the ground to p_Rc,0 (lifting first, turning later).
+Pose tractionPose(PhaseState& st, std::size_t i, std::size_t n) {
+  const double s = static_cast<double>(i) / static_cast<double>(n);
+  const double turn = (s - kTractionTurnStart) / (1.0 - kTractionTurnStart);
+  Isometry3d sole = blend(st.f.swingSoleAtStand, st.swingStart, model::minimumJerk(s),
+                          model::minimumJerk(std::clamp(turn, 0.0, 1.0)));
+  sole.translation().z() += st.liftM * bump(s);
+  return balancedPose(st.f, sole, st.torsoXY, st.explain);
+}
+
+/// Kick: the contact point along q1 to p_Bc at t_k, then along q2; the sole keeps its
+/// orientation.
+Pose kickPose(PhaseState& st, std::size_t i, std::size_t /*n*/) {
+  const CubicSegments& seg = st.g.segments;
+  const std::size_t nToContact = st.ticks.toContact;
+  const double t = i <= nToContact
+                       ? seg.toContactS * static_cast<double>(i) / static_cast<double>(nToContact)
+                       : seg.toContactS + seg.afterContactS * static_cast<double>(i - nToContact) /
+                                              static_cast<double>(st.ticks.afterContact);
+  Isometry3d sole = st.swingStart;
+  sole.translation() = positionAt(seg, t) - st.offsetInRobot;
+  return balancedPose(st.f, sole, st.torsoXY, st.explain);
+}
+
+/// The kick phase's records: the swing sole's yaw drift up to t_k; at t_k its tick, the shared
+/// HipYawPitch's yaw cost, and how far the commanded joints' contact point and normal miss p_Bc
+/// and K.
+void recordKickTick(PhaseState& st, const Pose& p, std::size_t i, std::size_t tick) {
+  KickDiagnostics& d = st.d;
+  if (i <= st.ticks.toContact) {
+    st.yawLowRad = std::min(st.yawLowRad, p.swingYawErrorRad);
+    st.yawHighRad = std::max(st.yawHighRad, p.swingYawErrorRad);
+    d.swingYawDriftRad = st.yawHighRad - st.yawLowRad;
+  }
+  if (i != st.ticks.toContact) return;
+  const KickFrame& f = st.f;
+  d.contactTick = tick;
+  d.swingYawErrorRad = p.swingYawErrorRad;
+  const Isometry3d actual =
+      p.torso * kin::soleInTorso(f.body.robot.model, f.swing, kin::legAngles(p.q, f.swing));
+  const FootContact fc =
+      solveFootContact(f.body.robot.model.footFront.contour, f.swing, actual.linear(),
+                       st.g.kickDirectionInRobot, f.config.contactHeightAboveSoleM);
+  if (fc.ok()) {
+    d.contactErrorM = (actual * fc.contactInSoleM - st.g.ballContactInRobotM).norm();
+    d.contactNormalErrorRad = fc.normalToKickRad;
+  } else {
+    d.contactErrorM = 1.0;
+    d.contactNormalErrorRad = std::numbers::pi;
+  }
+}
+
+/// Wrap-up: the swing sole back down to its stand place (turning first, landing flat).
+Pose wrapUpPose(PhaseState& st, std::size_t i, std::size_t n) {
+  const double s = static_cast<double>(i) / static_cast<double>(n);
+  Isometry3d sole = blend(st.swingEnd, st.f.swingSoleAtStand, model::minimumJerk(s),
+                          model::minimumJerk(std::clamp(s / kWrapUpTurnEnd, 0.0, 1.0)));
+  sole.translation().z() += st.liftM * bump(s);
+  return balancedPose(st.f, sole, st.torsoXY, st.explain);
+}
+
+/// Return: the torso back to the stand, both feet down. Its last tick is the stand itself.
+Pose returnPose(PhaseState& st, std::size_t i, std::size_t n) {
+  if (i == n) return st.stand;
+  const double s = model::minimumJerk(static_cast<double>(i) / static_cast<double>(n));
+  Isometry3d settledTorso = st.settled.torso;
+  settledTorso.translation().head<2>() = st.torsoXY;  // where wrap-up left it (≈ settled's)
+  return legsFor(st.f, blend(settledTorso, st.f.torsoAtStand, s, s), st.f.swingSoleAtStand,
+                 st.explain);
+}
+
+/// Which of a phase's ticks i = 1 … n a property holds on.
+enum class OnTicks : std::uint8_t { None, Last, AllButLast, All };
+
+bool holdsOn(OnTicks which, std::size_t i, std::size_t n) {
+  switch (which) {
+    case OnTicks::None:
+      return false;
+    case OnTicks::Last:
+      return i == n;
+    case OnTicks::AllButLast:
+      return i < n;
+    case OnTicks::All:
+      return true;
+  }
+  return false;
+}
+
+/// While searching (stride > 1), which of a phase's ticks are computed: every stride-th and the
+/// last (Builder::wants), or every one.
+enum class WhileSearching : std::uint8_t { Strided, EveryTick };
+
+/// One phase of the kick: its ticks, the pose at each, and which checks judge them.
+struct PhaseRow {
+  Phase phase;
+  std::size_t ticks;      // n: the pose is asked for i = firstTick … n, with progress i / n
+  std::size_t firstTick;  // 1, or 0 where the phase's first tick is the stand (incline)
+  Pose (*pose)(PhaseState&, std::size_t i, std::size_t n);
+  OnTicks singleSupport;  // on one foot: the CoM margin and the sole gap are judged
+  OnTicks midSwing;       // … and the swing sole's ground clearance
+  WhileSearching computed;
+  /// What the phase records beyond the checks, given the pose and its trajectory index; or null.
+  void (*record)(PhaseState&, const Pose&, std::size_t i, std::size_t tick);
+};
+
+/// The kick, phase by phase. The last incline tick already stands on one foot (the CoM is over
+/// the support sole); wrap-up's last tick, the touch-down, is not judged for ground clearance;
+/// the kick phase, the fastest and the lowest, is computed at every tick even while searching.
+std::array<PhaseRow, kPhaseCount> phaseTable(const PhaseTicks& n) {
+  using enum OnTicks;
+  using enum WhileSearching;
+  // clang-format off
+  return {{
+    // phase          ticks       i0 pose          single mid-swing   searching  record
+    {Phase::Incline,  n.incline,  0, inclinePose,  Last,  None,       Strided,   nullptr},
+    {Phase::Traction, n.traction, 1, tractionPose, All,   All,        Strided,   nullptr},
+    {Phase::Kick,     n.kick(),   1, kickPose,     All,   All,        EveryTick, recordKickTick},
+    {Phase::WrapUp,   n.wrapUp,   1, wrapUpPose,   All,   AllButLast, Strided,   nullptr},
+    {Phase::Return,   n.incline,  1, returnPose,   None,  None,       Strided,   nullptr},
+  }};
+  // clang-format on
+}
+
+/// The phases' shared state at the kick's start: the stand, the swing sole at p_Rc,0 and p_Rc,f,
+/// and the settled single-support pose incline ends on (which places the torso for traction).
+PhaseState startPhases(const KickFrame& f, KickPlanResult& out, bool explain,
+                       const Vector3d& offsetInRobot, const Eigen::Matrix3d& swingRotation) {
+  const KickGeometryPlan& g = out.kick.geometry;
+  const KickConfig& c = f.config;
+  Pose stand;
+  stand.q = f.body.standRad;
+  stand.torso = f.torsoAtStand;
+  stand.reachable = true;
+  Isometry3d swingStart = Isometry3d::Identity();
+  swingStart.linear() = swingRotation;
+  swingStart.translation() = g.startInRobotM - offsetInRobot;
+  Isometry3d swingEnd = swingStart;
+  swingEnd.translation() = g.endInRobotM - offsetInRobot;
+  Eigen::Vector2d torsoXY = f.torsoAtStand.translation().head<2>();
+  const Pose settled = balancedPose(f, f.swingSoleAtStand, torsoXY, explain);
+  return {.f = f,
+          .g = g,
+          .d = out.kick.diagnostics,
+          .explain = explain,
+          .ticks = {.incline = ticksFor(c.inclineS),
+                    .traction = ticksFor(c.tractionS),
+                    .toContact = ticksFor(g.segments.toContactS),
+                    .afterContact = ticksFor(g.segments.afterContactS),
+                    .wrapUp = ticksFor(c.wrapUpS)},
+          .offsetInRobot = offsetInRobot,
+          .stand = stand,
+          .swingStart = swingStart,
+          .swingEnd = swingEnd,
+          .liftM = std::max(0.0, c.footClearanceM * kLiftPerFootClearance),
+          .torsoXY = torsoXY,
+          .settled = settled};
+}
+
+/// A built kick's margins, each in metres and ≥ 0 exactly when its requirement holds.
+struct Margins {
+  double comM = 0.0;       // CoM to the support sole's edge, past margins.com_margin_m
+  double soleGapM = 0.0;   // the soles apart, past margins.foot_clearance_m
+  double groundM = 0.0;    // the swing sole above the ground (in the kick, past its clearance)
+  double speedM = 0.0;     // the fastest joint's headroom to its allowed speed
+  double reachM = 0.0;     // the joints' slack to their limits, or minus the worst miss
+  double yawDriftM = 0.0;  // the swing sole's yaw drift to contact, below kYawDriftLimitRad
+  double contactM = 0.0;   // the contact point's miss and its normal's error, inside tolerance
+};
+
+Margins marginsOf(const KickDiagnostics& d, const KickConfig& c, double reachScoreM) {
+  Margins m;
+  m.comM = d.minComMarginM - c.comMarginM;
+  m.soleGapM = d.minSoleGapM - c.footClearanceM;
+  m.groundM = std::min(d.minGroundClearanceM + kGroundToleranceM,
+                       d.minKickGroundClearanceM - c.groundClearanceM);
+  m.speedM = kSpeedScoreM * (1.0 - d.maxSpeedRatio);
+  m.contactM = std::min(kContactScorePerM * (kContactToleranceM - d.contactErrorM),
+                        kNormalScoreMPerRad * (kNormalToleranceRad - d.contactNormalErrorRad));
+  m.reachM = reachScoreM;
+  m.yawDriftM = kYawScoreMPerRad * (kYawDriftLimitRad - d.swingYawDriftRad);
+  return m;
+}
+
+/// The score is the smallest margin of what is worth maximising (CoM margin, sole gap, speed
+/// headroom, joint slack or, for an unreachable pose, minus its miss, yaw drift); the
+/// requirements that only have to be met (ground, contact) count only when they fail. The
+/// search climbs the soft minimum of the same margins.
+void score(const Margins& m, KickDiagnostics& d) {
+  const std::initializer_list<double> margins = {m.comM,
+                                                 m.soleGapM,
+                                                 m.speedM,
+                                                 m.reachM,
+                                                 m.yawDriftM,
+                                                 m.groundM < 0.0 ? m.groundM : kRequirementMetM,
+                                                 m.contactM < 0.0 ? m.contactM : kRequirementMetM};
+  d.score = std::min(margins);
+  d.searchScore = softMinM(margins);
+}
+
+/// The first requirement the kick fails, in the order a refusal names them; None if it passes.
+KickRefusal refusalFor(const Margins& m, const KickDiagnostics& d, bool unreachable) {
+  if (unreachable) return KickRefusal::Unreachable;
+  if (m.comM < 0.0) return KickRefusal::ComMargin;
+  if (m.soleGapM < 0.0) return KickRefusal::FootCollision;
+  if (m.groundM < 0.0) return KickRefusal::GroundContact;
+  if (d.maxSpeedRatio > 1.0) return KickRefusal::JointSpeed;
+  if (m.contactM < 0.0) return KickRefusal::ContactMiss;
+  return KickRefusal::None;
+}
+
+/// What a refusal of a built kick says: the figure that failed and what it needs.
+std::string refusalMessage(KickRefusal r, const KickDiagnostics& d, const KickConfig& c,
+                           const std::string& worstUnreachable) {
+  switch (r) {
+    case KickRefusal::Unreachable:
+      return worstUnreachable;
+    case KickRefusal::ComMargin:
+      return fmt::format("the CoM comes {:.1f} mm from the support sole's edge (needs {:.1f} mm)",
+                         d.minComMarginM * 1e3, c.comMarginM * 1e3);
+    case KickRefusal::FootCollision:
+      return fmt::format("the soles come {:.1f} mm apart (needs {:.1f} mm)", d.minSoleGapM * 1e3,
+                         c.footClearanceM * 1e3);
+    case KickRefusal::GroundContact:
+      return d.minGroundClearanceM < 0.0
+                 ? fmt::format("the swing sole dips {:.1f} mm into the ground",
+                               -d.minGroundClearanceM * 1e3)
+                 : fmt::format(
+                       "in the kick the swing sole comes {:.1f} mm above the ground (needs "
+                       "{:.1f} mm)",
+                       d.minKickGroundClearanceM * 1e3, c.groundClearanceM * 1e3);
+    case KickRefusal::JointSpeed:
+      return fmt::format("{} would move at {:.0f} % of its allowed speed",
+                         lola::name(d.fastestJoint), d.maxSpeedRatio * 100.0);
+    case KickRefusal::ContactMiss:
+      return fmt::format(
+          "the foot meets the ball {:.2f} mm from p_Bc with its normal {:.2f}° off K",
+          d.contactErrorM * 1e3, d.contactNormalErrorRad * 180.0 / std::numbers::pi);
+    case KickRefusal::None:
+    case KickRefusal::Geometry:
+    case KickRefusal::TooLong:
+    case KickRefusal::BallInFoot:
+      break;  // none of a built kick's margins: nothing to say here
+  }
+  return {};
+}
+
+/// The built kick judged against the requirements: its score, and its refusal if it fails one.
+void judge(const Builder& b, const KickConfig& c, KickPlanResult& out) {
+  KickDiagnostics& d = out.kick.diagnostics;
+  d.worstMissM = b.worstMissM;
+  const Margins m = marginsOf(d, c, b.reachScoreM);
+  score(m, d);
+  out.reason = refusalFor(m, d, b.unreachable());
+  out.message = refusalMessage(out.reason, d, c, b.worstWhy);
+}
 
 /// Builds and judges the whole kick once, with the swing sole's contact offset `offsetInRobot`
 /// (R_sole · ˢp_c) used to place the sole on the contact point's path.
@@ -334,235 +668,79 @@ void buildKick(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool
     out.kick.contactPointPathInRobot.clear();
   }
   Builder b(f, stride, keep, out);
-  const KickGeometryPlan& g = out.kick.geometry;
-  const bool explain = stride == 1;
+  PhaseState st = startPhases(f, out, stride == 1, offsetInRobot, swingRotation);
 
-  Eigen::Vector2d torsoXY = f.torsoAtStand.translation().head<2>();
-  // The single-support torso with the swing foot still at its stand place: where incline ends.
-  const Pose settled = balancedPose(f, f.swingSoleAtStand, torsoXY, explain);
-
-  Isometry3d swingStart = Isometry3d::Identity();
-  swingStart.linear() = swingRotation;
-  swingStart.translation() = g.startInRobotM - offsetInRobot;
-  Isometry3d swingEnd = swingStart;
-  swingEnd.translation() = g.endInRobotM - offsetInRobot;
-
-  const KickConfig& c = f.config;
-  const std::size_t nIncline = ticksFor(c.inclineS);
-  const std::size_t nTraction = ticksFor(c.tractionS);
-  const std::size_t nToContact = ticksFor(g.segments.toContactS);
-  const std::size_t nAfter = ticksFor(g.segments.afterContactS);
-  const std::size_t nWrap = ticksFor(c.wrapUpS);
-  const double lift = std::max(0.0, c.footClearanceM * 2.0);  // extra height mid-traction
-
-  // Tick 0: the stand itself.
-  Pose stand;
-  stand.q = f.body.standRad;
-  stand.torso = f.torsoAtStand;
-  stand.reachable = true;
-  d.phaseStart[static_cast<std::size_t>(Phase::Incline)] = b.tick;
-  b.add(stand, Phase::Incline, false, false);
-
-  // Incline: torso from the stand to the settled single-support pose, both feet down.
-  for (std::size_t i = 1; i <= nIncline && !b.failed(); ++i) {
-    if (!b.wants(i, nIncline)) {
-      b.skip();
-      continue;
-    }
-    const double s = model::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
-    b.add(legsFor(f, blend(f.torsoAtStand, settled.torso, s, s), f.swingSoleAtStand, explain),
-          Phase::Incline, i == nIncline, false);
-  }
-  // Traction: the swing sole from the ground to p_Rc,0 (lifting first, turning later).
-  d.phaseStart[static_cast<std::size_t>(Phase::Traction)] = b.tick;
-  for (std::size_t i = 1; i <= nTraction && !b.failed(); ++i) {
-    if (!b.wants(i, nTraction)) {
-      b.skip();
-      continue;
-    }
-    const double s = static_cast<double>(i) / static_cast<double>(nTraction);
-    Isometry3d sole = blend(f.swingSoleAtStand, swingStart, model::minimumJerk(s),
-                            model::minimumJerk(std::clamp((s - 0.25) / 0.75, 0.0, 1.0)));
-    sole.translation().z() += lift * bump(s);
-    b.add(balancedPose(f, sole, torsoXY, explain), Phase::Traction, true, true);
-  }
-  // Kick: the contact point along q1 then q2; the sole keeps its orientation.
-  d.phaseStart[static_cast<std::size_t>(Phase::Kick)] = b.tick;
-  double yawLow = std::numeric_limits<double>::max();
-  double yawHigh = -std::numeric_limits<double>::max();
-  for (std::size_t i = 1; i <= nToContact + nAfter && !b.failed(); ++i) {
-    const double t =
-        i <= nToContact
-            ? g.segments.toContactS * static_cast<double>(i) / static_cast<double>(nToContact)
-            : g.segments.toContactS + g.segments.afterContactS *
-                                          static_cast<double>(i - nToContact) /
-                                          static_cast<double>(nAfter);
-    Isometry3d sole = swingStart;
-    sole.translation() = positionAt(g.segments, t) - offsetInRobot;
-    const Pose p = balancedPose(f, sole, torsoXY, explain);
-    if (i <= nToContact) {
-      yawLow = std::min(yawLow, p.swingYawErrorRad);
-      yawHigh = std::max(yawHigh, p.swingYawErrorRad);
-      d.swingYawDriftRad = yawHigh - yawLow;
-    }
-    if (i == nToContact) {
-      d.contactTick = b.tick;
-      d.swingYawErrorRad = p.swingYawErrorRad;
-      const Isometry3d actual =
-          p.torso * kin::soleInTorso(f.body.robot.model, f.swing, kin::legAngles(p.q, f.swing));
-      const FootContact fc =
-          solveFootContact(f.body.robot.model.footFront.contour, f.swing, actual.linear(),
-                           g.kickDirectionInRobot, c.contactHeightAboveSoleM);
-      if (fc.ok()) {
-        d.contactErrorM = (actual * fc.contactInSoleM - g.ballContactInRobotM).norm();
-        d.contactNormalErrorRad = fc.normalToKickRad;
-      } else {
-        d.contactErrorM = 1.0;
-        d.contactNormalErrorRad = std::numbers::pi;
+  for (const PhaseRow& row : phaseTable(st.ticks)) {
+    d.phaseStart[static_cast<std::size_t>(row.phase)] = b.tick;
+    for (std::size_t i = row.firstTick; i <= row.ticks && !b.failed(); ++i) {
+      if (row.computed == WhileSearching::Strided && !b.wants(i, row.ticks)) {
+        b.skip();
+        continue;
       }
+      const Pose p = row.pose(st, i, row.ticks);
+      if (row.record != nullptr) row.record(st, p, i, b.tick);
+      b.add(p, row.phase, holdsOn(row.singleSupport, i, row.ticks),
+            holdsOn(row.midSwing, i, row.ticks));
     }
-    b.add(p, Phase::Kick, true, true);
-  }
-  // Wrap-up: the swing sole back down to its stand place.
-  d.phaseStart[static_cast<std::size_t>(Phase::WrapUp)] = b.tick;
-  for (std::size_t i = 1; i <= nWrap && !b.failed(); ++i) {
-    if (!b.wants(i, nWrap)) {
-      b.skip();
-      continue;
-    }
-    const double s = static_cast<double>(i) / static_cast<double>(nWrap);
-    Isometry3d sole = blend(swingEnd, f.swingSoleAtStand, model::minimumJerk(s),
-                            model::minimumJerk(std::clamp(s / 0.75, 0.0, 1.0)));
-    sole.translation().z() += lift * bump(s);
-    b.add(balancedPose(f, sole, torsoXY, explain), Phase::WrapUp, true, i < nWrap);
-  }
-  // Return: the torso back to the stand, both feet down.
-  d.phaseStart[static_cast<std::size_t>(Phase::Return)] = b.tick;
-  Isometry3d settledTorso = settled.torso;
-  settledTorso.translation().head<2>() = torsoXY;  // where wrap-up left it (≈ settledXY)
-  for (std::size_t i = 1; i <= nIncline && !b.failed(); ++i) {
-    if (!b.wants(i, nIncline)) {
-      b.skip();
-      continue;
-    }
-    const double s = model::minimumJerk(static_cast<double>(i) / static_cast<double>(nIncline));
-    Pose p = i == nIncline ? stand
-                           : legsFor(f, blend(settledTorso, f.torsoAtStand, s, s),
-                                     f.swingSoleAtStand, explain);
-    b.add(p, Phase::Return, false, false);
   }
   d.ticks = b.tick;
-  d.contactSpeedMps = g.contactSpeedMps;
-  if (b.failed()) return;
-
-  // Judge the figures against the requirements. The score is the smallest normalised margin of
-  // what is worth maximising (CoM margin, sole gap, speed headroom, joint slack or, for an
-  // unreachable pose, minus its miss); the requirements that only have to be met (ground,
-  // contact) count only when they fail.
-  const double comSlack = d.minComMarginM - c.comMarginM;
-  const double gapSlack = d.minSoleGapM - c.footClearanceM;
-  const double groundSlack = std::min(d.minGroundClearanceM + kGroundToleranceM,
-                                      d.minKickGroundClearanceM - c.groundClearanceM);
-  const double speedSlack = kSpeedScoreM * (1.0 - d.maxSpeedRatio);
-  // The contact counts 0.25 mm per mm of miss and 0.05 m per rad of normal error (0.9 mm per
-  // degree): steep enough that the search trades the swing sole's roll against its pitch to keep
-  // the contour's normal horizontal (a roll alone tilts it out of the plane).
-  const double contactSlack =
-      std::min(0.25 * (kContactToleranceM - d.contactErrorM),
-               kJointScoreMPerRad * (kNormalToleranceRad - d.contactNormalErrorRad));
-  d.worstMissM = b.worstMissM;
-  const double yawSlack = kYawScoreMPerRad * (kYawDriftLimitRad - d.swingYawDriftRad);
-  const std::initializer_list<double> margins = {comSlack,
-                                                 gapSlack,
-                                                 speedSlack,
-                                                 b.reachScoreM,
-                                                 yawSlack,
-                                                 groundSlack < 0.0 ? groundSlack : 1.0,
-                                                 contactSlack < 0.0 ? contactSlack : 1.0};
-  d.score = std::min(margins);
-  d.searchScore = softMinM(margins);
-  if (b.unreachable()) {
-    out.reason = KickRefusal::Unreachable;
-    out.message = b.worstWhy;
-  } else if (comSlack < 0.0) {
-    out.reason = KickRefusal::ComMargin;
-    out.message =
-        fmt::format("the CoM comes {:.1f} mm from the support sole's edge (needs {:.1f} mm)",
-                    d.minComMarginM * 1e3, c.comMarginM * 1e3);
-  } else if (gapSlack < 0.0) {
-    out.reason = KickRefusal::FootCollision;
-    out.message = fmt::format("the soles come {:.1f} mm apart (needs {:.1f} mm)",
-                              d.minSoleGapM * 1e3, c.footClearanceM * 1e3);
-  } else if (groundSlack < 0.0) {
-    out.reason = KickRefusal::GroundContact;
-    out.message = d.minGroundClearanceM < 0.0
-                      ? fmt::format("the swing sole dips {:.1f} mm into the ground",
-                                    -d.minGroundClearanceM * 1e3)
-                      : fmt::format(
-                            "in the kick the swing sole comes {:.1f} mm above the ground (needs "
-                            "{:.1f} mm)",
-                            d.minKickGroundClearanceM * 1e3, c.groundClearanceM * 1e3);
-  } else if (d.maxSpeedRatio > 1.0) {
-    out.reason = KickRefusal::JointSpeed;
-    out.message = fmt::format("{} would move at {:.0f} % of its allowed speed",
-                              lola::name(d.fastestJoint), d.maxSpeedRatio * 100.0);
-  } else if (contactSlack < 0.0) {
-    out.reason = KickRefusal::ContactMiss;
-    out.message =
-        fmt::format("the foot meets the ball {:.2f} mm from p_Bc with its normal {:.2f}° off K",
-                    d.contactErrorM * 1e3, d.contactNormalErrorRad * 180.0 / std::numbers::pi);
-  }
+  d.contactSpeedMps = out.kick.geometry.contactSpeedMps;
+  if (!b.failed()) judge(b, f.config, out);
 }
 
-}  // namespace
+/// The swing sole's orientation in the air. Roll positive lifts the inner edge: for the right
+/// foot (inner side +y) that is a roll about −x, so the sign follows the side.
+Eigen::Matrix3d swingSoleRotation(const KickShape& shape, Side swing) {
+  const double s = kin::sideSign(swing);
+  return kin::rotZ(0.0) * kin::rotY(shape.swingPitchRad) * kin::rotX(s * shape.swingRollRad);
+}
 
-KickPlanResult evaluateKick(const KickBody& body, const KickConfig& config,
-                            const KickRequest& request, const KickShape& shape,
-                            std::size_t stride) {
-  KickPlanResult out;
-  out.kick.shape = shape;
-  const kin::RobotModel& m = body.robot.model;
-
-  // The geometry (θ, leg, p_Bc, cubics) for this shape's via points, contact solved flat first.
+/// The geometry (θ, leg, p_Bc, cubics) for this shape's via points, the contact solved for the
+/// sole's orientation in the air.
+KickGeometryResult geometryFor(const kin::RobotModel& m, const KickConfig& config,
+                               const KickRequest& request, const KickShape& shape,
+                               const Eigen::Matrix3d& swingRotation) {
   KickFreeParameters free = defaultFreeParameters(config, m.stand.feetApartM);
   free.startOffsetAlongKUpM = shape.startOffsetAlongKUpM;
   free.endOffsetAlongKUpM = shape.endOffsetAlongKUpM;
   // Whole ticks to contact and after it, so that a tick lands on t_k.
   free.toContactS = static_cast<double>(ticksFor(config.toContactS)) * kCycleS;
   free.afterContactS = static_cast<double>(ticksFor(config.afterContactS)) * kCycleS;
-  const Side swing = kickingLeg(request.ballInRobotM);
-  const double s = kin::sideSign(swing);
-  // Roll positive lifts the inner edge: for the right foot (inner side +y) that is a roll about
-  // −x, so the sign follows the side.
-  const Eigen::Matrix3d swingRotation =
-      kin::rotZ(0.0) * kin::rotY(shape.swingPitchRad) * kin::rotX(s * shape.swingRollRad);
   free.swingSoleRotationInRobot = swingRotation;
-  const KickGeometryResult geometry = planKickGeometry(
-      m.footFront.contour, config, request.ballInRobotM, request.targetInRobotM, free);
-  if (!geometry.ok()) {
-    out.reason = KickRefusal::Geometry;
-    out.message = fmt::format("{}: {}", reasonName(geometry.reason), geometry.message);
-    out.kick.diagnostics.score = -10.0;
-    out.kick.diagnostics.searchScore = -10.0;
-    return out;
-  }
-  out.kick.geometry = geometry.plan;
-  out.kick.supportLeg = kin::otherSide(swing);
+  return planKickGeometry(m.footFront.contour, config, request.ballInRobotM, request.targetInRobotM,
+                          free);
+}
 
-  // A ball the robot stands in is not kicked from here; the step search may find a stance.
-  constexpr double kBallInFootToleranceM = 0.0005;
-  const BallInFoot inFoot = ballInStandingFeet(config, m, request.ballInRobotM.head<2>());
+/// A kick refused before any pose is built scores below every built one.
+constexpr double kRefusedBeforePosesScore = -10.0;
+
+void refuseBeforePoses(KickPlanResult& out, KickRefusal reason, std::string message) {
+  out.reason = reason;
+  out.message = std::move(message);
+  out.kick.diagnostics.score = kRefusedBeforePosesScore;
+  out.kick.diagnostics.searchScore = kRefusedBeforePosesScore;
+}
+
+/// A ball the robot stands in (deeper than this) is not kicked from here; the step search may
+/// find a stance.
+constexpr double kBallInFootToleranceM = 0.0005;
+
+/// The refusal's text for a ball inside a standing foot, or nothing when it lies clear.
+std::optional<std::string> ballInFootMessage(const kin::RobotModel& m, const KickConfig& config,
+                                             const Vector3d& ballInRobotM) {
+  const BallInFoot inFoot = ballInStandingFeet(config, m, ballInRobotM.head<2>());
   if (inFoot.depthM > kBallInFootToleranceM) {
-    out.reason = KickRefusal::BallInFoot;
-    out.message =
-        fmt::format("the ball at ({:.3f}, {:.3f}) is {:.1f} mm inside the standing {} foot",
-                    request.ballInRobotM.x(), request.ballInRobotM.y(), inFoot.depthM * 1000.0,
-                    inFoot.foot == Side::Right ? "right" : "left");
-    out.kick.diagnostics.score = -10.0;
-    out.kick.diagnostics.searchScore = -10.0;
-    return out;
+    return fmt::format("the ball at ({:.3f}, {:.3f}) is {:.1f} mm inside the standing {} foot",
+                       ballInRobotM.x(), ballInRobotM.y(), inFoot.depthM * 1000.0,
+                       inFoot.foot == Side::Right ? "right" : "left");
   }
+  return std::nullopt;
+}
 
+/// The stand, the soles and the single-support targets of the shape: everything a build reads.
+KickFrame kickFrame(const KickBody& body, const KickConfig& config, Side swing,
+                    const KickShape& shape) {
+  const kin::RobotModel& m = body.robot.model;
   const JointAngles& stand = body.standRad;
   const Isometry3d torsoAtStand = kin::robotFrameInTorso(m, stand).inverse(Eigen::Isometry);
   KickFrame f{body,
@@ -588,31 +766,81 @@ KickPlanResult evaluateKick(const KickBody& body, const KickConfig& config,
                     kin::rotX(-kin::sideSign(f.support) * shape.torsoLeanRad) *
                     torsoAtStand.linear();
   f.torsoHeightM = torsoAtStand.translation().z() - shape.hipDropM;
+  return f;
+}
 
-  if (stride == 1) out.kick.trajectory = std::make_unique<model::JointTrajectory>();
-  const bool keep = stride == 1;
-  // The contact offset: start from the flat-foot solve, then twice from the orientation the
-  // legs actually give the swing sole at t_k (the shared HipYawPitch costs it some yaw).
+/// The contour point that faces K in the orientation the legs actually give the swing sole at
+/// t_k, with the sole placed by `offsetInRobot`; and that orientation.
+struct ContactAtTk {
+  FootContact contact;
+  Eigen::Matrix3d soleRotationInRobot;
+};
+
+ContactAtTk contactAtTk(const KickFrame& f, const KickGeometryPlan& g,
+                        const Eigen::Matrix3d& swingRotation, const Vector3d& offsetInRobot) {
+  const kin::RobotModel& m = f.body.robot.model;
+  Eigen::Vector2d xy = f.torsoAtStand.translation().head<2>();
+  Isometry3d sole = Isometry3d::Identity();
+  sole.linear() = swingRotation;
+  sole.translation() = g.ballContactInRobotM - offsetInRobot;
+  const Pose p = balancedPose(f, sole, xy, false);
+  const Isometry3d actual = p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
+  return {solveFootContact(m.footFront.contour, f.swing, actual.linear(), g.kickDirectionInRobot,
+                           f.config.contactHeightAboveSoleM),
+          actual.linear()};
+}
+
+/// The verifying build keeps the trajectory of its third pass; while searching, two passes are
+/// enough to rank shapes.
+constexpr int kContactPasses = 3;
+constexpr int kSearchContactPasses = 2;
+
+/// Builds the kick with the contact offset solved in passes: the first from the flat-foot
+/// solve, each later one from the orientation the legs gave the swing sole at t_k in the pass
+/// before (the shared HipYawPitch costs it some yaw).
+void buildWithContactPasses(const KickFrame& f, KickPlanResult& out, std::size_t stride, bool keep,
+                            const Eigen::Matrix3d& swingRotation) {
   Vector3d offset = swingRotation * out.kick.geometry.footContact.contactInSoleM;
-  for (int pass = 0; pass < 3; ++pass) {
-    buildKick(f, out, stride, keep && pass == 2, offset, swingRotation);
-    if (keep && pass == 2) break;  // the trajectory is built with this offset: keep them together
+  for (int pass = 0; pass < kContactPasses; ++pass) {
+    const bool last = pass == kContactPasses - 1;
+    buildKick(f, out, stride, keep && last, offset, swingRotation);
+    if (keep && last) break;  // the trajectory is built with this offset: keep them together
     if (out.reason == KickRefusal::Unreachable || out.reason == KickRefusal::TooLong) break;
-    // Where is the sole at contact, and which contour point faces K in that orientation?
-    Eigen::Vector2d xy = torsoAtStand.translation().head<2>();
-    Isometry3d sole = Isometry3d::Identity();
-    sole.linear() = swingRotation;
-    sole.translation() = out.kick.geometry.ballContactInRobotM - offset;
-    const Pose p = balancedPose(f, sole, xy, false);
-    const Isometry3d actual = p.torso * kin::soleInTorso(m, f.swing, kin::legAngles(p.q, f.swing));
-    const FootContact fc =
-        solveFootContact(m.footFront.contour, f.swing, actual.linear(),
-                         out.kick.geometry.kickDirectionInRobot, config.contactHeightAboveSoleM);
-    if (!fc.ok()) break;
-    out.kick.geometry.footContact = fc;
-    offset = actual.linear() * fc.contactInSoleM;
-    if (!keep && pass == 1) break;  // while searching, two passes are enough to rank shapes
+    const ContactAtTk atTk = contactAtTk(f, out.kick.geometry, swingRotation, offset);
+    if (!atTk.contact.ok()) break;
+    out.kick.geometry.footContact = atTk.contact;
+    offset = atTk.soleRotationInRobot * atTk.contact.contactInSoleM;
+    if (!keep && pass == kSearchContactPasses - 1) break;
   }
+}
+
+}  // namespace
+
+KickPlanResult evaluateKick(const KickBody& body, const KickConfig& config,
+                            const KickRequest& request, const KickShape& shape,
+                            std::size_t stride) {
+  KickPlanResult out;
+  out.kick.shape = shape;
+  const kin::RobotModel& m = body.robot.model;
+  const Side swing = kickingLeg(request.ballInRobotM);
+  const Eigen::Matrix3d swingRotation = swingSoleRotation(shape, swing);
+  const KickGeometryResult geometry = geometryFor(m, config, request, shape, swingRotation);
+  if (!geometry.ok()) {
+    refuseBeforePoses(out, KickRefusal::Geometry,
+                      fmt::format("{}: {}", reasonName(geometry.reason), geometry.message));
+    return out;
+  }
+  out.kick.geometry = geometry.plan;
+  out.kick.supportLeg = kin::otherSide(swing);
+  if (auto inFoot = ballInFootMessage(m, config, request.ballInRobotM)) {
+    refuseBeforePoses(out, KickRefusal::BallInFoot, std::move(*inFoot));
+    return out;
+  }
+
+  const KickFrame f = kickFrame(body, config, swing, shape);
+  const bool keep = stride == 1;
+  if (keep) out.kick.trajectory = std::make_unique<model::JointTrajectory>();
+  buildWithContactPasses(f, out, stride, keep, swingRotation);
   if (!out.ok()) out.kick.trajectory.reset();
   return out;
 }
