@@ -259,6 +259,90 @@ nlohmann::json statsJson(const nv::ErrorStats& s) {
           {"p95_distance_m", s.p95Distance}};
 }
 
+struct EvalMethod {
+  std::string name;
+  nv::GroundEstimator estimator;
+};
+
+// The calibrateCamera baseline: calibrates on rendered checkerboards, prints the result and
+// returns the method with what dms-eval's JSON says of the calibration.
+std::pair<EvalMethod, nlohmann::json> calibratedPinhole(const nv::DmsGeometry& geometry,
+                                                        const nv::DmsNetworkConfig& net,
+                                                        int images) {
+  nv::CalibrationRunOptions copt;
+  copt.images = images;
+  const auto start = std::chrono::steady_clock::now();
+  const nv::CalibrationResult c =
+      nv::calibrateFromRenderedBoards(geometry.cameras.of(net.task.camera), copt);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto& d = c.calibration.distortion;
+  std::cout << fmt::format(
+      "calibrateCamera on {} rendered checkerboards ({} found, {:.1f} s): RMS {:.3f} px, "
+      "k1 {:.4f} k2 {:.4f} p1 {:.5f} p2 {:.5f} k3 {:.4f}\n",
+      c.imagesRendered, c.usedImages.size(), s, c.rmsPx, d.k1, d.k2, d.p1, d.p2, d.k3);
+  nlohmann::json calibJson = {{"images", c.imagesRendered},
+                              {"used", c.usedImages.size()},
+                              {"rms_px", c.rmsPx},
+                              {"k", {d.k1, d.k2, d.p1, d.p2, d.k3}},
+                              {"f_px", {c.calibration.intrinsics.fx, c.calibration.intrinsics.fy}},
+                              {"c_px", {c.calibration.intrinsics.cx, c.calibration.intrinsics.cy}}};
+  return {{"calibrated pinhole", nv::calibratedPinholeEstimator(geometry, net.task, c.calibration)},
+          calibJson};
+}
+
+// Prints each method's errors on the eval pairs of each region into the table and j["eval"].
+void evalRegionTables(const std::vector<EvalMethod>& methods,
+                      const std::vector<nv::EstimatorRun>& runs,
+                      const std::vector<nv::DmsSample>& eval,
+                      const std::vector<nv::GroundRegion>& regions, nlohmann::json& j) {
+  for (const nv::GroundRegion& region : regions) {
+    std::cout << fmt::format(
+        " {} ({}):\n", region.name,
+        region.name == "visible region" ? "all eval pairs" : "0.10 ≤ x ≤ 0.25 m, |y| ≤ 0.12 m");
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+      const nv::ErrorStats s = nv::evaluate(runs[i], eval, &region);
+      printStats(methods[i].name.c_str(), s);
+      j["eval"][region.name][methods[i].name] = statsJson(s);
+    }
+  }
+}
+
+void writeErrorsCsv(const std::string& path, const std::vector<EvalMethod>& methods,
+                    const std::vector<nv::EstimatorRun>& runs,
+                    const std::vector<nv::DmsSample>& eval) {
+  std::ofstream csv(path);
+  if (!csv) throw UsageError(fmt::format("cannot write --errors-csv '{}'", path));
+  csv << "x_R,y_R";
+  for (const EvalMethod& m : methods) csv << fmt::format(",{0}_x,{0}_y", m.name);
+  csv << "\n";
+  for (std::size_t k = 0; k < eval.size(); ++k) {
+    csv << fmt::format("{:.6f},{:.6f}", eval[k].groundR.x(), eval[k].groundR.y());
+    for (const auto& r : runs) {
+      if (r.estimates[k]) {
+        csv << fmt::format(",{:.6f},{:.6f}", r.estimates[k]->x(), r.estimates[k]->y());
+      } else {
+        csv << ",,";
+      }
+    }
+    csv << "\n";
+  }
+}
+
+// Fig. 8: the network's estimate of each test pair it places against the truth.
+void writeTestScatter(const std::string& path, const nv::GroundEstimator& network,
+                      const std::vector<nv::DmsSample>& test, const std::string& networkName) {
+  std::vector<Eigen::Vector2d> truth, estimate;
+  const nv::EstimatorRun r = nv::runEstimator(network, test);
+  for (std::size_t k = 0; k < test.size(); ++k) {
+    if (!r.estimates[k]) continue;
+    truth.push_back(test[k].groundR);
+    estimate.push_back(*r.estimates[k]);
+  }
+  writeScatterPlot(truth, estimate, path,
+                   fmt::format("Fig. 8: {} test pairs, network '{}' (synthetic data)", truth.size(),
+                               networkName));
+}
+
 int runEval(const DmsOptions& o) {
   const nv::DmsConfig cfg = dmsConfig(o);
   const nv::DmsNetworkConfig& net = cfg.network(o.network);
@@ -272,36 +356,13 @@ int runEval(const DmsOptions& o) {
   const auto eval = readSet(o.data, "eval");
   const auto test = readSet(o.data, "test");
 
-  struct Method {
-    std::string name;
-    nv::GroundEstimator estimator;
-  };
-  std::vector<Method> methods = {{"network", nv::networkEstimator(mlp, net.task)},
-                                 {"pinhole", nv::pinholeEstimator(geometry, net.task)}};
+  std::vector<EvalMethod> methods = {{"network", nv::networkEstimator(mlp, net.task)},
+                                     {"pinhole", nv::pinholeEstimator(geometry, net.task)}};
   nlohmann::json calibJson;
-  nv::CameraCalibration calibrated;
   if (o.calibrationImages > 0) {
-    nv::CalibrationRunOptions copt;
-    copt.images = o.calibrationImages;
-    const auto start = std::chrono::steady_clock::now();
-    const nv::CalibrationResult c =
-        nv::calibrateFromRenderedBoards(geometry.cameras.of(net.task.camera), copt);
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    calibrated = c.calibration;
-    const auto& d = c.calibration.distortion;
-    std::cout << fmt::format(
-        "calibrateCamera on {} rendered checkerboards ({} found, {:.1f} s): RMS {:.3f} px, "
-        "k1 {:.4f} k2 {:.4f} p1 {:.5f} p2 {:.5f} k3 {:.4f}\n",
-        c.imagesRendered, c.usedImages.size(), s, c.rmsPx, d.k1, d.k2, d.p1, d.p2, d.k3);
-    calibJson = {{"images", c.imagesRendered},
-                 {"used", c.usedImages.size()},
-                 {"rms_px", c.rmsPx},
-                 {"k", {d.k1, d.k2, d.p1, d.p2, d.k3}},
-                 {"f_px", {c.calibration.intrinsics.fx, c.calibration.intrinsics.fy}},
-                 {"c_px", {c.calibration.intrinsics.cx, c.calibration.intrinsics.cy}}};
-    methods.push_back(
-        {"calibrated pinhole", nv::calibratedPinholeEstimator(geometry, net.task, calibrated)});
+    auto [method, json] = calibratedPinhole(geometry, net, o.calibrationImages);
+    methods.push_back(std::move(method));
+    calibJson = std::move(json);
   }
 
   std::vector<nv::GroundRegion> regions = {{"visible region", -1e9, 1e9, 1e9}};
@@ -318,53 +379,16 @@ int runEval(const DmsOptions& o) {
                            net.name, net.task.describe(), eval.size(), test.size());
   std::cout << "  paper (real NAO, 20 trials): mean [3.39, 5.66] mm, std [27.86, 25.40] mm\n";
   std::vector<nv::EstimatorRun> runs;
-  for (const Method& m : methods) runs.push_back(nv::runEstimator(m.estimator, eval));
-  for (const nv::GroundRegion& region : regions) {
-    std::cout << fmt::format(
-        " {} ({}):\n", region.name,
-        region.name == "visible region" ? "all eval pairs" : "0.10 ≤ x ≤ 0.25 m, |y| ≤ 0.12 m");
-    for (std::size_t i = 0; i < methods.size(); ++i) {
-      const nv::ErrorStats s = nv::evaluate(runs[i], eval, &region);
-      printStats(methods[i].name.c_str(), s);
-      j["eval"][region.name][methods[i].name] = statsJson(s);
-    }
-  }
+  for (const EvalMethod& m : methods) runs.push_back(nv::runEstimator(m.estimator, eval));
+  evalRegionTables(methods, runs, eval, regions, j);
   std::cout << " test set (the paper's 20 trials):\n";
-  for (const Method& m : methods) {
+  for (const EvalMethod& m : methods) {
     const nv::ErrorStats s = nv::evaluate(nv::runEstimator(m.estimator, test), test);
     printStats(m.name.c_str(), s);
     j["test"][m.name] = statsJson(s);
   }
-  if (!o.errorsCsv.empty()) {
-    std::ofstream csv(o.errorsCsv);
-    if (!csv) throw UsageError(fmt::format("cannot write --errors-csv '{}'", o.errorsCsv));
-    csv << "x_R,y_R";
-    for (const Method& m : methods) csv << fmt::format(",{0}_x,{0}_y", m.name);
-    csv << "\n";
-    for (std::size_t k = 0; k < eval.size(); ++k) {
-      csv << fmt::format("{:.6f},{:.6f}", eval[k].groundR.x(), eval[k].groundR.y());
-      for (const auto& r : runs) {
-        if (r.estimates[k]) {
-          csv << fmt::format(",{:.6f},{:.6f}", r.estimates[k]->x(), r.estimates[k]->y());
-        } else {
-          csv << ",,";
-        }
-      }
-      csv << "\n";
-    }
-  }
-  if (!o.scatter.empty()) {
-    std::vector<Eigen::Vector2d> truth, estimate;
-    const nv::EstimatorRun r = nv::runEstimator(methods.front().estimator, test);
-    for (std::size_t k = 0; k < test.size(); ++k) {
-      if (!r.estimates[k]) continue;
-      truth.push_back(test[k].groundR);
-      estimate.push_back(*r.estimates[k]);
-    }
-    writeScatterPlot(truth, estimate, o.scatter,
-                     fmt::format("Fig. 8: {} test pairs, network '{}' (synthetic data)",
-                                 truth.size(), net.name));
-  }
+  if (!o.errorsCsv.empty()) writeErrorsCsv(o.errorsCsv, methods, runs, eval);
+  if (!o.scatter.empty()) writeTestScatter(o.scatter, methods.front().estimator, test, net.name);
   if (o.json) std::cout << j.dump(2) << "\n";
   return 0;
 }
