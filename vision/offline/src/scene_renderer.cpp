@@ -200,80 +200,98 @@ GroundTruth SceneRenderer::truth(const Scene& scene) const {
   return t;
 }
 
+namespace {
+
+constexpr Colour kGreen{45.0, 140.0, 55.0};
+constexpr Colour kWhite{235.0, 235.0, 235.0};
+constexpr Colour kRed{35.0, 30.0, 205.0};
+constexpr Colour kBackground{115.0, 105.0, 100.0};  // a grey hall wall, darker than white
+
+/// The scene as the rays meet it, prepared once per frame.
+struct SceneSolids {
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+
+  explicit SceneSolids(const Scene& s)
+      : scene(s),
+        cylinders(solidCylinders(s)),
+        halfLine(s.lineWidthM / 2.0),
+        ballC(s.ballR ? Eigen::Vector3d(s.ballR->x(), s.ballR->y(), s.ballRadiusM)
+                      : Eigen::Vector3d::Zero()) {
+    boxes.reserve(s.lines.size());
+    for (const LineSegment& l : s.lines)
+      boxes.push_back({std::min(l.a.x(), l.b.x()) - halfLine, std::min(l.a.y(), l.b.y()) - halfLine,
+                       std::max(l.a.x(), l.b.x()) + halfLine,
+                       std::max(l.a.y(), l.b.y()) + halfLine});
+  }
+
+  const Scene& scene;
+  std::vector<Cylinder> cylinders;
+  double halfLine;
+  Eigen::Vector3d ballC;   // the ball's centre, zero without a ball
+  std::vector<Box> boxes;  // each line's bounding box widened by half a line width: a quick reject
+};
+
+/// The field's colour at ground point p: a white line, or striped, grainy grass.
+Colour groundColour(const SceneSolids& solids, const Eigen::Vector2d& p) {
+  const std::vector<LineSegment>& lines = solids.scene.lines;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const SceneSolids::Box& b = solids.boxes[i];
+    if (p.x() < b.x0 || p.x() > b.x1 || p.y() < b.y0 || p.y() > b.y1) continue;
+    if (segmentDistance(p, lines[i]) <= solids.halfLine)
+      return scale(kWhite,
+                   0.97 + 0.03 * hash01(std::llround(p.x() * 100), std::llround(p.y() * 100)));
+  }
+  const double stripe = (static_cast<std::int64_t>(std::floor(p.x() / 0.5)) & 1) ? 1.06 : 0.94;
+  const double grain = 0.85 + 0.3 * hash01(static_cast<std::int64_t>(std::floor(p.x() * 80.0)),
+                                           static_cast<std::int64_t>(std::floor(p.y() * 80.0)));
+  return scale(kGreen, stripe * grain);
+}
+
+/// The colour of the nearest thing the ray o + t d meets: ground, a post or pole, or the ball.
+Colour rayColour(const SceneSolids& solids, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+  double best = kInf;
+  Colour col = kBackground;
+  if (d.z() < 0.0) {
+    best = -o.z() / d.z();
+    const Eigen::Vector3d g = o + best * d;
+    col = groundColour(solids, g.head<2>());
+  }
+  for (const Cylinder& c : solids.cylinders) {
+    const double t = hitCylinder(o, d, c.p0, c.axis, c.len, c.r);
+    if (t < best) {
+      best = t;
+      const Eigen::Vector3d w = o + t * d - c.p0;
+      const Eigen::Vector3d n = (w - w.dot(c.axis) * c.axis).normalized();
+      col = scale(kWhite, 0.85 + 0.15 * std::max(0.0, n.dot(kLight)));
+    }
+  }
+  if (solids.scene.ballR) {
+    const double r = solids.scene.ballRadiusM;
+    const double t = hitSphere(o, d, solids.ballC, r);
+    if (t < best) {
+      const Eigen::Vector3d n = (o + t * d - solids.ballC) / r;
+      col = scale(kRed, 0.45 + 0.55 * std::max(0.0, n.dot(kLight)));
+    }
+  }
+  return col;
+}
+
+}  // namespace
+
 RenderedFrame SceneRenderer::render(const Scene& scene, const RenderOptions& options) const {
   const Intrinsics& k = view_.calibration.intrinsics;
   const Eigen::Matrix3d rot = view_.cameraInRobot.linear() * openCvFromCameraRotation().transpose();
   const Eigen::Vector3d o = view_.cameraInRobot.translation();
-  const std::vector<Cylinder> cylinders = solidCylinders(scene);
-  const bool hasBall = scene.ballR.has_value();
-  const Eigen::Vector3d ballC =
-      hasBall ? Eigen::Vector3d(scene.ballR->x(), scene.ballR->y(), scene.ballRadiusM)
-              : Eigen::Vector3d::Zero();
-  const double halfLine = scene.lineWidthM / 2.0;
-  struct Box {
-    double x0, y0, x1, y1;
-  };
-  std::vector<Box> boxes;  // each line's bounding box widened by half a line width: a quick reject
-  boxes.reserve(scene.lines.size());
-  for (const LineSegment& s : scene.lines)
-    boxes.push_back({std::min(s.a.x(), s.b.x()) - halfLine, std::min(s.a.y(), s.b.y()) - halfLine,
-                     std::max(s.a.x(), s.b.x()) + halfLine, std::max(s.a.y(), s.b.y()) + halfLine});
-
-  const Colour kGreen{45.0, 140.0, 55.0};
-  const Colour kWhite{235.0, 235.0, 235.0};
-  const Colour kRed{35.0, 30.0, 205.0};
-  const Colour kBackground{115.0, 105.0, 100.0};  // a grey hall wall, darker than white
-
+  const SceneSolids solids(scene);
   RenderedFrame frame;
   frame.bgr.create(k.height, k.width, CV_8UC3);
   for (int v = 0; v < k.height; ++v) {
     cv::Vec3b* out = frame.bgr.ptr<cv::Vec3b>(v);
     for (int u = 0; u < k.width; ++u) {
       const Eigen::Vector3d d = rot * raysCv_[static_cast<std::size_t>(v) * k.width + u];
-      double best = kInf;
-      Colour col = kBackground;
-      if (d.z() < 0.0) {
-        best = -o.z() / d.z();
-        const Eigen::Vector3d g = o + best * d;
-        const Eigen::Vector2d p = g.head<2>();
-        bool onLine = false;
-        for (std::size_t i = 0; i < scene.lines.size(); ++i) {
-          const Box& b = boxes[i];
-          if (p.x() < b.x0 || p.x() > b.x1 || p.y() < b.y0 || p.y() > b.y1) continue;
-          if (segmentDistance(p, scene.lines[i]) <= halfLine) {
-            onLine = true;
-            break;
-          }
-        }
-        if (onLine) {
-          col = scale(kWhite,
-                      0.97 + 0.03 * hash01(std::llround(p.x() * 100), std::llround(p.y() * 100)));
-        } else {
-          const double stripe =
-              (static_cast<std::int64_t>(std::floor(p.x() / 0.5)) & 1) ? 1.06 : 0.94;
-          const double grain =
-              0.85 + 0.3 * hash01(static_cast<std::int64_t>(std::floor(p.x() * 80.0)),
-                                  static_cast<std::int64_t>(std::floor(p.y() * 80.0)));
-          col = scale(kGreen, stripe * grain);
-        }
-      }
-      for (const Cylinder& c : cylinders) {
-        const double t = hitCylinder(o, d, c.p0, c.axis, c.len, c.r);
-        if (t < best) {
-          best = t;
-          const Eigen::Vector3d w = o + t * d - c.p0;
-          const Eigen::Vector3d n = (w - w.dot(c.axis) * c.axis).normalized();
-          col = scale(kWhite, 0.85 + 0.15 * std::max(0.0, n.dot(kLight)));
-        }
-      }
-      if (hasBall) {
-        const double t = hitSphere(o, d, ballC, scene.ballRadiusM);
-        if (t < best) {
-          best = t;
-          const Eigen::Vector3d n = (o + t * d - ballC) / scene.ballRadiusM;
-          col = scale(kRed, 0.45 + 0.55 * std::max(0.0, n.dot(kLight)));
-        }
-      }
+      const Colour col = rayColour(solids, o, d);
       out[u] =
           cv::Vec3b(cv::saturate_cast<std::uint8_t>(col.b), cv::saturate_cast<std::uint8_t>(col.g),
                     cv::saturate_cast<std::uint8_t>(col.r));
