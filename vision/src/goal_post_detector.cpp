@@ -55,54 +55,48 @@ Pixel postBase(const cv::Mat& white, std::vector<ColumnHit>& hits, int first, in
   return {sum / n, static_cast<double>(lowest)};
 }
 
-}  // namespace
-
-std::vector<GoalPostDetection> detectGoalPosts(const cv::Mat& yuyv, const GoalPostParams& p) {
-  CV_Assert(yuyv.type() == CV_8UC2);
-  cv::Mat bgr, hsv, white, green;
-  cv::cvtColor(yuyv, bgr, cv::COLOR_YUV2BGR_YUYV);
-  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
-  cv::inRange(hsv, cv::Scalar(0, 0, p.whiteValueMin), cv::Scalar(180, p.whiteSaturationMax, 255),
-              white);
-  cv::inRange(hsv, cv::Scalar(p.greenHueMin, p.greenSaturationMin, 30),
-              cv::Scalar(p.greenHueMax, 255, 255), green);
-  const int rows = white.rows;
-  const int cols = white.cols;
-  auto greenNear = [&](int col, int fromRow, int step) {  // ≥ 2 of the 3 rows from fromRow
-    int n = 0;
-    for (int k = 0; k < 3; ++k) {
-      const int r = fromRow + step * k;
-      if (r >= 0 && r < rows && green.at<uchar>(r, col)) ++n;
-    }
-    return n >= 2;
-  };
-  std::vector<ColumnHit> hits(static_cast<std::size_t>(cols));
-  for (int c = 0; c < cols; ++c) {
-    int r = rows - 1;
-    while (r >= 0) {
-      while (r >= 0 && !white.at<uchar>(r, c)) --r;
-      if (r < 0) break;
-      const int bottom = r;
-      int gap = 0;
-      int top = r;
-      while (r >= 0 && gap <= 2) {  // the run upward, tolerating 2-px gaps of noise
-        if (white.at<uchar>(r, c)) {
-          top = r;
-          gap = 0;
-        } else {
-          ++gap;
-        }
-        --r;
-      }
-      const bool standsOnGreen = bottom + 1 < rows && greenNear(c, bottom + 1, 1);
-      const bool greenAbove = top > 0 && greenNear(c, top - 1, -1);
-      if (bottom - top + 1 >= p.minRunPx && standsOnGreen && !greenAbove) {
-        hits[static_cast<std::size_t>(c)] = {true, bottom, top};
-        break;
-      }
-      r = top - 1;
-    }
+/// Whether at least 2 of the 3 rows from `fromRow` (going by `step`) are green at column `col`.
+bool greenNear(const cv::Mat& green, int col, int fromRow, int step) {
+  int n = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int r = fromRow + step * k;
+    if (r >= 0 && r < green.rows && green.at<uchar>(r, col)) ++n;
   }
+  return n >= 2;
+}
+
+/// The lowest white run of column c, long enough, that stands on green with no green above: a
+/// post's column. Not ok if the column has none.
+ColumnHit columnHit(const cv::Mat& white, const cv::Mat& green, int c, int minRunPx) {
+  const int rows = white.rows;
+  int r = rows - 1;
+  while (r >= 0) {
+    while (r >= 0 && !white.at<uchar>(r, c)) --r;
+    if (r < 0) break;
+    const int bottom = r;
+    int gap = 0;
+    int top = r;
+    while (r >= 0 && gap <= 2) {  // the run upward, tolerating 2-px gaps of noise
+      if (white.at<uchar>(r, c)) {
+        top = r;
+        gap = 0;
+      } else {
+        ++gap;
+      }
+      --r;
+    }
+    const bool standsOnGreen = bottom + 1 < rows && greenNear(green, c, bottom + 1, 1);
+    const bool greenAbove = top > 0 && greenNear(green, c, top - 1, -1);
+    if (bottom - top + 1 >= minRunPx && standsOnGreen && !greenAbove) return {true, bottom, top};
+    r = top - 1;
+  }
+  return {};
+}
+
+/// Neighbouring post columns joined into posts at least p.minWidthPx wide.
+std::vector<GoalPostDetection> groupColumns(const cv::Mat& white, std::vector<ColumnHit>& hits,
+                                            const GoalPostParams& p) {
+  const int cols = white.cols;
   std::vector<GoalPostDetection> posts;
   int c = 0;
   while (c < cols) {
@@ -139,6 +133,23 @@ std::vector<GoalPostDetection> detectGoalPosts(const cv::Mat& yuyv, const GoalPo
     c = last + 1;
   }
   return posts;
+}
+
+}  // namespace
+
+std::vector<GoalPostDetection> detectGoalPosts(const cv::Mat& yuyv, const GoalPostParams& p) {
+  CV_Assert(yuyv.type() == CV_8UC2);
+  cv::Mat bgr, hsv, white, green;
+  cv::cvtColor(yuyv, bgr, cv::COLOR_YUV2BGR_YUYV);
+  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+  cv::inRange(hsv, cv::Scalar(0, 0, p.whiteValueMin), cv::Scalar(180, p.whiteSaturationMax, 255),
+              white);
+  cv::inRange(hsv, cv::Scalar(p.greenHueMin, p.greenSaturationMin, 30),
+              cv::Scalar(p.greenHueMax, 255, 255), green);
+  std::vector<ColumnHit> hits(static_cast<std::size_t>(white.cols));
+  for (int c = 0; c < white.cols; ++c)
+    hits[static_cast<std::size_t>(c)] = columnHit(white, green, c, p.minRunPx);
+  return groupColumns(white, hits, p);
 }
 
 }  // namespace naokick::vision
