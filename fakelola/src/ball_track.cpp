@@ -66,6 +66,88 @@ double BallTrack::pathLength() const {
   return length + (samples_.back().p - anchor).norm();  // never shorter than the distance
 }
 
+std::size_t BallTrack::contactIndex(std::size_t kick) const {
+  // The contact: the start of the departure that became the kick, walked back from the first
+  // sample past the kicked threshold, 1 mm from the mean of the samples before that one. For
+  // a clean track that is the first sample past 1 mm of the first sample; but 1 mm is only
+  // 1.4 σ of the difference of two samples with 0.5 mm noise, and a first sample 1 mm off
+  // would put every sample past it. The mean is good to σ/√n; an early nudge that came back
+  // does not count either.
+  Eigen::Vector2d still = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < kick; ++i) still += samples_[i].p;
+  still = kick > 0 ? Eigen::Vector2d(still / static_cast<double>(kick)) : samples_.front().p;
+  std::size_t contact = kick;
+  while (contact > 0 && (samples_[contact - 1].p - still).norm() > options_.contactThresholdM) {
+    --contact;
+  }
+  return contact;
+}
+
+void BallTrack::fitDirection(std::size_t first, std::size_t end, BallOutcome& o) const {
+  o.fitPoints = static_cast<int>(end - first);
+  const bool spread =
+      end > first && (samples_[end - 1].p - samples_[first].p).norm() >= options_.contactThresholdM;
+  if (o.fitPoints < 3 || !spread) {
+    o.directionDeg = degreesOf(o.finalXyM - o.restXyM);
+    o.fitMethod = "endpoints";
+    return;
+  }
+  // Total least squares: the principal axis of the points, oriented along the roll.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (std::size_t i = first; i < end; ++i) mean += samples_[i].p;
+  mean /= static_cast<double>(o.fitPoints);
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (std::size_t i = first; i < end; ++i) {
+    const Eigen::Vector2d d = samples_[i].p - mean;
+    scatter += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(scatter);  // ascending
+  Eigen::Vector2d axis = eig.eigenvectors().col(1);
+  if (axis.dot(samples_[end - 1].p - samples_[first].p) < 0.0) axis = -axis;
+  o.directionDeg = degreesOf(axis);
+  o.fitRmsM = std::sqrt(std::max(0.0, eig.eigenvalues()(0)) / o.fitPoints);
+  o.fitMethod = "line";
+}
+
+void BallTrack::fitSpeed(std::size_t first, std::size_t contact, BallOutcome& o) const {
+  // A least-squares line of position against time over the speed window, i.e. the mean
+  // velocity there, which under constant deceleration is the speed at the window's mean time.
+  // Chosen over the largest frame-to-frame speed, which picks the largest noise spike (0.5 mm
+  // of noise is ±0.06 m/s frame to frame, always biased up by the max) and can land in the
+  // push; the line averages 8 samples (at 12 ms) and leaves the push out.
+  const std::size_t n = samples_.size();
+  const double tContact = samples_[contact].t;
+  std::size_t speedEnd = first;
+  while (speedEnd < n &&
+         samples_[speedEnd].t <= tContact + options_.skipS + options_.speedWindowS + 1e-9) {
+    ++speedEnd;
+  }
+  std::size_t speedFirst = first;
+  if (speedEnd - speedFirst < 2) {  // the track ends right after contact: take all of it
+    speedFirst = contact > 0 ? contact - 1 : contact;
+    speedEnd = n;
+  }
+  if (speedEnd - speedFirst < 2) return;
+  const auto m = static_cast<double>(speedEnd - speedFirst);
+  double tMean = 0.0;
+  Eigen::Vector2d pMean = Eigen::Vector2d::Zero();
+  for (std::size_t i = speedFirst; i < speedEnd; ++i) {
+    tMean += samples_[i].t;
+    pMean += samples_[i].p;
+  }
+  tMean /= m;
+  pMean /= m;
+  double stt = 0.0;
+  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
+  for (std::size_t i = speedFirst; i < speedEnd; ++i) {
+    const double dt = samples_[i].t - tMean;
+    stt += dt * dt;
+    stp += dt * (samples_[i].p - pMean);
+  }
+  o.speedMps = (stp / stt).norm();
+  o.speedTimeS = tMean;
+}
+
 BallOutcome BallTrack::outcome() const {
   BallOutcome o;
   o.samples = samples_.size();
@@ -87,20 +169,7 @@ BallOutcome BallTrack::outcome() const {
     return o;
   }
   o.kicked = true;
-
-  // The contact: the start of the departure that became the kick, walked back from the first
-  // sample past the kicked threshold, 1 mm from the mean of the samples before that one. For
-  // a clean track that is the first sample past 1 mm of the first sample; but 1 mm is only
-  // 1.4 σ of the difference of two samples with 0.5 mm noise, and a first sample 1 mm off
-  // would put every sample past it. The mean is good to σ/√n; an early nudge that came back
-  // does not count either.
-  Eigen::Vector2d still = Eigen::Vector2d::Zero();
-  for (std::size_t i = 0; i < kick; ++i) still += samples_[i].p;
-  still = kick > 0 ? Eigen::Vector2d(still / static_cast<double>(kick)) : rest;
-  std::size_t contact = kick;
-  while (contact > 0 && (samples_[contact - 1].p - still).norm() > options_.contactThresholdM) {
-    --contact;
-  }
+  const std::size_t contact = contactIndex(kick);
   const double tContact = samples_[contact].t;
   o.contactTimeS = tContact;
   o.rolling = speedAt(n - 1, contact) >= options_.stopSpeedMps;
@@ -112,66 +181,8 @@ BallOutcome BallTrack::outcome() const {
   while (end < n && samples_[end].t <= tContact + options_.windowS) {
     if (speedAt(end++, contact) < options_.stopSpeedMps) break;  // the stopped sample is still in
   }
-  o.fitPoints = static_cast<int>(end - first);
-
-  const bool spread =
-      end > first && (samples_[end - 1].p - samples_[first].p).norm() >= options_.contactThresholdM;
-  if (o.fitPoints >= 3 && spread) {
-    // Total least squares: the principal axis of the points, oriented along the roll.
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (std::size_t i = first; i < end; ++i) mean += samples_[i].p;
-    mean /= static_cast<double>(o.fitPoints);
-    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-    for (std::size_t i = first; i < end; ++i) {
-      const Eigen::Vector2d d = samples_[i].p - mean;
-      scatter += d * d.transpose();
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(scatter);  // ascending
-    Eigen::Vector2d axis = eig.eigenvectors().col(1);
-    if (axis.dot(samples_[end - 1].p - samples_[first].p) < 0.0) axis = -axis;
-    o.directionDeg = degreesOf(axis);
-    o.fitRmsM = std::sqrt(std::max(0.0, eig.eigenvalues()(0)) / o.fitPoints);
-    o.fitMethod = "line";
-  } else {
-    o.directionDeg = degreesOf(o.finalXyM - rest);
-    o.fitMethod = "endpoints";
-  }
-
-  // The speed: a least-squares line of position against time over the speed window, i.e. the
-  // mean velocity there, which under constant deceleration is the speed at the window's mean
-  // time. Chosen over the largest frame-to-frame speed, which picks the largest noise spike
-  // (0.5 mm of noise is ±0.06 m/s frame to frame, always biased up by the max) and can land
-  // in the push; the line averages 8 samples (at 12 ms) and leaves the push out.
-  std::size_t speedEnd = first;
-  while (speedEnd < n &&
-         samples_[speedEnd].t <= tContact + options_.skipS + options_.speedWindowS + 1e-9) {
-    ++speedEnd;
-  }
-  std::size_t speedFirst = first;
-  if (speedEnd - speedFirst < 2) {  // the track ends right after contact: take all of it
-    speedFirst = contact > 0 ? contact - 1 : contact;
-    speedEnd = n;
-  }
-  if (speedEnd - speedFirst >= 2) {
-    const auto m = static_cast<double>(speedEnd - speedFirst);
-    double tMean = 0.0;
-    Eigen::Vector2d pMean = Eigen::Vector2d::Zero();
-    for (std::size_t i = speedFirst; i < speedEnd; ++i) {
-      tMean += samples_[i].t;
-      pMean += samples_[i].p;
-    }
-    tMean /= m;
-    pMean /= m;
-    double stt = 0.0;
-    Eigen::Vector2d stp = Eigen::Vector2d::Zero();
-    for (std::size_t i = speedFirst; i < speedEnd; ++i) {
-      const double dt = samples_[i].t - tMean;
-      stt += dt * dt;
-      stp += dt * (samples_[i].p - pMean);
-    }
-    o.speedMps = (stp / stt).norm();
-    o.speedTimeS = tMean;
-  }
+  fitDirection(first, end, o);
+  fitSpeed(first, contact, o);
   return o;
 }
 

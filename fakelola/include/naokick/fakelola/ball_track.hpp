@@ -80,6 +80,12 @@ class BallTrack {
   /// (the contact: the rest before it would slow the average) but at least one frame.
   double speedAt(std::size_t i, std::size_t earliest) const;
   double pathLength() const;
+  /// The contact sample, walked back from `kick`, the first sample past the kicked threshold.
+  std::size_t contactIndex(std::size_t kick) const;
+  /// o.directionDeg (and the fit's points and RMS) from the roll's samples [first, end).
+  void fitDirection(std::size_t first, std::size_t end, BallOutcome& o) const;
+  /// o.speedMps and o.speedTimeS from the speed window that starts at sample `first`.
+  void fitSpeed(std::size_t first, std::size_t contact, BallOutcome& o) const;
 
   BallTrackOptions options_;
   std::vector<Sample> samples_;
