@@ -117,96 +117,118 @@ TrialRecord notRunTrial(const TrialSpec& spec, std::string reason, std::string m
   return r;
 }
 
+namespace {
+
+/// A trial's reason (a short key) and its message.
+struct Verdict {
+  std::string reason;
+  std::string message;
+};
+
+/// What naokick.json says of the kick into r; the "kick" object, null without one.
+nlohmann::json readKickReport(const nlohmann::json& report, TrialRecord& r) {
+  const nlohmann::json kick =
+      report.is_object() && report.contains("kick") ? report["kick"] : nlohmann::json(nullptr);
+  if (!kick.is_object()) return kick;
+  r.accepted = boolOr(kick, "accepted", false);
+  r.planThetaDeg = numberOr(kick, "theta_deg", kExperimentNaN);
+  r.leg = stringOr(kick, "leg", "");
+  const auto& c = kick.contains("foot_contact_in_sole") ? kick["foot_contact_in_sole"]
+                                                        : nlohmann::json(nullptr);
+  if (c.is_array() && c.size() == 3 && c[0].is_number() && c[1].is_number() && c[2].is_number()) {
+    r.footContactInSoleM = {c[0].get<double>(), c[1].get<double>(), c[2].get<double>()};
+  }
+  return kick;
+}
+
+/// What fakelola's outcome.json says of the ball and the impact into r.
+void readOutcome(const nlohmann::json& outcome, TrialRecord& r) {
+  r.outcome = outcome.is_object();
+  if (!r.outcome) return;
+  r.fell = boolOr(outcome, "fell", false);
+  r.maxTiltDeg = numberOr(outcome, "max_tilt_deg", kExperimentNaN);
+  const nlohmann::json ball = outcome.contains("ball") ? outcome["ball"] : nlohmann::json();
+  r.kicked = boolOr(ball, "kicked", false);
+  r.directionDeg = numberOr(ball, "direction_deg", kExperimentNaN);  // null: NaN
+  r.speedMps = numberOr(ball, "speed_mps", kExperimentNaN);
+  r.distanceM = numberOr(ball, "distance_m", kExperimentNaN);
+  const nlohmann::json impact = outcome.contains("impact") ? outcome["impact"] : nlohmann::json();
+  r.normalDeg = numberOr(impact, "normal_deg", kExperimentNaN);
+  r.impulseDeg = numberOr(impact, "impulse_deg", kExperimentNaN);
+}
+
+/// The first fault of the two processes themselves: not started, no socket, a timeout.
+std::optional<Verdict> processFault(const TrialSpec& spec, const TrialRun& run) {
+  if (!run.fakelolaStarted) return Verdict{"fakelola-start-failed", run.startError};
+  if (!run.socketUp)
+    return Verdict{"fakelola-no-socket",
+                   fmt::format("fakelola (exit {}) opened no socket: {}", run.fakelolaExit,
+                               run.fakelolaError.empty() ? "see fakelola.txt" : run.fakelolaError)};
+  if (!run.naokickStarted) return Verdict{"naokick-start-failed", run.startError};
+  if (run.fakelolaTimedOut)
+    return Verdict{"fakelola-timeout", fmt::format("fakelola did not end within {} s: see "
+                                                   "fakelola.txt",
+                                                   spec.timeout.count())};
+  if (run.naokickTimedOut)
+    return Verdict{"naokick-timeout",
+                   spec.sitDown ? fmt::format("naokick did not end within {} s: see naokick.txt",
+                                              spec.timeout.count())
+                                : fmt::format("naokick did not stop within {} s of SIGTERM: see "
+                                              "naokick.txt",
+                                              kStopGrace.count())};
+  return std::nullopt;
+}
+
+/// The first fault naokick's report, the exit codes or the ball's outcome show; "ok" if none.
+Verdict reportVerdict(const TrialSpec& spec, const TrialRun& run, const nlohmann::json& report,
+                      const nlohmann::json& kick, const TrialRecord& r) {
+  if (!report.is_object())
+    return {"no-naokick-report", fmt::format("naokick (exit {}) wrote no naokick.json: "
+                                             "see naokick.txt",
+                                             run.naokickExit)};
+  if (!kick.is_object()) return {"no-kick-in-report", "naokick.json has no \"kick\""};
+  if (!r.accepted)
+    return {"refused:" + stringOr(kick, "reason", "?"), stringOr(kick, "message", "")};
+  // Stopped by SIGTERM after fakelola's last frame, naokick reports the LoLA it lost: expected.
+  const std::string naokickEnd = stringOr(report, "exit", "?");
+  const bool stopped =
+      !spec.sitDown && run.naokickExit == 1 && naokickEnd == "lost-lola-while-stopping";
+  if (run.naokickExit != 0 && !stopped)
+    return {fmt::format("naokick-exit-{}", run.naokickExit),
+            fmt::format("naokick exited {} ({}): see naokick.txt", run.naokickExit, naokickEnd)};
+  if (numberOr(report, "kicks_played", 0.0) < 1.0)
+    return {"not-played", spec.sitDown ? std::string("naokick accepted the kick but played none")
+                                       : fmt::format("naokick accepted the kick but had not played "
+                                                     "it when fakelola stopped after {} frames",
+                                                     spec.frames)};
+  if (run.fakelolaExit != 0)
+    return {fmt::format("fakelola-exit-{}", run.fakelolaExit),
+            fmt::format("fakelola exited {}: see fakelola.txt", run.fakelolaExit)};
+  if (!r.outcome) return {"no-outcome", "fakelola wrote no outcome.json"};
+  if (!r.kicked)
+    return {"not-kicked", r.fell ? "the ball never moved; the robot fell" : "the ball never moved"};
+  if (!std::isfinite(r.directionDeg))
+    return {"no-direction", "the ball moved but fakelola gave no direction"};
+  return {"ok", r.fell ? "kicked; the robot fell" : ""};
+}
+
+}  // namespace
+
 TrialRecord judgeTrial(const TrialSpec& spec, const TrialRun& run, const nlohmann::json& outcome,
                        const nlohmann::json& report) {
   TrialRecord r = specRecord(spec);
   r.naokickExit = run.naokickExit;
   r.fakelolaExit = run.fakelolaExit;
   r.durationS = run.durationS;
-
   // What the reports say, whatever else went wrong.
-  const bool haveReport = report.is_object();
-  const nlohmann::json kick =
-      haveReport && report.contains("kick") ? report["kick"] : nlohmann::json(nullptr);
-  const bool haveKick = kick.is_object();
-  if (haveKick) {
-    r.accepted = boolOr(kick, "accepted", false);
-    r.planThetaDeg = numberOr(kick, "theta_deg", kExperimentNaN);
-    r.leg = stringOr(kick, "leg", "");
-    const auto& c = kick.contains("foot_contact_in_sole") ? kick["foot_contact_in_sole"]
-                                                          : nlohmann::json(nullptr);
-    if (c.is_array() && c.size() == 3 && c[0].is_number() && c[1].is_number() && c[2].is_number()) {
-      r.footContactInSoleM = {c[0].get<double>(), c[1].get<double>(), c[2].get<double>()};
-    }
-  }
-  r.outcome = outcome.is_object();
-  if (r.outcome) {
-    r.fell = boolOr(outcome, "fell", false);
-    r.maxTiltDeg = numberOr(outcome, "max_tilt_deg", kExperimentNaN);
-    const nlohmann::json ball = outcome.contains("ball") ? outcome["ball"] : nlohmann::json();
-    r.kicked = boolOr(ball, "kicked", false);
-    r.directionDeg = numberOr(ball, "direction_deg", kExperimentNaN);  // null: NaN
-    r.speedMps = numberOr(ball, "speed_mps", kExperimentNaN);
-    r.distanceM = numberOr(ball, "distance_m", kExperimentNaN);
-    const nlohmann::json impact = outcome.contains("impact") ? outcome["impact"] : nlohmann::json();
-    r.normalDeg = numberOr(impact, "normal_deg", kExperimentNaN);
-    r.impulseDeg = numberOr(impact, "impulse_deg", kExperimentNaN);
-  }
-
+  const nlohmann::json kick = readKickReport(report, r);
+  readOutcome(outcome, r);
   // The first thing that went wrong.
-  const auto verdict = [&r](std::string reason, std::string message) {
-    r.reason = std::move(reason);
-    r.message = std::move(message);
-    return r;
-  };
-  if (!run.fakelolaStarted) return verdict("fakelola-start-failed", run.startError);
-  if (!run.socketUp)
-    return verdict("fakelola-no-socket",
-                   fmt::format("fakelola (exit {}) opened no socket: {}", run.fakelolaExit,
-                               run.fakelolaError.empty() ? "see fakelola.txt" : run.fakelolaError));
-  if (!run.naokickStarted) return verdict("naokick-start-failed", run.startError);
-  if (run.fakelolaTimedOut)
-    return verdict("fakelola-timeout", fmt::format("fakelola did not end within {} s: see "
-                                                   "fakelola.txt",
-                                                   spec.timeout.count()));
-  if (run.naokickTimedOut)
-    return verdict("naokick-timeout",
-                   spec.sitDown ? fmt::format("naokick did not end within {} s: see naokick.txt",
-                                              spec.timeout.count())
-                                : fmt::format("naokick did not stop within {} s of SIGTERM: see "
-                                              "naokick.txt",
-                                              kStopGrace.count()));
-  if (!haveReport)
-    return verdict("no-naokick-report", fmt::format("naokick (exit {}) wrote no naokick.json: "
-                                                    "see naokick.txt",
-                                                    run.naokickExit));
-  if (!haveKick) return verdict("no-kick-in-report", "naokick.json has no \"kick\"");
-  if (!r.accepted)
-    return verdict("refused:" + stringOr(kick, "reason", "?"), stringOr(kick, "message", ""));
-  // Stopped by SIGTERM after fakelola's last frame, naokick reports the LoLA it lost: expected.
-  const std::string naokickEnd = stringOr(report, "exit", "?");
-  const bool stopped =
-      !spec.sitDown && run.naokickExit == 1 && naokickEnd == "lost-lola-while-stopping";
-  if (run.naokickExit != 0 && !stopped)
-    return verdict(
-        fmt::format("naokick-exit-{}", run.naokickExit),
-        fmt::format("naokick exited {} ({}): see naokick.txt", run.naokickExit, naokickEnd));
-  if (numberOr(report, "kicks_played", 0.0) < 1.0)
-    return verdict("not-played",
-                   spec.sitDown ? std::string("naokick accepted the kick but played none")
-                                : fmt::format("naokick accepted the kick but had not played it "
-                                              "when fakelola stopped after {} frames",
-                                              spec.frames));
-  if (run.fakelolaExit != 0)
-    return verdict(fmt::format("fakelola-exit-{}", run.fakelolaExit),
-                   fmt::format("fakelola exited {}: see fakelola.txt", run.fakelolaExit));
-  if (!r.outcome) return verdict("no-outcome", "fakelola wrote no outcome.json");
-  if (!r.kicked)
-    return verdict("not-kicked",
-                   r.fell ? "the ball never moved; the robot fell" : "the ball never moved");
-  if (!std::isfinite(r.directionDeg))
-    return verdict("no-direction", "the ball moved but fakelola gave no direction");
-  return verdict("ok", r.fell ? "kicked; the robot fell" : "");
+  const std::optional<Verdict> fault = processFault(spec, run);
+  Verdict v = fault ? *fault : reportVerdict(spec, run, report, kick, r);
+  r.reason = std::move(v.reason);
+  r.message = std::move(v.message);
+  return r;
 }
 
 TrialRecord runTrial(const TrialSpec& spec) {
