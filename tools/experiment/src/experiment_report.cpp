@@ -163,6 +163,54 @@ nlohmann::json experimentJson(const ExperimentSetup& e, const ExperimentSummary&
   };
 }
 
+namespace {
+
+/// experimentText's lines on the DMS: the ball's and the target's estimates and the plan's θ.
+std::string dmsLines(const nlohmann::json& j, int kicks) {
+  std::string t = fmt::format(
+      "  dms: naokick planned for the ball the DMS placed in a rendered bottom camera frame "
+      "(head yaw {} deg, pitch {} deg), {}/{} estimated; error (estimate - placed) x / y: {} "
+      "mm (mean ± std)\n",
+      fixed(at(j, "dms_head_deg", 0), 1), fixed(at(j, "dms_head_deg", 1), 1),
+      j["dms_estimates"].get<int>(), kicks, dmsErrorText(j));
+  t += withDmsTarget(j)
+           ? fmt::format(
+                 "  dms target: the pole at the target placed from a rendered top camera "
+                 "frame, {}/{} estimated; error x / y: {} mm\n",
+                 j["dms_target_estimates"].get<int>(), kicks, dmsErrorText(j, "dms_target_error"))
+           : std::string("  dms target: given (--given-target), not estimated\n");
+  t += fmt::format("  the plan's theta against theta: {} ± {} deg (the estimates' part)\n",
+                   signedFixed(get(j, "plan_theta_error_mean_deg")),
+                   fixed(get(j, "plan_theta_error_std_deg"), 2));
+  return t;
+}
+
+/// experimentText's line of one trial.
+std::string trialLine(const nlohmann::json& tr, double theta) {
+  const double dir = get(tr, "direction_deg");
+  const double dmsX = at(tr, "dms_error_m", 0);
+  const double targetX = at(tr, "dms_target_error_m", 0);
+  std::string dms = std::isfinite(dmsX) ? fmt::format(" (dms {:+.1f},{:+.1f} mm)", dmsX * 1e3,
+                                                      at(tr, "dms_error_m", 1) * 1e3)
+                                        : std::string();
+  if (std::isfinite(targetX))
+    dms += fmt::format(" (target {:+.0f},{:+.0f} mm)", targetX * 1e3,
+                       at(tr, "dms_target_error_m", 1) * 1e3);
+  return fmt::format(
+      "  trial {:>3}: dx {:+5.1f} mm dy {:+5.1f} mm{} -> {:>7} deg ({:>6}), {} m/s, {} m, tilt "
+      "{} deg{}  {}{}\n",
+      tr["index"].get<int>(), tr["dx_m"].get<double>() * 1e3, tr["dy_m"].get<double>() * 1e3, dms,
+      fixed(dir, 2),
+      std::isfinite(dir) && std::isfinite(theta) ? fmt::format("{:+.2f}", wrapDeg(dir - theta))
+                                                 : std::string("–"),
+      fixed(get(tr, "speed_mps"), 2), fixed(get(tr, "distance_m"), 2),
+      fixed(get(tr, "max_tilt_deg"), 0), tr["fell"].get<bool>() ? " FELL" : "",
+      tr["reason"].get<std::string>(),
+      tr["message"].get<std::string>().empty() ? "" : ": " + tr["message"].get<std::string>());
+}
+
+}  // namespace
+
 std::string experimentText(const nlohmann::json& j) {
   const auto ball = j["ball"];
   const auto target = j["target"];
@@ -186,23 +234,7 @@ std::string experimentText(const nlohmann::json& j) {
       fixed(get(j, "floor_sigma_m") * 1e3, withDms(j) ? 2 : 1),
       withDms(j) ? ": the DMS error across K" : "", fixed(get(j, "rho_m") * 1e3, 1),
       fixed(get(j, "ball_radius_m") * 1e3, 1));
-  if (withDms(j)) {
-    t += fmt::format(
-        "  dms: naokick planned for the ball the DMS placed in a rendered bottom camera frame "
-        "(head yaw {} deg, pitch {} deg), {}/{} estimated; error (estimate - placed) x / y: {} "
-        "mm (mean ± std)\n",
-        fixed(at(j, "dms_head_deg", 0), 1), fixed(at(j, "dms_head_deg", 1), 1),
-        j["dms_estimates"].get<int>(), kicks, dmsErrorText(j));
-    t += withDmsTarget(j)
-             ? fmt::format(
-                   "  dms target: the pole at the target placed from a rendered top camera "
-                   "frame, {}/{} estimated; error x / y: {} mm\n",
-                   j["dms_target_estimates"].get<int>(), kicks, dmsErrorText(j, "dms_target_error"))
-             : std::string("  dms target: given (--given-target), not estimated\n");
-    t += fmt::format("  the plan's theta against theta: {} ± {} deg (the estimates' part)\n",
-                     signedFixed(get(j, "plan_theta_error_mean_deg")),
-                     fixed(get(j, "plan_theta_error_std_deg"), 2));
-  }
+  if (withDms(j)) t += dmsLines(j, kicks);
   t += fmt::format("  success {}/{} ({} %) within ±{:.1f} deg; ball speed {} m/s, distance {} m\n",
                    j["successes"].get<int>(), kicks, fixed(get(j, "success_rate") * 100.0, 0),
                    kSuccessToleranceDeg, fixed(get(j, "ball_speed_mps"), 2),
@@ -221,28 +253,7 @@ std::string experimentText(const nlohmann::json& j) {
                        ? "naokick --once sits down (the sit-down tips the body: falls count it)"
                        : "fakelola stopped before the sit-down, then naokick (SIGTERM)",
                    j["frames"].get<int>());
-  for (const auto& tr : j["trials"]) {
-    const double dir = get(tr, "direction_deg");
-    const double dmsX = at(tr, "dms_error_m", 0);
-    const double targetX = at(tr, "dms_target_error_m", 0);
-    std::string dms = std::isfinite(dmsX) ? fmt::format(" (dms {:+.1f},{:+.1f} mm)", dmsX * 1e3,
-                                                        at(tr, "dms_error_m", 1) * 1e3)
-                                          : std::string();
-    if (std::isfinite(targetX))
-      dms += fmt::format(" (target {:+.0f},{:+.0f} mm)", targetX * 1e3,
-                         at(tr, "dms_target_error_m", 1) * 1e3);
-    t += fmt::format(
-        "  trial {:>3}: dx {:+5.1f} mm dy {:+5.1f} mm{} -> {:>7} deg ({:>6}), {} m/s, {} m, tilt "
-        "{} deg{}  {}{}\n",
-        tr["index"].get<int>(), tr["dx_m"].get<double>() * 1e3, tr["dy_m"].get<double>() * 1e3, dms,
-        fixed(dir, 2),
-        std::isfinite(dir) && std::isfinite(theta) ? fmt::format("{:+.2f}", wrapDeg(dir - theta))
-                                                   : std::string("–"),
-        fixed(get(tr, "speed_mps"), 2), fixed(get(tr, "distance_m"), 2),
-        fixed(get(tr, "max_tilt_deg"), 0), tr["fell"].get<bool>() ? " FELL" : "",
-        tr["reason"].get<std::string>(),
-        tr["message"].get<std::string>().empty() ? "" : ": " + tr["message"].get<std::string>());
-  }
+  for (const auto& tr : j["trials"]) t += trialLine(tr, theta);
   return t;
 }
 
