@@ -48,13 +48,22 @@ void print(const Options& o, const nlohmann::json& j, const std::string& human) 
   }
 }
 
+kin::RobotModel robotModel(const Options& o) {
+  return kin::loadRobotModel(std::filesystem::path(o.configDir) / "nao_v6.yaml");
+}
+
+/// --joints as one leg's or the whole body's angles; `what` says what they are in an error.
+template <typename Angles>
+Angles jointsOf(const Options& o, const char* what) {
+  Angles q{};
+  const std::vector<double> v = parseNumberList(o.joints, q.size(), what);
+  std::copy(v.begin(), v.end(), q.begin());
+  return q;
+}
+
 int runFk(const Options& o) {
-  const kin::RobotModel model =
-      kin::loadRobotModel(std::filesystem::path(o.configDir) / "nao_v6.yaml");
-  const std::vector<double> v =
-      parseNumberList(o.joints, kin::kLegJointCount, "--joints (hyp,hr,hp,kp,ap,ar in rad)");
-  kin::LegAngles leg{};
-  std::copy(v.begin(), v.end(), leg.begin());
+  const kin::RobotModel model = robotModel(o);
+  const auto leg = jointsOf<kin::LegAngles>(o, "--joints (hyp,hr,hp,kp,ap,ar in rad)");
   const Eigen::Isometry3d sole = kin::soleInTorso(model, sideOf(o.leg), leg);
   const Eigen::Vector3d rpy = kin::rpyFromRotation(sole.linear());
   print(o, {{"leg", o.leg}, {"position", vec(sole.translation())}, {"rpy", vec(rpy)}},
@@ -64,8 +73,7 @@ int runFk(const Options& o) {
 }
 
 int runIk(const Options& o) {
-  const kin::RobotModel model =
-      kin::loadRobotModel(std::filesystem::path(o.configDir) / "nao_v6.yaml");
+  const kin::RobotModel model = robotModel(o);
   const model::JointLimits limits =
       model::loadJointLimits(std::filesystem::path(o.configDir) / "joints.yaml");
   const std::vector<double> v =
@@ -92,12 +100,8 @@ int runIk(const Options& o) {
 }
 
 int runCom(const Options& o) {
-  const kin::RobotModel model =
-      kin::loadRobotModel(std::filesystem::path(o.configDir) / "nao_v6.yaml");
-  const std::vector<double> v =
-      parseNumberList(o.joints, lola::kJointCount, "--joints (25 angles in LoLA order, rad)");
-  kin::JointAngles q{};
-  std::copy(v.begin(), v.end(), q.begin());
+  const kin::RobotModel model = robotModel(o);
+  const auto q = jointsOf<kin::JointAngles>(o, "--joints (25 angles in LoLA order, rad)");
   const Eigen::Vector3d torso = kin::comInTorso(model, q);
   const Eigen::Vector3d robot = kin::comInRobotFrame(model, q);
   const double mass = kin::totalMassKg(model);
