@@ -212,6 +212,17 @@ Verdict reportVerdict(const TrialSpec& spec, const TrialRun& run, const nlohmann
   return {"ok", r.fell ? "kicked; the robot fell" : ""};
 }
 
+/// The program started with its stdout and stderr in `log`, or null with `startError` set.
+std::unique_ptr<ChildProcess> startLogged(const std::vector<std::string>& argv,
+                                          const std::string& log, std::string& startError) {
+  try {
+    return std::make_unique<ChildProcess>(argv, log, log);
+  } catch (const StartError& e) {
+    startError = e.what();
+    return nullptr;
+  }
+}
+
 }  // namespace
 
 TrialRecord judgeTrial(const TrialSpec& spec, const TrialRun& run, const nlohmann::json& outcome,
@@ -251,14 +262,10 @@ TrialRecord runTrial(const TrialSpec& spec) {
   };
   const std::string fakeLog = (dir / "fakelola.txt").string();
   const std::string naoLog = (dir / "naokick.txt").string();
-  std::unique_ptr<ChildProcess> fake;
-  try {
-    fake = std::make_unique<ChildProcess>(fakelolaCommand(spec, socket), fakeLog, fakeLog);
-    run.fakelolaStarted = true;
-  } catch (const StartError& e) {
-    run.startError = e.what();
-    return finish();
-  }
+  const std::unique_ptr<ChildProcess> fake =
+      startLogged(fakelolaCommand(spec, socket), fakeLog, run.startError);
+  run.fakelolaStarted = fake != nullptr;
+  if (!fake) return finish();
   run.socketUp = waitForSocket(socket, *fake, kSocketTimeout);
   if (!run.socketUp) {
     run.fakelolaExit = fake->stop(SIGTERM, 5s);
@@ -268,12 +275,10 @@ TrialRecord runTrial(const TrialSpec& spec) {
       if (!line.empty()) run.fakelolaError = line;
     return finish();
   }
-  std::unique_ptr<ChildProcess> nao;
-  try {
-    nao = std::make_unique<ChildProcess>(naokickCommand(spec, socket), naoLog, naoLog);
-    run.naokickStarted = true;
-  } catch (const StartError& e) {
-    run.startError = e.what();
+  const std::unique_ptr<ChildProcess> nao =
+      startLogged(naokickCommand(spec, socket), naoLog, run.startError);
+  run.naokickStarted = nao != nullptr;
+  if (!nao) {
     run.fakelolaExit = fake->stop(SIGTERM, 5s);
     return finish();
   }
