@@ -2,19 +2,16 @@
 
 #include <cmath>
 
+#include "naokick/model/rotation.hpp"
+
 namespace naokick::kick {
 
 double kickAngleRad(const Eigen::Vector3d& ballInRobot, const Eigen::Vector3d& targetInRobot) {
   return std::atan2(targetInRobot.y() - ballInRobot.y(), targetInRobot.x() - ballInRobot.x());
 }
 
-Eigen::Matrix3d ballFrameRotation(double thetaRad) {
-  const double c = std::cos(thetaRad);
-  const double s = std::sin(thetaRad);
-  Eigen::Matrix3d r;
-  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-  return r;
-}
+// R_B (6): a turn by θ about the vertical.
+Eigen::Matrix3d ballFrameRotation(double thetaRad) { return model::rotZ(thetaRad); }
 
 Eigen::Vector3d kickDirection(double thetaRad) {
   return {std::cos(thetaRad), std::sin(thetaRad), 0.0};
