@@ -269,8 +269,11 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 
 # The tree's own rules: the folders' include arrows run one way (scripts/check-layers); README
-# fits a screen, every doc link resolves, no table is split (scripts/check-docs).
+# fits a screen, every doc link resolves, no table is split (scripts/check-docs); no function
+# outside tests/ over 80 lines (scripts/check-function-length).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME tree.layers COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check-layers)
 add_test(NAME tree.docs COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check-docs)
-set_tests_properties(tree.layers tree.docs PROPERTIES LABELS tree)
+add_test(NAME tree.function_length
+         COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check-function-length)
+set_tests_properties(tree.layers tree.docs tree.function_length PROPERTIES LABELS tree)
