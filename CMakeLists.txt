@@ -26,7 +26,11 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+# The programs link OpenCV's core, imgproc and calib3d only; imgcodecs is for the tests, which
+# write their image files with it (docs/bundle.md: what each module would add to the bundle).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 # Debian 12's libmujoco-dev (2.2.2) ships a CMake config: mujoco::mujoco.
 find_package(mujoco 2.2 REQUIRED CONFIG)
 

@@ -40,7 +40,7 @@ gtest_discover_tests(realtime_setup_tests)
 # The real executables against each other over a real socket. Timing-sensitive: run serially.
 foreach(name stand_sit reconnect kick auto)
   add_executable(integration_${name} integration/test_${name}.cpp)
-  target_link_libraries(integration_${name} PRIVATE naokick::motion naokick::kick naokick::vision naokick::vision_offline GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(integration_${name} PRIVATE naokick::motion naokick::kick naokick::vision naokick::vision_offline opencv_imgcodecs GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(integration_${name} PRIVATE
     NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
     NAOKICK_BINARY="$<TARGET_FILE:naokick>"
@@ -191,13 +191,14 @@ target_link_libraries(vision_calibration_tests PRIVATE naokick::vision_offline G
 target_compile_definitions(vision_calibration_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(vision_calibration_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
 
-# Camera sources: V4L2 device checks, image folders, frame health, the supervisor's reopen
+# Camera sources: V4L2 device checks, image files read and written (against imgcodecs), image folders, frame health, the supervisor's reopen
 # back-off, capture settings, and the lock-free latest-value mailbox.
 add_executable(vision_sources_tests
   unit/test_vision_sources.cpp
   unit/test_vision_mailbox.cpp
+  unit/test_image_io.cpp
 )
-target_link_libraries(vision_sources_tests PRIVATE naokick::vision naokick::vision_offline GTest::gtest_main Threads::Threads)
+target_link_libraries(vision_sources_tests PRIVATE naokick::vision naokick::vision_offline opencv_imgcodecs GTest::gtest_main Threads::Threads)
 target_compile_definitions(vision_sources_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(vision_sources_tests DISCOVERY_TIMEOUT 30)
 

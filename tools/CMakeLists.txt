@@ -2,7 +2,8 @@
 # jitter suite and the kick experiments in the simulator, for people and scripts. The large
 # commands are libraries of their own, which the tests link.
 
-# What the commands share: numbers from the command line, child processes, PNG plots.
+# What the commands share: numbers from the command line, child processes, PNG plots
+# (through naokick::image_io, not OpenCV's imgcodecs: naokick-tool is in the robot's bundle).
 add_library(naokick_tool_common
   common/src/number_list.cpp
   common/src/child_process.cpp
@@ -11,8 +12,8 @@ add_library(naokick_tool_common
 add_library(naokick::tool_common ALIAS naokick_tool_common)
 target_include_directories(naokick_tool_common PUBLIC common/include)
 target_link_libraries(naokick_tool_common
-  PUBLIC nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs
-  PRIVATE naokick::config fmt::fmt)
+  PUBLIC nlohmann_json::nlohmann_json opencv_core opencv_imgproc
+  PRIVATE naokick::config naokick::image_io fmt::fmt)
 
 # naokick-tool jitter: fakelola + naokick for N frames beside cyclictest, idle or loaded.
 add_library(naokick_jitter

@@ -305,7 +305,8 @@ TEST(ImageFileSource, UnreadableImageNamesTheFile) {
   cv::Mat out;
   const nv::GrabResult r = source.grab(out);
   EXPECT_EQ(r.status, nv::GrabStatus::Error);
-  EXPECT_EQ(r.message, "unreadable image: " + (dir / "broken.png").string());
+  EXPECT_EQ(r.message, "unreadable image: " + (dir / "broken.png").string() +
+                           " (not a PNG, JPEG, PPM/PGM or BMP file)");
 }
 
 TEST(ImageFileSource, OpenErrorsNameThePath) {

@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "naokick/tool/number_list.hpp"
+#include "naokick/vision/image_io.hpp"
 
 namespace naokick::tool {
 namespace {
@@ -97,8 +97,9 @@ void writePathPlot(const kick::CubicSegments& s, const std::string& pngPath,
               cv::LINE_AA);
   cv::putText(img, "q1 (to contact) dotted, q2 (after contact) solid; {R}, oblique view", {20, 55},
               cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
-  if (!cv::imwrite(pngPath, img))
-    throw UsageError(fmt::format("cannot write --plot file '{}'", pngPath));
+  if (const std::string error = vision::writeImage(pngPath, img); !error.empty()) {
+    throw UsageError(fmt::format("cannot write --plot file '{}': {}", pngPath, error));
+  }
 }
 
 }  // namespace naokick::tool

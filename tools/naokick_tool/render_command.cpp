@@ -6,12 +6,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "naokick/config/config_dir.hpp"
 #include "naokick/model/joint_limits.hpp"
 #include "naokick/tool/number_list.hpp"
+#include "naokick/vision/image_io.hpp"
 #include "naokick/vision_offline/dms_dataset.hpp"
 #include "naokick/vision_offline/scene_renderer.hpp"
 
@@ -56,7 +56,9 @@ int runRender(const RenderOptions& o) {
   const vision::RenderedFrame frame = renderer.render(scene, ro);
   cv::Mat bgr;
   cv::cvtColor(frame.yuyv, bgr, cv::COLOR_YUV2BGR_YUYV);
-  if (!cv::imwrite(o.out, bgr)) throw UsageError(fmt::format("cannot write --out '{}'", o.out));
+  if (const std::string error = vision::writeImage(o.out, bgr); !error.empty()) {
+    throw UsageError(fmt::format("cannot write --out '{}': {}", o.out, error));
+  }
 
   const vision::GroundTruth& t = frame.truth;
   nlohmann::json j = {{"camera", o.camera},

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <opencv2/imgcodecs.hpp>
 #include <system_error>
 #include <utility>
 
+#include "naokick/vision/image_io.hpp"
 #include "naokick/vision/yuyv.hpp"
 
 namespace naokick::vision {
@@ -82,13 +82,11 @@ GrabResult ImageFileSource::grab(cv::Mat& yuyv) {
 
   const fs::path& file = files_[next_];
   if (++next_ >= files_.size() && settings_.loop) next_ = 0;
-  cv::Mat bgr;
-  try {
-    bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    return GrabResult::error(fmt::format("unreadable image: {} ({})", file.string(), e.what()));
+  const ImageRead image = readImage(file);
+  if (!image.ok()) {
+    return GrabResult::error(fmt::format("unreadable image: {} ({})", file.string(), image.error));
   }
-  if (bgr.empty()) return GrabResult::error(fmt::format("unreadable image: {}", file.string()));
+  const cv::Mat& bgr = image.bgr;
   if (bgr.cols != kFrameWidth || bgr.rows != kFrameHeight) {
     return GrabResult::error(fmt::format("{} is {}×{}, not {}×{}", file.string(), bgr.cols,
                                          bgr.rows, kFrameWidth, kFrameHeight));

@@ -1,16 +1,21 @@
 #include "naokick/vision/v4l2_source.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <linux/videodev2.h>
+#include <poll.h>
+#include <sys/ioctl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstdlib>
+#include <cstdint>
 #include <cstring>
-#include <mutex>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -30,7 +35,7 @@ const char* fileKind(mode_t mode) {
   return "not a character device";
 }
 
-std::string fourccToString(int fourcc) {
+std::string fourccToString(std::uint32_t fourcc) {
   std::string s(4, '?');
   for (int i = 0; i < 4; ++i) {
     const char c = static_cast<char>((fourcc >> (8 * i)) & 0xff);
@@ -39,20 +44,19 @@ std::string fourccToString(int fourcc) {
   return s;
 }
 
-/// OpenCV 4.6's V4L2 backend waits for a frame in select() for OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT
-/// seconds (default 10), read once per process on the first wait. CAP_PROP_READ_TIMEOUT_MSEC is
-/// in 4.6's header but FFmpeg-only: given to a V4L2 open it makes the open fail. So the variable
-/// is set here, before the first V4L2 open, unless the environment already sets it. Returns the
-/// timeout in effect, s.
-int limitV4l2SelectTimeout(int seconds) {
-  static std::once_flag once;
-  static int effective = 10;
-  std::call_once(once, [seconds] {
-    ::setenv("OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT", std::to_string(seconds).c_str(), 0);
-    effective = std::atoi(std::getenv("OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT"));
-  });
-  return effective;
+/// ioctl, again while a signal interrupts it.
+int xioctl(int fd, unsigned long request, void* arg) {
+  int r = 0;
+  do {
+    r = ::ioctl(fd, request, arg);
+  } while (r < 0 && errno == EINTR);
+  return r;
 }
+
+struct Control {
+  std::uint32_t id;
+  const char* what;
+};
 
 }  // namespace
 
@@ -112,88 +116,182 @@ V4l2Source::V4l2Source(CaptureSettings settings)
 V4l2Source::~V4l2Source() { close(); }
 
 void V4l2Source::close() {
-  if (capture_.isOpened()) capture_.release();
+  if (fd_ < 0) return;
+  v4l2_buf_type type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  xioctl(fd_, VIDIOC_STREAMOFF, &type);
+  for (const Buffer& b : buffers_) ::munmap(b.start, b.length);
+  buffers_.clear();
+  ::close(fd_);
+  fd_ = -1;
 }
 
 OpenResult V4l2Source::open() {
   close();
   given_.clear();
   if (auto error = checkVideoDevice(settings_.device)) return OpenResult::failure(*error);
-  readTimeoutS_ = limitV4l2SelectTimeout(settings_.readTimeoutS);
-  try {
-    if (!capture_.open(name_, cv::CAP_V4L2)) {
-      return OpenResult::failure(fmt::format(
-          "V4L2 could not open {} (busy in another process, or not a capture device)", name_));
-    }
-    std::vector<std::string> remarks;
-    auto set = [&](int property, double value, const char* what) {
-      if (!capture_.set(property, value)) remarks.push_back(fmt::format("{} refused", what));
-    };
-    // The format first: the backend restarts the stream and reallocates buffers for each of these,
-    // and the read-back below decides whether they took.
-    capture_.set(cv::CAP_PROP_FOURCC, cv::VideoWriter::fourcc('Y', 'U', 'Y', 'V'));
-    capture_.set(cv::CAP_PROP_FRAME_WIDTH, settings_.width);
-    capture_.set(cv::CAP_PROP_FRAME_HEIGHT, settings_.height);
-    set(cv::CAP_PROP_FPS, settings_.fps, "fps");
-    // One buffer: read() gives the frame being captured now, not one queued frames ago.
-    set(cv::CAP_PROP_BUFFERSIZE, 1, "buffer size 1");
-    const bool rawYuyv = capture_.set(cv::CAP_PROP_CONVERT_RGB, 0);
-
-    // Auto modes before the values they would override.
-    const CameraControls& c = settings_.controls;
-    if (c.autoFocus) set(cv::CAP_PROP_AUTOFOCUS, *c.autoFocus ? 1 : 0, "auto_focus");
-    if (c.focus) set(cv::CAP_PROP_FOCUS, *c.focus, "focus");
-    if (c.autoExposure) set(cv::CAP_PROP_AUTO_EXPOSURE, *c.autoExposure, "auto_exposure");
-    if (c.exposure) set(cv::CAP_PROP_EXPOSURE, *c.exposure, "exposure");
-    if (c.gain) set(cv::CAP_PROP_GAIN, *c.gain, "gain");
-    if (c.autoWhiteBalance) {
-      set(cv::CAP_PROP_AUTO_WB, *c.autoWhiteBalance ? 1 : 0, "auto_white_balance");
-    }
-    if (c.whiteBalanceTemperature) {
-      set(cv::CAP_PROP_WB_TEMPERATURE, *c.whiteBalanceTemperature, "white_balance_temperature");
-    }
-    if (c.brightness) set(cv::CAP_PROP_BRIGHTNESS, *c.brightness, "brightness");
-    if (c.contrast) set(cv::CAP_PROP_CONTRAST, *c.contrast, "contrast");
-    if (c.saturation) set(cv::CAP_PROP_SATURATION, *c.saturation, "saturation");
-    if (c.hue) set(cv::CAP_PROP_HUE, *c.hue, "hue");
-    if (c.sharpness) set(cv::CAP_PROP_SHARPNESS, *c.sharpness, "sharpness");
-
-    const int width = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH));
-    const int height = static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT));
-    const std::string fourcc = fourccToString(static_cast<int>(capture_.get(cv::CAP_PROP_FOURCC)));
-    if (width != settings_.width || height != settings_.height || fourcc != "YUYV") {
-      close();
-      return OpenResult::failure(fmt::format("{} gave {} {}×{}, not the YUYV {}×{} asked for",
-                                             name_, fourcc, width, height, settings_.width,
-                                             settings_.height));
-    }
-    const double fps = capture_.get(cv::CAP_PROP_FPS);
-    if (std::abs(fps - settings_.fps) > 0.5) {
-      remarks.push_back(fmt::format("runs at {:.1f} fps, not {:.1f}", fps, settings_.fps));
-    }
-    if (!rawYuyv) {
-      remarks.push_back("the backend converts to BGR: frames are converted back to YUYV (lossy)");
-    }
-    given_ = fmt::format("{} {}×{} at {:.1f} fps, {} buffer(s){}", fourcc, width, height, fps,
-                         capture_.get(cv::CAP_PROP_BUFFERSIZE), rawYuyv ? "" : ", via BGR");
-    return OpenResult::success(fmt::format("{}", fmt::join(remarks, "; ")));
-  } catch (const cv::Exception& e) {
+  readTimeoutS_ = settings_.readTimeoutS;
+  auto fail = [this](std::string message) {
     close();
-    return OpenResult::failure(fmt::format("V4L2 {}: OpenCV failed: {}", name_, e.what()));
+    return OpenResult::failure(std::move(message));
+  };
+  auto busyOr = [&](const char* what) {
+    const int err = errno;
+    return fail(err == EBUSY
+                    ? fmt::format("V4L2 could not open {} (busy in another process)", name_)
+                    : fmt::format("V4L2 {}: {} failed: {}", name_, what, std::strerror(err)));
+  };
+
+  fd_ = ::open(name_.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC);
+  if (fd_ < 0) {
+    const int err = errno;
+    return OpenResult::failure(
+        err == EBUSY ? fmt::format("V4L2 could not open {} (busy in another process)", name_)
+                     : fmt::format("V4L2 could not open {}: {}", name_, std::strerror(err)));
   }
+  v4l2_capability cap{};
+  const bool queried = xioctl(fd_, VIDIOC_QUERYCAP, &cap) == 0;
+  const std::uint32_t caps =
+      (cap.capabilities & V4L2_CAP_DEVICE_CAPS) != 0 ? cap.device_caps : cap.capabilities;
+  if (!queried || (caps & V4L2_CAP_VIDEO_CAPTURE) == 0 || (caps & V4L2_CAP_STREAMING) == 0) {
+    return fail(
+        fmt::format("V4L2 could not open {} (not a capture device with streaming I/O)", name_));
+  }
+
+  // The format first: the driver adjusts what it cannot give, and the read-back below decides.
+  v4l2_format format{};
+  format.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  format.fmt.pix.width = static_cast<std::uint32_t>(settings_.width);
+  format.fmt.pix.height = static_cast<std::uint32_t>(settings_.height);
+  format.fmt.pix.pixelformat = V4L2_PIX_FMT_YUYV;
+  format.fmt.pix.field = V4L2_FIELD_NONE;
+  if (xioctl(fd_, VIDIOC_S_FMT, &format) != 0 && errno == EBUSY) return busyOr("VIDIOC_S_FMT");
+  format = {};
+  format.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  if (xioctl(fd_, VIDIOC_G_FMT, &format) != 0) return busyOr("VIDIOC_G_FMT");
+  const int width = static_cast<int>(format.fmt.pix.width);
+  const int height = static_cast<int>(format.fmt.pix.height);
+  const std::string fourcc = fourccToString(format.fmt.pix.pixelformat);
+  if (width != settings_.width || height != settings_.height || fourcc != "YUYV") {
+    return fail(fmt::format("{} gave {} {}×{}, not the YUYV {}×{} asked for", name_, fourcc, width,
+                            height, settings_.width, settings_.height));
+  }
+  bytesPerLine_ = std::max(static_cast<int>(format.fmt.pix.bytesperline), width * 2);
+
+  std::vector<std::string> remarks;
+  v4l2_streamparm parm{};
+  parm.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  parm.parm.capture.timeperframe = {1000,
+                                    static_cast<std::uint32_t>(std::lround(settings_.fps * 1000))};
+  if (xioctl(fd_, VIDIOC_S_PARM, &parm) != 0 ||
+      (parm.parm.capture.capability & V4L2_CAP_TIMEPERFRAME) == 0) {
+    remarks.push_back("fps refused");
+  }
+  parm = {};
+  parm.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  double fps = 0.0;  // 0: the driver does not say
+  if (xioctl(fd_, VIDIOC_G_PARM, &parm) == 0 && parm.parm.capture.timeperframe.numerator > 0) {
+    fps = static_cast<double>(parm.parm.capture.timeperframe.denominator) /
+          parm.parm.capture.timeperframe.numerator;
+  }
+  if (fps > 0.0 && std::abs(fps - settings_.fps) > 0.5) {
+    remarks.push_back(fmt::format("runs at {:.1f} fps, not {:.1f}", fps, settings_.fps));
+  }
+
+  // Auto modes before the values they would override.
+  const CameraControls& c = settings_.controls;
+  auto set = [&](Control control, double value) {
+    v4l2_control v{control.id, static_cast<std::int32_t>(std::lround(value))};
+    if (xioctl(fd_, VIDIOC_S_CTRL, &v) != 0)
+      remarks.push_back(fmt::format("{} refused", control.what));
+  };
+  if (c.autoFocus) set({V4L2_CID_FOCUS_AUTO, "auto_focus"}, *c.autoFocus ? 1 : 0);
+  if (c.focus) set({V4L2_CID_FOCUS_ABSOLUTE, "focus"}, *c.focus);
+  if (c.autoExposure) set({V4L2_CID_EXPOSURE_AUTO, "auto_exposure"}, *c.autoExposure);
+  if (c.exposure) set({V4L2_CID_EXPOSURE_ABSOLUTE, "exposure"}, *c.exposure);
+  if (c.gain) set({V4L2_CID_GAIN, "gain"}, *c.gain);
+  if (c.autoWhiteBalance) {
+    set({V4L2_CID_AUTO_WHITE_BALANCE, "auto_white_balance"}, *c.autoWhiteBalance ? 1 : 0);
+  }
+  if (c.whiteBalanceTemperature) {
+    set({V4L2_CID_WHITE_BALANCE_TEMPERATURE, "white_balance_temperature"},
+        *c.whiteBalanceTemperature);
+  }
+  if (c.brightness) set({V4L2_CID_BRIGHTNESS, "brightness"}, *c.brightness);
+  if (c.contrast) set({V4L2_CID_CONTRAST, "contrast"}, *c.contrast);
+  if (c.saturation) set({V4L2_CID_SATURATION, "saturation"}, *c.saturation);
+  if (c.hue) set({V4L2_CID_HUE, "hue"}, *c.hue);
+  if (c.sharpness) set({V4L2_CID_SHARPNESS, "sharpness"}, *c.sharpness);
+
+  // One buffer: the frame grab() gives is the one captured since the last grab, not one queued
+  // frames ago. A driver may insist on more.
+  v4l2_requestbuffers request{};
+  request.count = 1;
+  request.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  request.memory = V4L2_MEMORY_MMAP;
+  if (xioctl(fd_, VIDIOC_REQBUFS, &request) != 0) return busyOr("VIDIOC_REQBUFS (mmap streaming)");
+  if (request.count == 0) return fail(fmt::format("V4L2 {}: the driver gave no buffers", name_));
+  if (request.count != 1) {
+    remarks.push_back(fmt::format("buffer size 1 refused ({} buffers)", request.count));
+  }
+  for (std::uint32_t i = 0; i < request.count; ++i) {
+    v4l2_buffer buffer{};
+    buffer.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+    buffer.memory = V4L2_MEMORY_MMAP;
+    buffer.index = i;
+    if (xioctl(fd_, VIDIOC_QUERYBUF, &buffer) != 0) return busyOr("VIDIOC_QUERYBUF");
+    void* start =
+        ::mmap(nullptr, buffer.length, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, buffer.m.offset);
+    if (start == MAP_FAILED) return busyOr("mmap");
+    buffers_.push_back({start, buffer.length});
+    if (xioctl(fd_, VIDIOC_QBUF, &buffer) != 0) return busyOr("VIDIOC_QBUF");
+  }
+  v4l2_buf_type type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  if (xioctl(fd_, VIDIOC_STREAMON, &type) != 0) return busyOr("VIDIOC_STREAMON");
+
+  given_ =
+      fmt::format("{} {}×{} at {}, {} buffer(s)", fourcc, width, height,
+                  fps > 0.0 ? fmt::format("{:.1f} fps", fps) : "an unknown rate", buffers_.size());
+  return OpenResult::success(fmt::format("{}", fmt::join(remarks, "; ")));
 }
 
 GrabResult V4l2Source::grab(cv::Mat& yuyv) {
-  if (!capture_.isOpened()) return GrabResult::error(fmt::format("{} is not open", name_));
-  try {
-    if (!capture_.read(raw_)) {
-      return GrabResult::error(fmt::format(
-          "{}: no frame (the driver failed, or none came within {} s)", name_, readTimeoutS_));
-    }
-  } catch (const cv::Exception& e) {
-    return GrabResult::error(fmt::format("{}: OpenCV failed to read: {}", name_, e.what()));
+  if (fd_ < 0) return GrabResult::error(fmt::format("{} is not open", name_));
+  auto noFrame = [this] {
+    return GrabResult::error(fmt::format(
+        "{}: no frame (the driver failed, or none came within {} s)", name_, readTimeoutS_));
+  };
+  pollfd p{fd_, POLLIN, 0};
+  int ready = 0;
+  do {
+    ready = ::poll(&p, 1, readTimeoutS_ * 1000);
+  } while (ready < 0 && errno == EINTR);
+  if (ready <= 0 || (p.revents & POLLIN) == 0) return noFrame();
+
+  v4l2_buffer buffer{};
+  buffer.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  buffer.memory = V4L2_MEMORY_MMAP;
+  if (xioctl(fd_, VIDIOC_DQBUF, &buffer) != 0 || buffer.index >= buffers_.size()) {
+    return noFrame();
   }
-  return captureToYuyv(raw_, yuyv, name_);
+  GrabResult result = GrabResult::frame();
+  const std::size_t needed =
+      std::size_t(bytesPerLine_) * (kFrameHeight - 1) + std::size_t{kFrameWidth} * 2;
+  if ((buffer.flags & V4L2_BUF_FLAG_ERROR) != 0) {
+    result = GrabResult::error(fmt::format("{}: the driver marked the frame as corrupt", name_));
+  } else if (buffer.bytesused < needed || buffers_[buffer.index].length < needed) {
+    result =
+        GrabResult::error(fmt::format("{}: the driver gave {} bytes, not the {} of YUYV {}×{}",
+                                      name_, buffer.bytesused, needed, kFrameWidth, kFrameHeight));
+  } else {
+    const cv::Mat raw(kFrameHeight, kFrameWidth, CV_8UC2, buffers_[buffer.index].start,
+                      static_cast<std::size_t>(bytesPerLine_));
+    result = captureToYuyv(raw, yuyv, name_);
+  }
+  if (xioctl(fd_, VIDIOC_QBUF, &buffer) != 0) {
+    return GrabResult::error(
+        fmt::format("{}: VIDIOC_QBUF failed: {}", name_, std::strerror(errno)));
+  }
+  return result;
 }
 
 std::string V4l2Source::describe() const {

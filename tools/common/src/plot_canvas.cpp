@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "naokick/tool/number_list.hpp"
+#include "naokick/vision/image_io.hpp"
 
 namespace naokick::tool {
 
@@ -29,7 +29,9 @@ void drawDashedLine(cv::Mat& img, cv::Point a, cv::Point b, cv::Scalar colour, i
 }
 
 void savePng(const cv::Mat& img, const std::string& path) {
-  if (!cv::imwrite(path, img)) throw UsageError(fmt::format("cannot write plot '{}'", path));
+  if (const std::string error = vision::writeImage(path, img); !error.empty()) {
+    throw UsageError(fmt::format("cannot write plot '{}': {}", path, error));
+  }
 }
 
 int LinearAxis::operator()(double v) const {

@@ -4,11 +4,11 @@
 
 #include <cmath>
 #include <numbers>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "naokick/lola/joints.hpp"
+#include "naokick/vision/image_io.hpp"
 
 namespace naokick::tool {
 namespace {
@@ -140,7 +140,9 @@ void writeDmsFramePng(const DmsEstimate& estimate, const std::string& path) {
   if (estimate.yuyv.empty()) return;
   cv::Mat bgr;
   cv::cvtColor(estimate.yuyv, bgr, cv::COLOR_YUV2BGR_YUYV);
-  if (!cv::imwrite(path, bgr)) throw std::runtime_error(fmt::format("cannot write '{}'", path));
+  if (const std::string error = vision::writeImage(path, bgr); !error.empty()) {
+    throw std::runtime_error(fmt::format("cannot write '{}': {}", path, error));
+  }
 }
 
 }  // namespace naokick::tool

@@ -11,22 +11,21 @@
 
 namespace naokick::vision {
 
-/// Controls set through OpenCV's V4L2 properties after the format, each only if present. Values
-/// are the driver's own (OpenCV's range normalisation is off by default since 4.x); a control
-/// the device refuses is reported when it opens, not an error.
+/// Controls set with VIDIOC_S_CTRL after the format, each only if present. Values are the
+/// driver's own units; a control the device refuses is reported when it opens, not an error.
 struct CameraControls {
-  std::optional<bool> autoFocus;         // CAP_PROP_AUTOFOCUS → V4L2_CID_FOCUS_AUTO
-  std::optional<double> focus;           // CAP_PROP_FOCUS → V4L2_CID_FOCUS_ABSOLUTE
-  std::optional<int> autoExposure;       // CAP_PROP_AUTO_EXPOSURE → V4L2_CID_EXPOSURE_AUTO (menu)
-  std::optional<double> exposure;        // CAP_PROP_EXPOSURE → V4L2_CID_EXPOSURE_ABSOLUTE
-  std::optional<double> gain;            // CAP_PROP_GAIN
-  std::optional<bool> autoWhiteBalance;  // CAP_PROP_AUTO_WB → V4L2_CID_AUTO_WHITE_BALANCE
-  std::optional<double> whiteBalanceTemperature;  // CAP_PROP_WB_TEMPERATURE, K
-  std::optional<double> brightness;
-  std::optional<double> contrast;
-  std::optional<double> saturation;
-  std::optional<double> hue;
-  std::optional<double> sharpness;
+  std::optional<bool> autoFocus;                  // V4L2_CID_FOCUS_AUTO
+  std::optional<double> focus;                    // V4L2_CID_FOCUS_ABSOLUTE
+  std::optional<int> autoExposure;                // V4L2_CID_EXPOSURE_AUTO (menu)
+  std::optional<double> exposure;                 // V4L2_CID_EXPOSURE_ABSOLUTE
+  std::optional<double> gain;                     // V4L2_CID_GAIN
+  std::optional<bool> autoWhiteBalance;           // V4L2_CID_AUTO_WHITE_BALANCE
+  std::optional<double> whiteBalanceTemperature;  // V4L2_CID_WHITE_BALANCE_TEMPERATURE, K
+  std::optional<double> brightness;               // V4L2_CID_BRIGHTNESS
+  std::optional<double> contrast;                 // V4L2_CID_CONTRAST
+  std::optional<double> saturation;               // V4L2_CID_SATURATION
+  std::optional<double> hue;                      // V4L2_CID_HUE
+  std::optional<double> sharpness;                // V4L2_CID_SHARPNESS
 };
 
 struct CaptureSettings {
@@ -34,8 +33,7 @@ struct CaptureSettings {
   int width = 640;  // only 640 × 480 is accepted: the vision pipeline's frame
   int height = 480;
   double fps = 30.0;
-  /// How long OpenCV's V4L2 backend waits in select() for a frame before read() fails. Whole
-  /// seconds: OpenCV 4.6 reads it once per process from OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT.
+  /// How long grab() waits for the driver's next frame before it fails, whole seconds.
   int readTimeoutS = 1;
   std::chrono::steady_clock::duration stallTimeout = std::chrono::seconds(1);
   int frozenFrames = 30;

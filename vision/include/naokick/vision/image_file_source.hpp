@@ -42,7 +42,7 @@ class ImageFileSource final : public FrameSource {
   bool isOpen() const override { return open_; }
   /// The next image when it is due: the first at once, then one every 1/fps on the clock. A
   /// consumer more than a period late gets the next image at once and the schedule restarts
-  /// from then (no burst). Errors name the file ("unreadable image: …", "… is 800×600, not
+  /// from then (no burst). Errors name the file ("unreadable image: … (why)", "… is 800×600, not
   /// 640×480"); the bad image is skipped, the next grab gives the one after it.
   GrabResult grab(cv::Mat& yuyv) override;
 

@@ -1,17 +1,18 @@
 #pragma once
-// A NAO camera (or any V4L2 camera) through OpenCV's V4L2 backend, asked for YUYV 640×480 at the
-// configured rate with a one-buffer queue, so a frame is at most one frame period old. The path
-// is checked before OpenCV sees it, and the format the device gave is read back after, so the
-// errors say what is wrong instead of OpenCV's "can't open camera".
+// A NAO camera (or any V4L2 camera) through the kernel's V4L2 interface (<linux/videodev2.h>:
+// ioctls and memory-mapped streaming, no OpenCV videoio and none of its FFmpeg and GStreamer),
+// asked for YUYV 640×480 at the configured rate with a one-buffer queue, so a frame is at most
+// one frame period old. The path is checked first, and the format the device gave is read back
+// after, so the errors say what is wrong.
 //
-// grab() blocks in the driver until the next frame (≤ 1/fps) and at most readTimeoutS when the
-// camera stalls: then it fails with an Error; it never returns NoFrameYet.
+// grab() waits for the driver's next frame (≤ 1/fps) and at most readTimeoutS when the camera
+// stalls: then it fails with an Error; it never returns NoFrameYet.
 
 #include <filesystem>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "naokick/vision/capture_settings.hpp"
 #include "naokick/vision/frame_source.hpp"
@@ -25,10 +26,10 @@ inline constexpr unsigned kV4l2Major = 81;
 /// write; else the error: "no such device: …", "… is not a video device (…)", "no permission …".
 std::optional<std::string> checkVideoDevice(const std::filesystem::path& path);
 
-/// The frame the backend returned, in any of the layouts OpenCV's V4L2 backend uses, into a
-/// YUYV frame: CV_8UC2 480×640 as is; a CV_8UC1 buffer of 640·480·2 bytes (1×N or 480×1280)
-/// reshaped; CV_8UC3 BGR (when the backend converted anyway) back through bgrToYuyv, which loses
-/// the original chroma rounding. Anything else is an Error naming `device` and the layout.
+/// A captured frame into a YUYV frame: CV_8UC2 480×640 as is (the driver's buffer, rows of its
+/// own stride); a CV_8UC1 buffer of 640·480·2 bytes (1×N or 480×1280) reshaped; CV_8UC3 BGR back
+/// through bgrToYuyv, which loses the original chroma rounding. Anything else is an Error naming
+/// `device` and the layout.
 GrabResult captureToYuyv(const cv::Mat& raw, cv::Mat& yuyv, const std::string& device);
 
 class V4l2Source final : public FrameSource {
@@ -36,12 +37,12 @@ class V4l2Source final : public FrameSource {
   explicit V4l2Source(CaptureSettings settings);
   ~V4l2Source() override;
 
-  /// Checks the path, opens it, sets format, rate, buffer count and the configured controls,
-  /// then reads the format back: a device that gives other than YUYV 640×480 is an error. The
-  /// controls it refuses, a different rate and a backend that insists on BGR are remarks.
+  /// Checks the path, opens it, sets format, rate and the configured controls, reads the format
+  /// back (a device that gives other than YUYV 640×480 is an error), maps one buffer and starts
+  /// streaming. The controls it refuses, a different rate or more buffers are remarks.
   OpenResult open() override;
   void close() override;
-  bool isOpen() const override { return capture_.isOpened(); }
+  bool isOpen() const override { return fd_ >= 0; }
   GrabResult grab(cv::Mat& yuyv) override;
 
   const std::string& name() const override { return name_; }
@@ -51,9 +52,14 @@ class V4l2Source final : public FrameSource {
   CaptureSettings settings_;
   std::string name_;
   std::string given_;     // what the device gave, for describe(); empty until open
-  int readTimeoutS_ = 0;  // the select() timeout in effect (the environment may override ours)
-  cv::VideoCapture capture_;
-  cv::Mat raw_;  // the backend's frame, reused between grabs
+  int readTimeoutS_ = 0;  // the wait for a frame in effect since open
+  struct Buffer {
+    void* start = nullptr;
+    std::size_t length = 0;
+  };
+  int fd_ = -1;
+  std::vector<Buffer> buffers_;  // the driver's, memory-mapped
+  int bytesPerLine_ = 0;
 };
 
 }  // namespace naokick::vision
