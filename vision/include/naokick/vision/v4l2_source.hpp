@@ -36,6 +36,8 @@ class V4l2Source final : public FrameSource {
  public:
   explicit V4l2Source(CaptureSettings settings);
   ~V4l2Source() override;
+  V4l2Source(const V4l2Source&) = delete;  // owns a file descriptor and mapped buffers
+  V4l2Source& operator=(const V4l2Source&) = delete;
 
   /// Checks the path, opens it, sets format, rate and the configured controls, reads the format
   /// back (a device that gives other than YUYV 640×480 is an error), maps one buffer and starts
