@@ -2,7 +2,7 @@
 
 # --- The bundle: cross/bundle, cross/launcher.cpp, config::defaultConfigDir (label bundle) ---
 # The script tests bundle this build's bin/ and config/; building bundle_test_programs builds
-# what they pack. Each bundle is ~280 MB in a temp folder the test removes.
+# what they pack. Each bundle is ≈ 35 MB in a temp folder the test removes.
 add_custom_target(bundle_test_programs)
 add_dependencies(bundle_test_programs naokick fakelola naokick-tool naokick-launcher)
 set(NAOKICK_BUNDLE_SCRIPT "${CMAKE_SOURCE_DIR}/cross/bundle")

@@ -1,6 +1,6 @@
 # shellcheck shell=bash
-# Sourced by the bundle tests: fail/skip, a scratch folder removed on exit (bundles are
-# hundreds of MB), and `make_bundle OUT [ARGS]` from the build under test.
+# Sourced by the bundle tests: fail/skip, a scratch folder removed on exit (a bundle is tens of
+# MB), and `make_bundle OUT [ARGS]` from the build under test.
 set -euo pipefail
 
 fail() {
