@@ -17,7 +17,7 @@ add_test(NAME bundle.deterministic
                  ${NAOKICK_BUNDLE_SCRIPT} ${CMAKE_BINARY_DIR})
 set_tests_properties(bundle.empty_root bundle.launcher bundle.deterministic PROPERTIES
                      LABELS bundle RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77)
-# Two bundles with tarballs: ~70 s on the shared 2-core machine. `-L bundle` still matches it
+# Two bundles with tarballs: ≈ 10 s on the shared 2-core machine. `-L bundle` still matches it
 # (labels are regular expressions); `-L bundle -LE bundle-slow` leaves it out.
 set_tests_properties(bundle.deterministic PROPERTIES LABELS "bundle;bundle-slow")
 
