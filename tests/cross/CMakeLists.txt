@@ -2,7 +2,7 @@
 
 # --- The bundle: cross/bundle, cross/launcher.cpp, config::defaultConfigDir (label bundle) ---
 # The script tests bundle this build's bin/ and config/; building bundle_test_programs builds
-# what they pack. Each bundle is ~280 MB in a temp folder the test removes.
+# what they pack. Each bundle is ≈ 35 MB in a temp folder the test removes.
 add_custom_target(bundle_test_programs)
 add_dependencies(bundle_test_programs naokick fakelola naokick-tool naokick-launcher)
 set(NAOKICK_BUNDLE_SCRIPT "${CMAKE_SOURCE_DIR}/cross/bundle")
@@ -17,7 +17,7 @@ add_test(NAME bundle.deterministic
                  ${NAOKICK_BUNDLE_SCRIPT} ${CMAKE_BINARY_DIR})
 set_tests_properties(bundle.empty_root bundle.launcher bundle.deterministic PROPERTIES
                      LABELS bundle RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77)
-# Two bundles with tarballs: ~70 s on the shared 2-core machine. `-L bundle` still matches it
+# Two bundles with tarballs: ≈ 10 s on the shared 2-core machine. `-L bundle` still matches it
 # (labels are regular expressions); `-L bundle -LE bundle-slow` leaves it out.
 set_tests_properties(bundle.deterministic PROPERTIES LABELS "bundle;bundle-slow")
 
