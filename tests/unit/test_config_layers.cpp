@@ -50,7 +50,8 @@ TEST(ConfigLayers, AnOverriddenValueOutOfRangeNamesTheOverrideFile) {
   test::TempConfigDir dir;
   dir.writeNew("robots/head/TESTHEAD01/kick.yaml", "ball:\n  radius_m: 32.5\n");
   const ConfigDir c = configForRobot(dir.path(), kTestRobot);
-  const std::string e = errorOf([&] { (void)c.load("kick.yaml").child("ball").number("radius_m", 0.01, 0.2); });
+  const std::string e =
+      errorOf([&] { (void)c.load("kick.yaml").child("ball").number("radius_m", 0.01, 0.2); });
   EXPECT_NE(e.find("robots/head/TESTHEAD01/kick.yaml: ball.radius_m: 32.5 is outside"),
             std::string::npos)
       << e;

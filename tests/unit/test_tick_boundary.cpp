@@ -26,7 +26,8 @@ TEST(TickBoundary, ATickThatThrowsIsAFaultAnsweredWithTheHeldCommand) {
   MotionModule m(test::realRobot(), test::realConfig());
   lola::SensorFrame frame = test::sittingFrame();
   const motion::Requests stand{.stand = true, .stop = false};
-  for (int n = 0; n < 2000 && m.state() != State::Standing; ++n) follow(frame, m.tick(frame, stand));
+  for (int n = 0; n < 2000 && m.state() != State::Standing; ++n)
+    follow(frame, m.tick(frame, stand));
   ASSERT_EQ(m.state(), State::Standing);
   const lola::ActuatorFrame before = m.lastCommand();
   LoopReport report;

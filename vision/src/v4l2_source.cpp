@@ -125,38 +125,30 @@ void V4l2Source::close() {
   fd_ = -1;
 }
 
-OpenResult V4l2Source::open() {
-  close();
-  given_.clear();
-  if (auto error = checkVideoDevice(settings_.device)) return OpenResult::failure(*error);
-  readTimeoutS_ = settings_.readTimeoutS;
-  auto fail = [this](std::string message) {
-    close();
-    return OpenResult::failure(std::move(message));
-  };
-  auto busyOr = [&](const char* what) {
-    const int err = errno;
-    return fail(err == EBUSY
-                    ? fmt::format("V4L2 could not open {} (busy in another process)", name_)
-                    : fmt::format("V4L2 {}: {} failed: {}", name_, what, std::strerror(err)));
-  };
+std::string V4l2Source::failedCall(const char* what) const {
+  const int err = errno;
+  return err == EBUSY ? fmt::format("V4L2 could not open {} (busy in another process)", name_)
+                      : fmt::format("V4L2 {}: {} failed: {}", name_, what, std::strerror(err));
+}
 
+std::optional<std::string> V4l2Source::openCaptureDevice() {
   fd_ = ::open(name_.c_str(), O_RDWR | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0) {
     const int err = errno;
-    return OpenResult::failure(
-        err == EBUSY ? fmt::format("V4L2 could not open {} (busy in another process)", name_)
-                     : fmt::format("V4L2 could not open {}: {}", name_, std::strerror(err)));
+    return err == EBUSY ? fmt::format("V4L2 could not open {} (busy in another process)", name_)
+                        : fmt::format("V4L2 could not open {}: {}", name_, std::strerror(err));
   }
   v4l2_capability cap{};
   const bool queried = xioctl(fd_, VIDIOC_QUERYCAP, &cap) == 0;
   const std::uint32_t caps =
       (cap.capabilities & V4L2_CAP_DEVICE_CAPS) != 0 ? cap.device_caps : cap.capabilities;
   if (!queried || (caps & V4L2_CAP_VIDEO_CAPTURE) == 0 || (caps & V4L2_CAP_STREAMING) == 0) {
-    return fail(
-        fmt::format("V4L2 could not open {} (not a capture device with streaming I/O)", name_));
+    return fmt::format("V4L2 could not open {} (not a capture device with streaming I/O)", name_);
   }
+  return std::nullopt;
+}
 
+std::optional<std::string> V4l2Source::setFormat(std::string& fourcc) {
   // The format first: the driver adjusts what it cannot give, and the read-back below decides.
   v4l2_format format{};
   format.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
@@ -164,20 +156,22 @@ OpenResult V4l2Source::open() {
   format.fmt.pix.height = static_cast<std::uint32_t>(settings_.height);
   format.fmt.pix.pixelformat = V4L2_PIX_FMT_YUYV;
   format.fmt.pix.field = V4L2_FIELD_NONE;
-  if (xioctl(fd_, VIDIOC_S_FMT, &format) != 0 && errno == EBUSY) return busyOr("VIDIOC_S_FMT");
+  if (xioctl(fd_, VIDIOC_S_FMT, &format) != 0 && errno == EBUSY) return failedCall("VIDIOC_S_FMT");
   format = {};
   format.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-  if (xioctl(fd_, VIDIOC_G_FMT, &format) != 0) return busyOr("VIDIOC_G_FMT");
+  if (xioctl(fd_, VIDIOC_G_FMT, &format) != 0) return failedCall("VIDIOC_G_FMT");
   const int width = static_cast<int>(format.fmt.pix.width);
   const int height = static_cast<int>(format.fmt.pix.height);
-  const std::string fourcc = fourccToString(format.fmt.pix.pixelformat);
+  fourcc = fourccToString(format.fmt.pix.pixelformat);
   if (width != settings_.width || height != settings_.height || fourcc != "YUYV") {
-    return fail(fmt::format("{} gave {} {}×{}, not the YUYV {}×{} asked for", name_, fourcc, width,
-                            height, settings_.width, settings_.height));
+    return fmt::format("{} gave {} {}×{}, not the YUYV {}×{} asked for", name_, fourcc, width,
+                       height, settings_.width, settings_.height);
   }
   bytesPerLine_ = std::max(static_cast<int>(format.fmt.pix.bytesperline), width * 2);
+  return std::nullopt;
+}
 
-  std::vector<std::string> remarks;
+double V4l2Source::setFrameRate(std::vector<std::string>& remarks) {
   v4l2_streamparm parm{};
   parm.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
   parm.parm.capture.timeperframe = {1000,
@@ -196,7 +190,10 @@ OpenResult V4l2Source::open() {
   if (fps > 0.0 && std::abs(fps - settings_.fps) > 0.5) {
     remarks.push_back(fmt::format("runs at {:.1f} fps, not {:.1f}", fps, settings_.fps));
   }
+  return fps;
+}
 
+void V4l2Source::setControls(std::vector<std::string>& remarks) {
   // Auto modes before the values they would override.
   const CameraControls& c = settings_.controls;
   auto set = [&](Control control, double value) {
@@ -221,15 +218,19 @@ OpenResult V4l2Source::open() {
   if (c.saturation) set({V4L2_CID_SATURATION, "saturation"}, *c.saturation);
   if (c.hue) set({V4L2_CID_HUE, "hue"}, *c.hue);
   if (c.sharpness) set({V4L2_CID_SHARPNESS, "sharpness"}, *c.sharpness);
+}
 
+std::optional<std::string> V4l2Source::startStreaming(std::vector<std::string>& remarks) {
   // One buffer: the frame grab() gives is the one captured since the last grab, not one queued
   // frames ago. A driver may insist on more.
   v4l2_requestbuffers request{};
   request.count = 1;
   request.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
   request.memory = V4L2_MEMORY_MMAP;
-  if (xioctl(fd_, VIDIOC_REQBUFS, &request) != 0) return busyOr("VIDIOC_REQBUFS (mmap streaming)");
-  if (request.count == 0) return fail(fmt::format("V4L2 {}: the driver gave no buffers", name_));
+  if (xioctl(fd_, VIDIOC_REQBUFS, &request) != 0) {
+    return failedCall("VIDIOC_REQBUFS (mmap streaming)");
+  }
+  if (request.count == 0) return fmt::format("V4L2 {}: the driver gave no buffers", name_);
   if (request.count != 1) {
     remarks.push_back(fmt::format("buffer size 1 refused ({} buffers)", request.count));
   }
@@ -238,18 +239,36 @@ OpenResult V4l2Source::open() {
     buffer.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     buffer.memory = V4L2_MEMORY_MMAP;
     buffer.index = i;
-    if (xioctl(fd_, VIDIOC_QUERYBUF, &buffer) != 0) return busyOr("VIDIOC_QUERYBUF");
+    if (xioctl(fd_, VIDIOC_QUERYBUF, &buffer) != 0) return failedCall("VIDIOC_QUERYBUF");
     void* start =
         ::mmap(nullptr, buffer.length, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, buffer.m.offset);
-    if (start == MAP_FAILED) return busyOr("mmap");
+    if (start == MAP_FAILED) return failedCall("mmap");
     buffers_.push_back({start, buffer.length});
-    if (xioctl(fd_, VIDIOC_QBUF, &buffer) != 0) return busyOr("VIDIOC_QBUF");
+    if (xioctl(fd_, VIDIOC_QBUF, &buffer) != 0) return failedCall("VIDIOC_QBUF");
   }
   v4l2_buf_type type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-  if (xioctl(fd_, VIDIOC_STREAMON, &type) != 0) return busyOr("VIDIOC_STREAMON");
+  if (xioctl(fd_, VIDIOC_STREAMON, &type) != 0) return failedCall("VIDIOC_STREAMON");
+  return std::nullopt;
+}
 
+OpenResult V4l2Source::open() {
+  close();
+  given_.clear();
+  if (auto error = checkVideoDevice(settings_.device)) return OpenResult::failure(*error);
+  readTimeoutS_ = settings_.readTimeoutS;
+  const auto fail = [this](std::string message) {
+    close();
+    return OpenResult::failure(std::move(message));
+  };
+  if (auto error = openCaptureDevice()) return fail(*error);
+  std::string fourcc;
+  if (auto error = setFormat(fourcc)) return fail(*error);
+  std::vector<std::string> remarks;
+  const double fps = setFrameRate(remarks);
+  setControls(remarks);
+  if (auto error = startStreaming(remarks)) return fail(*error);
   given_ =
-      fmt::format("{} {}×{} at {}, {} buffer(s)", fourcc, width, height,
+      fmt::format("{} {}×{} at {}, {} buffer(s)", fourcc, settings_.width, settings_.height,
                   fps > 0.0 ? fmt::format("{:.1f} fps", fps) : "an unknown rate", buffers_.size());
   return OpenResult::success(fmt::format("{}", fmt::join(remarks, "; ")));
 }

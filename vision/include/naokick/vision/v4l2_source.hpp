@@ -51,6 +51,15 @@ class V4l2Source final : public FrameSource {
   std::string describe() const override;
 
  private:
+  // The steps of open(); each error is the message to fail with.
+  std::optional<std::string> openCaptureDevice();
+  std::optional<std::string> setFormat(std::string& fourcc);
+  double setFrameRate(std::vector<std::string>& remarks);  // the rate in effect, 0: unknown
+  void setControls(std::vector<std::string>& remarks);
+  std::optional<std::string> startStreaming(std::vector<std::string>& remarks);
+  /// The message for a failed call: busy, or what failed and errno's text.
+  std::string failedCall(const char* what) const;
+
   CaptureSettings settings_;
   std::string name_;
   std::string given_;     // what the device gave, for describe(); empty until open
