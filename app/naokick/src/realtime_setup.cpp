@@ -37,6 +37,10 @@ RealtimeStep lockMemory(bool on) {
   // allocation outside the loop never gives pages back that must then be faulted in again.
   mallopt(M_TRIM_THRESHOLD, -1);
   mallopt(M_MMAP_MAX, 0);
+  // One heap for every thread: glibc reserves 64 MiB of address space for each further thread's
+  // arena, which MCL_FUTURE would count as locked. The motion thread allocates nothing, so the
+  // one lock is the vision and logging threads' alone.
+  mallopt(M_ARENA_MAX, 1);
   if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
     return {"lock_memory", false,
             fmt::format("mlockall refused ({}); pages may be faulted in during a tick; raise "
