@@ -32,6 +32,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct DmsOptions {
   std::string configDir = config::defaultConfigDir().string();
+  std::string robot;  // "BODY,HEAD": that robot's override folders over the defaults
   std::string network;
   std::string data;
   std::string out;
@@ -55,8 +56,18 @@ struct DmsOptions {
   int calibrationImages = 20;
 };
 
+/// The defaults, or with --robot that robot's override folders over them: its own camera
+/// mounts for the geometry and the datasets, its own weights for the networks.
+config::ConfigDir configOf(const DmsOptions& o) {
+  if (o.robot.empty()) return config::ConfigDir(o.configDir);
+  const auto comma = o.robot.find(',');
+  if (comma == std::string::npos) throw UsageError("--robot: '" + o.robot + "' is not BODY,HEAD");
+  return config::configForRobot(o.configDir, {o.robot.substr(0, comma), o.robot.substr(comma + 1)});
+}
+
 nv::DmsConfig dmsConfig(const DmsOptions& o) {
-  return nv::loadDmsConfig(fs::path(o.configDir) / "dms.yaml");
+  const config::ConfigDir dir = configOf(o);
+  return nv::readDmsConfig(dir.load("dms.yaml"), dir);
 }
 
 std::vector<nv::DmsSample> readSet(const fs::path& dir, const char* name) {
@@ -83,7 +94,7 @@ int runDms(const DmsOptions& o) {
   const nv::DmsPlacement p = placer.place(object, camera, pixel, head[0] * kDeg, head[1] * kDeg);
 
   // The pinhole through the kinematic chain beside it, at the same point height.
-  const nv::DmsGeometry geometry = nv::loadDmsGeometry(o.configDir);
+  const nv::DmsGeometry geometry = nv::loadDmsGeometry(configOf(o));
   const nv::DmsNetworkConfig* net = placer.select(object, camera, head[0] * kDeg, head[1] * kDeg);
   const double height = net != nullptr ? net->task.pointHeightM
                                        : (object == nv::DmsObject::Ball ? nv::kBallRadiusM : 0.0);
@@ -125,7 +136,7 @@ int runDms(const DmsOptions& o) {
 int runDataset(const DmsOptions& o) {
   const nv::DmsConfig cfg = dmsConfig(o);
   const nv::DmsNetworkConfig& net = cfg.network(o.network);
-  const nv::DmsGeometry geometry = nv::loadDmsGeometry(o.configDir);
+  const nv::DmsGeometry geometry = nv::loadDmsGeometry(configOf(o));
   const fs::path dir = o.out;
   fs::create_directories(dir);
   const struct {
@@ -346,7 +357,7 @@ void writeTestScatter(const std::string& path, const nv::GroundEstimator& networ
 int runEval(const DmsOptions& o) {
   const nv::DmsConfig cfg = dmsConfig(o);
   const nv::DmsNetworkConfig& net = cfg.network(o.network);
-  const nv::DmsGeometry geometry = nv::loadDmsGeometry(o.configDir);
+  const nv::DmsGeometry geometry = nv::loadDmsGeometry(configOf(o));
   const fs::path weights = o.weights.empty() ? net.weights : fs::path(o.weights);
   const dms::Mlp mlp = dms::loadMlp(weights);
   if (mlp.sizes() != net.layers) {
@@ -399,6 +410,8 @@ void addDmsCommands(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<DmsOptions>();
   auto configOpt = [&](CLI::App* c) {
     c->add_option("--config", o->configDir, "config directory (dms.yaml, camera.yaml, the model)");
+    c->add_option("--robot", o->robot,
+                  "BODY,HEAD: that robot's override folders (config/robots/) over the defaults");
   };
 
   CLI::App* dms =
