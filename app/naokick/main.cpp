@@ -52,8 +52,10 @@ bool adoptRobot(const naokick::app::CommandLine& cl, const naokick::lola::Sensor
     spdlog::error("configure: robot {} / {}: {}", ids.bodyId, ids.headId, e.what());
     session.reset();
   }
-  if (session) steps = setUpRealtime(*session);  // realtime.yaml may differ for this robot
-  return session != nullptr;
+  if (!session) return false;
+  steps = setUpRealtime(*session);  // realtime.yaml may differ for this robot
+  session->startVision();
+  return true;
 }
 
 }  // namespace
@@ -72,11 +74,12 @@ int main(int argc, char** argv) {
 
   app::EventLog events;  // before the set-up, so that its thread does not inherit SCHED_FIFO
   std::vector<app::RealtimeStep> steps = setUpRealtime(*session);
+  session->startVision();
   lola::Client client(cl.socketPath);
   spdlog::info("naokick: waiting for LoLA at {} (stiffness 0 until {})", cl.socketPath,
                cl.stand ? "connected" : "the chest button is pressed");
-  const std::optional<lola::SensorFrame> first = app::waitForFirstFrame(client, gStop);
-  if (first && !adoptRobot(cl, *first, session, steps)) return 2;
+  const std::optional<app::FirstFrame> first = app::waitForFirstFrame(client, gStop);
+  if (first && !adoptRobot(cl, first->frame, session, steps)) return 2;
   session->run(client, events, gStop, first ? &*first : nullptr, std::move(steps));
 
   const lola::ClientStats cs = client.stats();

@@ -118,10 +118,11 @@ struct Loop {
   void run(lola::SensorFrame& sensors) {
     requests.stand = options.standAtStart;
     requests.play = options.kick;
-    bool pending = options.firstFrame != nullptr;
-    if (pending) {
-      sensors = *options.firstFrame;
+    bool pending = false;
+    if (options.firstFrame != nullptr) {
       events.post({EventKind::Connected, frame, module.state(), module.state(), 0});
+      pending = Clock::now() - options.firstFrameAt < kFirstFrameMaxAge;
+      if (pending) sensors = *options.firstFrame;
     }
     for (;;) {
       requests.stop = stopAsked();

@@ -47,8 +47,13 @@ Session::Session(const CommandLine& cl, const config::ConfigDir& dir)
 
 Session::~Session() = default;
 
+void Session::startVision() {
+  // The vision thread sets its own policy and CPUs first thing (setUpVisionThread).
+  if (vision_) vision_->start();
+}
+
 void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool>& stop,
-                  const lola::SensorFrame* firstFrame, std::vector<RealtimeStep> steps) {
+                  const FirstFrame* first, std::vector<RealtimeStep> steps) {
   realtimeSteps_ = std::move(steps);
   LoopOptions options;
   options.standAtStart = cl_.stand;
@@ -59,9 +64,10 @@ void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool
   options.once = cl_.once;
   options.autoKick = vision_.get();
   options.overrunBudgetUs = static_cast<std::uint64_t>(config_->realtime.overrunBudgetUs);
-  options.firstFrame = firstFrame;
-  // The vision thread sets its own policy and CPUs first thing (setUpVisionThread).
-  if (vision_) vision_->start();
+  if (first != nullptr) {
+    options.firstFrame = &first->frame;
+    options.firstFrameAt = first->receivedAt;
+  }
   runLoop(client, *module_, events, options, report_);
   if (vision_) vision_->stop();
   recorder_.reset();  // flushes
@@ -115,11 +121,13 @@ nlohmann::json Session::report(const lola::ClientStats& cs) const {
   return j;
 }
 
-std::optional<lola::SensorFrame> waitForFirstFrame(lola::Client& client,
-                                                   const std::atomic<bool>& stop) {
-  lola::SensorFrame frame;
+std::optional<FirstFrame> waitForFirstFrame(lola::Client& client, const std::atomic<bool>& stop) {
+  FirstFrame first;
   while (!stop.load(std::memory_order_relaxed)) {
-    if (client.receive(frame) == lola::ReceiveStatus::Frame) return frame;
+    if (client.receive(first.frame) == lola::ReceiveStatus::Frame) {
+      first.receivedAt = std::chrono::steady_clock::now();
+      return first;
+    }
   }
   return std::nullopt;
 }

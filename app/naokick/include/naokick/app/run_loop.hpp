@@ -2,6 +2,7 @@
 // The motion thread's loop: block on LoLA, tick, answer, repeat — until the module is done.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 
 #include "naokick/app/auto_kick.hpp"
@@ -22,9 +23,14 @@ struct LoopOptions {
   bool once = false;             // after the kick (or at once, if there is none) sit down and exit
   AutoKick* autoKick = nullptr;  // --auto: vision and planning decide the kick
   std::uint64_t overrunBudgetUs = 1000;  // a longer tick is counted (and logged) as an overrun
-  /// The frame the caller already received (to learn the robot's ids): answered first.
+  /// The frame the caller already received (to learn the robot's ids), and when: answered
+  /// first if it is younger than kFirstFrameMaxAge, else left for the next (LoLA's newest).
   const lola::SensorFrame* firstFrame = nullptr;
+  std::chrono::steady_clock::time_point firstFrameAt{};
 };
+
+/// Half a cycle: an answer later than this would come after LoLA's next frame.
+inline constexpr std::chrono::milliseconds kFirstFrameMaxAge{6};
 
 enum class ExitReason : std::uint8_t {
   Finished,

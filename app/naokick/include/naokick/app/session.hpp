@@ -4,6 +4,7 @@
 // LoLA until the module is done, then reported.
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -23,6 +24,12 @@
 
 namespace naokick::app {
 
+/// LoLA's first valid frame, which names the robot (RobotConfig), and when it came.
+struct FirstFrame {
+  lola::SensorFrame frame;
+  std::chrono::steady_clock::time_point receivedAt;
+};
+
 class Session {
  public:
   /// Configure. Throws config::ConfigError (naming file and key), std::invalid_argument (a bad
@@ -32,10 +39,13 @@ class Session {
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
-  /// Runs the loop (and --auto's vision thread) until the module is done. The process's
-  /// real-time set-up is the caller's, done before LoLA's first frame (`steps`, for the report).
+  /// Starts --auto's vision thread (before LoLA's first frame, so that it does not delay the
+  /// first answer); stopped when the session ends.
+  void startVision();
+  /// Runs the loop until the module is done. The process's real-time set-up is the caller's,
+  /// done before LoLA's first frame (`steps`, for the report).
   void run(lola::Client& client, EventLog& events, const std::atomic<bool>& stop,
-           const lola::SensorFrame* firstFrame, std::vector<RealtimeStep> steps);
+           const FirstFrame* first, std::vector<RealtimeStep> steps);
 
   /// After run(): the one line for the terminal, the JSON report, the process's exit code.
   std::string summaryLine(const lola::ClientStats& cs) const;
@@ -54,10 +64,9 @@ class Session {
   std::vector<RealtimeStep> realtimeSteps_;
 };
 
-/// Waits for LoLA's first valid frame (it names the robot: RobotConfig), or nothing once `stop`
-/// is set. Not real-time safe (it waits); the frame is to be answered by the loop.
-std::optional<lola::SensorFrame> waitForFirstFrame(lola::Client& client,
-                                                   const std::atomic<bool>& stop);
+/// Waits for LoLA's first valid frame, or nothing once `stop` is set. Not real-time safe (it
+/// waits); the loop answers the frame if it is still fresh.
+std::optional<FirstFrame> waitForFirstFrame(lola::Client& client, const std::atomic<bool>& stop);
 
 /// The body and head ids a frame reports.
 config::RobotIds robotIds(const lola::SensorFrame& frame);
