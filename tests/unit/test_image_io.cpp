@@ -11,32 +11,14 @@
 #include <vector>
 
 #include "naokick/vision/image_io.hpp"
+#include "temp_dir.hpp"
 
 namespace nv = naokick::vision;
 namespace fs = std::filesystem;
 
 namespace {
 
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() /
-            ("naokick_image_io_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
+using naokick::test::TempDir;
 
 cv::Mat noise(int rows, int cols, int type, int seed) {
   cv::Mat m(rows, cols, type);
@@ -61,7 +43,7 @@ void expectReadAsOpenCvReads(const fs::path& file, const cv::Mat& image,
 }
 
 TEST(ImageIo, ReadsWhatOpenCvWritesAsOpenCvReadsIt) {
-  TempDir dir;
+  TempDir dir{"image_io"};
   const cv::Mat bgr = noise(37, 53, CV_8UC3, 1);  // odd sizes: row padding in BMP
   expectReadAsOpenCvReads(dir / "a.png", bgr);
   expectReadAsOpenCvReads(dir / "b.bmp", bgr);
@@ -86,7 +68,7 @@ TEST(ImageIo, ReadsWhatOpenCvWritesAsOpenCvReadsIt) {
 }
 
 TEST(ImageIo, TheKindIsToldByTheContentNotTheName) {
-  TempDir dir;
+  TempDir dir{"image_io"};
   const cv::Mat bgr = noise(8, 8, CV_8UC3, 7);
   ASSERT_TRUE(cv::imwrite((dir / "a.png").string(), bgr));
   fs::rename(dir / "a.png", dir / "a.jpg");
@@ -96,7 +78,7 @@ TEST(ImageIo, TheKindIsToldByTheContentNotTheName) {
 }
 
 TEST(ImageIo, WritesWhatOpenCvReads) {
-  TempDir dir;
+  TempDir dir{"image_io"};
   const cv::Mat bgr = noise(37, 53, CV_8UC3, 8);
   for (const char* name : {"a.png", "b.PNG", "c.bmp", "d.ppm"}) {
     ASSERT_EQ(nv::writeImage(dir / name, bgr), "") << name;
@@ -114,7 +96,7 @@ TEST(ImageIo, WritesWhatOpenCvReads) {
 }
 
 TEST(ImageIo, ErrorsSayWhy) {
-  TempDir dir;
+  TempDir dir{"image_io"};
   const cv::Mat bgr = noise(8, 8, CV_8UC3, 10);
   EXPECT_EQ(nv::writeImage(dir / "a.tif", bgr),
             "unknown image extension '.tif' (png, jpg, jpeg, ppm, bmp)");
@@ -149,7 +131,7 @@ TEST(ImageIo, ErrorsSayWhy) {
 }
 
 TEST(ImageIo, PnmMaxvalIsScaledAndCommentsSkipped) {
-  TempDir dir;
+  TempDir dir{"image_io"};
   std::ofstream(dir / "small.pgm") << "P2\n# a comment\n2 1\n# another\n15\n0 15\n";
   const nv::ImageRead r = nv::readImage(dir / "small.pgm");
   ASSERT_TRUE(r.ok()) << r.error;

@@ -22,6 +22,7 @@
 #include "naokick/vision/image_file_source.hpp"
 #include "naokick/vision/v4l2_source.hpp"
 #include "naokick/vision_offline/scene_renderer.hpp"
+#include "temp_dir.hpp"
 
 namespace nv = naokick::vision;
 namespace fs = std::filesystem;
@@ -33,28 +34,7 @@ namespace {
 const fs::path kConfigDir = NAOKICK_CONFIG_DIR;
 const Clock::time_point kT0{};  // the tests' own time line
 
-/// A fresh directory under the system temp directory, removed with everything in it.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() /
-            ("naokick_sources_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
+using naokick::test::TempDir;
 
 /// A 640×480 BGR image, different for every `seed`.
 cv::Mat testImage(int seed, int width = nv::kFrameWidth, int height = nv::kFrameHeight) {
@@ -85,14 +65,14 @@ std::string v4l2OpenError(const fs::path& device) {
 }
 
 TEST(V4l2Source, MissingPathIsNoSuchDevice) {
-  TempDir dir;
+  TempDir dir{"sources"};
   const fs::path device = dir / "video9";
   EXPECT_EQ(v4l2OpenError(device), "no such device: " + device.string());
   EXPECT_EQ(nv::checkVideoDevice(device).value_or(""), "no such device: " + device.string());
 }
 
 TEST(V4l2Source, DanglingSymlinkNamesItsTarget) {
-  TempDir dir;
+  TempDir dir{"sources"};
   const fs::path link = dir / "video-top";
   fs::create_symlink(dir / "video3", link);
   EXPECT_EQ(v4l2OpenError(link), "no such device: " + link.string() + " (a symlink to " +
@@ -100,14 +80,14 @@ TEST(V4l2Source, DanglingSymlinkNamesItsTarget) {
 }
 
 TEST(V4l2Source, RegularFileIsNotAVideoDevice) {
-  TempDir dir;
+  TempDir dir{"sources"};
   const fs::path file = dir / "video0";
   std::ofstream(file) << "not a camera";
   EXPECT_EQ(v4l2OpenError(file), file.string() + " is not a video device (a regular file)");
 }
 
 TEST(V4l2Source, DirectoryIsNotAVideoDevice) {
-  TempDir dir;
+  TempDir dir{"sources"};
   EXPECT_EQ(v4l2OpenError(dir.path()),
             dir.path().string() + " is not a video device (a directory)");
 }
@@ -188,7 +168,7 @@ nv::ImageFileSource unpaced(const fs::path& path, bool loop = true) {
 }
 
 TEST(ImageFileSource, ReadsAFolderInNameOrderAsYuyv) {
-  TempDir dir;
+  TempDir dir{"sources"};
   // Written out of order, with files that are not images beside them.
   writeImage(dir / "02.png", testImage(2));
   writeImage(dir / "00.png", testImage(0));
@@ -213,7 +193,7 @@ TEST(ImageFileSource, ReadsAFolderInNameOrderAsYuyv) {
 }
 
 TEST(ImageFileSource, JpegIsReadToo) {
-  TempDir dir;
+  TempDir dir{"sources"};
   const cv::Mat grey(nv::kFrameHeight, nv::kFrameWidth, CV_8UC3, cv::Scalar(128, 128, 128));
   writeImage(dir / "a.JPG", grey);
   writeImage(dir / "b.jpeg", grey);
@@ -226,7 +206,7 @@ TEST(ImageFileSource, JpegIsReadToo) {
 }
 
 TEST(ImageFileSource, LoopsAndStopsWhenNotLooping) {
-  TempDir dir;
+  TempDir dir{"sources"};
   for (int i = 0; i < 3; ++i) writeImage(dir / ("img" + std::to_string(i) + ".png"), testImage(i));
   cv::Mat out;
 
@@ -251,7 +231,7 @@ TEST(ImageFileSource, LoopsAndStopsWhenNotLooping) {
 }
 
 TEST(ImageFileSource, PacedOnTheInjectedClock) {
-  TempDir dir;
+  TempDir dir{"sources"};
   for (int i = 0; i < 3; ++i) writeImage(dir / ("img" + std::to_string(i) + ".png"), testImage(i));
   FakeClock clock;
   nv::ImageFileSettings s;
@@ -281,7 +261,7 @@ TEST(ImageFileSource, PacedOnTheInjectedClock) {
 }
 
 TEST(ImageFileSource, WrongSizeNamesTheFileAndIsSkipped) {
-  TempDir dir;
+  TempDir dir{"sources"};
   writeImage(dir / "a.png", testImage(0));
   writeImage(dir / "b.png", testImage(1, 800, 600));
   writeImage(dir / "c.png", testImage(2));
@@ -298,7 +278,7 @@ TEST(ImageFileSource, WrongSizeNamesTheFileAndIsSkipped) {
 }
 
 TEST(ImageFileSource, UnreadableImageNamesTheFile) {
-  TempDir dir;
+  TempDir dir{"sources"};
   std::ofstream(dir / "broken.png") << "this is not a PNG";
   nv::ImageFileSource source = unpaced(dir.path());
   ASSERT_TRUE(source.open().ok);
@@ -310,7 +290,7 @@ TEST(ImageFileSource, UnreadableImageNamesTheFile) {
 }
 
 TEST(ImageFileSource, OpenErrorsNameThePath) {
-  TempDir dir;
+  TempDir dir{"sources"};
   auto openError = [](const fs::path& p) {
     nv::ImageFileSource source = unpaced(p);
     const nv::OpenResult r = source.open();
@@ -335,7 +315,7 @@ TEST(ImageFileSource, OpenErrorsNameThePath) {
 }
 
 TEST(ImageFileSource, SingleFileRepeatsWithOptionalNoise) {
-  TempDir dir;
+  TempDir dir{"sources"};
   writeImage(dir / "still.png", testImage(5));
   nv::ImageFileSettings s;
   s.path = dir / "still.png";
@@ -672,7 +652,7 @@ TEST(CameraSupervisor, WrongFrameShapeAndThrowingSourceAreErrors) {
 }
 
 TEST(CameraSupervisor, StillImageFreezesUnlessNoisy) {
-  TempDir dir;
+  TempDir dir{"sources"};
   writeImage(dir / "still.png", testImage(4));
   for (const double noise : {0.0, 1.0}) {
     FakeClock clock;
@@ -714,7 +694,7 @@ std::string captureError(const std::string& from, const std::string& to) {
   EXPECT_NE(pos, std::string::npos) << from;
   if (pos == std::string::npos) return "not found";
   text.replace(pos, from.size(), to);
-  TempDir dir;
+  TempDir dir{"sources"};
   const fs::path file = dir / "camera.yaml";
   std::ofstream(file) << text;
   try {
@@ -752,7 +732,7 @@ TEST(CaptureSettings, OptionalControlsAreRead) {
   std::string text = readFile(kConfigDir / "camera.yaml");
   text += "\n";  // the controls map is the file's last one: append to it
   text += "    auto_exposure: 1\n    exposure: 120\n    auto_white_balance: no\n    gain: 16.5\n";
-  TempDir dir;
+  TempDir dir{"sources"};
   std::ofstream(dir / "camera.yaml") << text;
   const nv::CaptureSettings s = nv::loadCaptureSettings(dir / "camera.yaml");
   EXPECT_EQ(s.controls.autoExposure.value_or(-1), 1);
