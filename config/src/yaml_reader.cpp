@@ -77,6 +77,10 @@ void YamlNode::fail(const std::string& what) const {
   throw ConfigError(fmt::format("{}: {}: {}", file_, path_.empty() ? "(top)" : path_, what));
 }
 
+void YamlNode::refuseMoved(const std::string& key, const std::string& nowAt) const {
+  if (has(key)) child(key).fail("has moved to " + nowAt);
+}
+
 bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
 
 YamlNode YamlNode::child(const std::string& key) const {

@@ -35,6 +35,9 @@ KickConfig loadKickConfig(const std::filesystem::path& file) {
 }
 
 KickConfig readKickConfig(const config::YamlNode& root) {
+  root.refuseMoved("foot_contour",
+                   "nao_v6.yaml: foot_front (its points and degree) and kick.yaml: "
+                   "contact.height_above_sole_m");
   KickConfig c;
   c.ballRadiusM = root.child("ball").number("radius_m", 0.01, 0.2);
 

@@ -131,6 +131,8 @@ MotionConfig loadMotionConfig(const model::Robot& robot, const config::ConfigDir
   const YamlNode root = configDir.load("motion.yaml");
   MotionConfig c;
   const YamlNode stand = root.child("stand");
+  root.refuseMoved("realtime", "realtime.yaml");
+  stand.refuseMoved("upper_body_rad", "nao_v6.yaml: stand.upper_body_rad");
   c.stand = loadStand(robot, stand);
   c.sit = loadSit(robot, c.stand.postureRad, root.child("sit"));
   c.safety = loadSafety(root.child("safety"));

@@ -14,9 +14,9 @@ class TempDir {
   /// `prefix` names the folder (naokick_<prefix>_<pid>_<n>), so a leftover says whose it was.
   explicit TempDir(const std::string& prefix = "test") {
     static int counter = 0;
-    path_ = std::filesystem::temp_directory_path() /
-            ("naokick_" + prefix + "_" + std::to_string(::getpid()) + "_" +
-             std::to_string(counter++));
+    path_ =
+        std::filesystem::temp_directory_path() /
+        ("naokick_" + prefix + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -52,6 +52,11 @@ class BrokenKickConfig : public ::testing::Test {
   test::TempConfigDir dir;
 };
 
+TEST_F(BrokenKickConfig, TheContourLeftInKickYamlIsNamedWithWhereItMoved) {
+  replace("contact:\n", "foot_contour:\n  degree: 4\ncontact:\n");
+  expectError("foot_contour", "has moved to nao_v6.yaml: foot_front");
+}
+
 TEST_F(BrokenKickConfig, MissingBallRadius) {
   replace("radius_m: 0.0325", "diameter_m: 0.065");
   expectError("ball.radius_m", "missing");

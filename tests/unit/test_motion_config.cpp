@@ -86,6 +86,18 @@ TEST_F(BrokenConfig, InvertedLimitsNotANumberAndMissingFile) {
   EXPECT_NE(error().find("motion.yaml: config file not found"), std::string::npos) << error();
 }
 
+TEST_F(BrokenConfig, KeysLeftWhereTheyWereBeforeTheyMovedAreNamed) {
+  dir.replace("motion.yaml", "stand:\n", "stand:\n  upper_body_rad: {HeadYaw: 0.0}\n");
+  EXPECT_NE(error().find("motion.yaml: stand.upper_body_rad: has moved to nao_v6.yaml: "
+                         "stand.upper_body_rad"),
+            std::string::npos)
+      << error();
+  dir.restore("motion.yaml");
+  dir.write("motion.yaml", dir.read("motion.yaml") + "realtime:\n  motion_priority: 40\n");
+  EXPECT_NE(error().find("motion.yaml: realtime: has moved to realtime.yaml"), std::string::npos)
+      << error();
+}
+
 TEST_F(BrokenConfig, TooFastStiffnessRampIsRefused) {
   dir.replace("motion.yaml", "stiffness_ramp_s: 1.0", "stiffness_ramp_s: 0.1");
   EXPECT_NE(error().find("faster than safety.stiffness_rate_per_s"), std::string::npos) << error();

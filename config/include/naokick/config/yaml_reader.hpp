@@ -37,6 +37,8 @@ class YamlNode {
   bool boolean(const std::string& key) const;
   /// A map that names all 25 joints; throws on a missing or unknown joint name.
   lola::JointArray<double> jointMap(const std::string& key) const;
+  /// A key that has moved elsewhere must not be left behind unread: throws, saying where to.
+  void refuseMoved(const std::string& key, const std::string& nowAt) const;
   [[noreturn]] void fail(const std::string& what) const;
   const std::string& path() const { return path_; }
   const YAML::Node& node() const { return node_; }
