@@ -2,6 +2,8 @@
 // Shared pieces of the integration tests: a scratch folder, reading fakelola's report and its
 // recording of what crossed the socket.
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -72,6 +74,21 @@ inline Recording readRecording(const fs::path& log) {
     }
   }
   return rec;
+}
+
+/// fakelola's report holds no invalid reply. One exception, bounded: LoLA frames carry no
+/// sequence number, so a reply that arrives just after the next frame went out (a scheduling
+/// stall on a shared machine) answers that next frame, and the next frame's own reply then
+/// counts as extra. So each missed cycle may explain one extra reply, and no more.
+inline void expectNoInvalidReplies(const nlohmann::json& fakeReport) {
+  const int missed = fakeReport["missed_cycles"].get<int>();
+  for (const auto& [reason, n] : fakeReport["invalid_replies"].items()) {
+    if (reason == "extra_replies") {
+      EXPECT_LE(n.get<int>(), missed) << "extra replies beyond the missed cycles";
+    } else {
+      EXPECT_EQ(n.get<int>(), 0) << "invalid replies: " << reason;
+    }
+  }
 }
 
 }  // namespace naokick::test

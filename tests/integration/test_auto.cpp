@@ -92,9 +92,7 @@ TEST(Auto, BallAndGoalFromTheCamerasArePlacedPlannedAndKicked) {
   // The paper's rule: ball on the right (y < 0) → right leg, toward the goal's left side.
   EXPECT_EQ(a["plan"]["leg"], "right");
   EXPECT_GT(a["plan"]["target"][1].get<double>(), 0.0);
-  for (const auto& [reason, n] : r.fake["invalid_replies"].items()) {
-    EXPECT_EQ(n.get<int>(), 0) << "invalid replies: " << reason;
-  }
+  expectNoInvalidReplies(r.fake);
   EXPECT_EQ(r.nao["safety"]["clamped"].get<int>(), 0);
   EXPECT_EQ(r.nao["final_max_stiffness"].get<double>(), 0.0);
 }

@@ -70,10 +70,7 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   std::cout << "fakelola: missed " << rep["missed_cycles"] << ", latency "
             << rep["latency_us"].dump() << "\nnaokick kick: " << nrep["kick"].dump() << "\n";
   EXPECT_LE(rep["missed_cycles"].get<int>(), 2) << "0 expected; CI machines are shared";
-  // No invalid reply of any kind, extra replies included.
-  for (const auto& [reason, n] : rep["invalid_replies"].items()) {
-    EXPECT_EQ(n.get<int>(), 0) << "invalid replies: " << reason;
-  }
+  expectNoInvalidReplies(rep);
   EXPECT_EQ(nrep["kicks_played"].get<int>(), 1);
   EXPECT_EQ(nrep["safety"]["rate_limited"].get<int>(), 0)
       << "the plan never needed the speed filter";

@@ -79,10 +79,7 @@ TEST(StandSit, NaokickStandsHoldsAndSitsAgainstFakelolaEcho) {
   std::cout << "fakelola: " << rep.dump() << "\nnaokick: " << nrep.dump() << "\n";
   EXPECT_GE(rep["frames_sent"].get<int>(), 2000);
   EXPECT_LE(rep["missed_cycles"].get<int>(), 2) << "0 expected; CI machines are shared";
-  // No invalid reply of any kind, extra replies included.
-  for (const auto& [reason, n] : rep["invalid_replies"].items()) {
-    EXPECT_EQ(n.get<int>(), 0) << "invalid replies: " << reason;
-  }
+  expectNoInvalidReplies(rep);
   EXPECT_EQ(nrep["final_state"], "done");
   EXPECT_EQ(nrep["final_max_stiffness"].get<double>(), 0.0);
   // The real-time set-up is reported step by step (done or refused), and overruns are counted
