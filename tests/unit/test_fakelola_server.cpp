@@ -88,7 +88,8 @@ TEST(FakelolaServer, SendsFramesAndCountsReplies) {
   EXPECT_EQ(report.clientsConnected, 1U);
   EXPECT_GE(report.replies.repliesValid, 20U);
   EXPECT_LE(report.replies.missedCycles, 5U);
-  EXPECT_EQ(report.replies.extraReplies, 0U);
+  // A reply just after the next frame (a stall) answers that frame; its own then counts extra.
+  EXPECT_LE(report.replies.extraReplies, report.replies.missedCycles);
   EXPECT_EQ(report.sendJitterUs.count, 25U);
   EXPECT_FLOAT_EQ(report.finalCommandedStiffness[lola::Joint::HeadYaw], 0.7F);
   ASSERT_EQ(frames.size(), 25U);
