@@ -243,9 +243,10 @@ add_test(NAME sim.table2_kick COMMAND integration_sim_kick --gtest_filter=SimKic
 add_test(NAME sim.straight_kick COMMAND integration_sim_kick --gtest_filter=SimKick.Straight*)
 add_test(NAME sim.left_kick COMMAND integration_sim_kick --gtest_filter=SimKick.ToTheLeft*)
 add_test(NAME sim.stand_sit COMMAND integration_sim_kick --gtest_filter=SimSitDown.Stand*)
+add_test(NAME sim.kicks COMMAND integration_sim_kick --gtest_filter=SimKick.ThreeKicks*)
 add_test(NAME sim.after_client_option COMMAND integration_sim_kick
          --gtest_filter=SimSitDown.AfterTheClient*)
-set_tests_properties(sim.table2_kick sim.straight_kick sim.left_kick sim.stand_sit
+set_tests_properties(sim.table2_kick sim.straight_kick sim.left_kick sim.stand_sit sim.kicks
                      sim.after_client_option PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
 # naokick-tool experiment (docs/experiments.md): its pure parts (placement draws, the floor

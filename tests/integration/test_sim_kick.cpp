@@ -140,6 +140,37 @@ TEST(SimSitDown, StandThenSitStaysOnItsFeet) {
   std::cout << "limp after naokick: " << limp.dump() << "\n";
 }
 
+// --kicks: one process plays the kick three times, standing between them, then sits and exits
+// (scripts/soak does it 200 times and watches the memory). The module plays a trajectory once
+// per pointer, so a wrong alternation would play it once and wait for ever. Only the first kick
+// meets the ball: the body does not put it back.
+TEST(SimKick, ThreeKicksInOneRunAreAllPlayedAndTheBodyStands) {
+  const fs::path dir = scratchDir("sim-kicks");
+  const fs::path sock = dir / "lola.sock";
+  ChildProcess fake({NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball",
+                     "0.15,-0.05", "--exit-on-disconnect", "--outcome",
+                     (dir / "outcome.json").string(), "--config", NAOKICK_CONFIG_DIR},
+                    (dir / "fake.txt").string());
+  ASSERT_TRUE(waitForSocket(sock, 10s)) << readText(dir / "fake.txt");
+  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--stand", "--once", "--kick-ball",
+                    "0.15,-0.05", "--kick-target", "2,0.6", "--kicks", "3", "--no-realtime",
+                    "--report", (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
+                   (dir / "nao.txt").string());
+  const auto naoExit = nao.waitFor(100s);
+  ASSERT_TRUE(naoExit.has_value()) << "naokick did not play three kicks and sit\n"
+                                   << readText(dir / "nao.txt");
+  EXPECT_EQ(*naoExit, 0) << readText(dir / "nao.txt");
+  ASSERT_TRUE(fake.waitFor(20s).has_value()) << readText(dir / "fake.txt");
+  const auto nrep = readJsonFile(dir / "nao.json");
+  const auto out = readJsonFile(dir / "outcome.json");
+  EXPECT_EQ(nrep["kicks_played"].get<int>(), 3) << nrep.dump();
+  EXPECT_EQ(nrep["fault"], "none");
+  EXPECT_EQ(nrep["final_state"], "done");
+  EXPECT_EQ(nrep["safety"]["clamped"].get<int>(), 0);
+  EXPECT_FALSE(out["fell"].get<bool>()) << "fell at " << out["fell_at_s"];
+  EXPECT_TRUE(out["ball"]["kicked"].get<bool>());
+}
+
 // Without --exit-on-disconnect fakelola would wait for the next client and never simulate the
 // time after one: the option is refused by name instead of doing nothing.
 TEST(SimSitDown, AfterTheClientNeedsExitOnDisconnect) {

@@ -41,6 +41,9 @@ KickOptions addKickOptions(CLI::App& cli, CommandLine& o) {
       "--kick-goal", o.kick.goal,
       "toward the goal with posts x1,y1,x2,y2 in {R} (m), target by the paper's rule");
   k.target->excludes(k.goal);
+  cli.add_option("--kicks", o.kicks,
+                 "with --kick-ball: play the kick this many times, standing between them (a soak)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000}));
   k.autoFlag = cli.add_flag(
       "--auto", o.autoKick,
       "the paper's flow: stand with the head at the DMS pose, find ball and goal in the camera "
@@ -88,6 +91,7 @@ std::optional<std::string> misuse(const CommandLine& o) {
   const bool ball = !o.kick.ball.empty();
   const bool target = !o.kick.target.empty() || !o.kick.goal.empty();
   if (ball && !target) return "--kick-ball needs --kick-target or --kick-goal";
+  if (o.kicks > 1 && !ball) return "--kicks needs --kick-ball";
   if (!o.autoKick && !ball && target)
     return "--kick-target and --kick-goal need --kick-ball or --auto";
   const AutoKickOptions& a = o.autoOptions;

@@ -65,6 +65,13 @@ struct Loop {
     return true;
   }
 
+  /// --kicks: once a play is over, the next one is asked for (a new pointer: see LoopOptions).
+  void queueNextKick() {
+    const std::uint64_t done = module.playsCompleted();
+    if (options.kick == nullptr || options.kickAgain == nullptr || done >= options.kicks) return;
+    requests.play = done % 2 == 0 ? options.kick : options.kickAgain;
+  }
+
   /// --once: the job is done when the kick has been played (or there is none) and the robot
   /// stands again.
   bool onceDone() const {
@@ -74,7 +81,7 @@ struct Loop {
       return o == AutoOutcome::Refused || o == AutoOutcome::GaveUp ||
              (o == AutoOutcome::Planned && module.playsCompleted() > 0);
     }
-    return options.kick == nullptr || module.playsCompleted() > 0;
+    return options.kick == nullptr || module.playsCompleted() >= options.kicks;
   }
 
   bool stopAsked() const {
@@ -89,6 +96,7 @@ struct Loop {
         guardedTick(module, report,
                     [&]() -> const lola::ActuatorFrame& { return module.tick(sensors, requests); });
     if (!answer(cmd, t0)) return false;
+    queueNextKick();
     // An input from this tick for the next: the plan it hands over is played one tick later.
     if (options.autoKick != nullptr) options.autoKick->afterTick(sensors, module.state(), requests);
     return true;

@@ -61,6 +61,11 @@ void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool
   options.stop = &stop;
   options.maxFrames = cl_.maxFrames;
   options.kick = kick_.trajectory.get();
+  options.kicks = cl_.kicks;
+  if (kick_.trajectory && cl_.kicks > 1) {
+    kickAgain_ = std::make_unique<model::JointTrajectory>(*kick_.trajectory);
+    options.kickAgain = kickAgain_.get();
+  }
   options.once = cl_.once;
   options.autoKick = vision_.get();
   options.overrunBudgetUs = static_cast<std::uint64_t>(config_->realtime.overrunBudgetUs);

@@ -20,6 +20,7 @@ struct CommandLine {
   bool once = false;       // after standing (and the kick) sit down and exit
   std::uint64_t maxFrames = 0;
   kick::KickRequestText kick;  // --kick-ball with --kick-target or --kick-goal
+  std::uint64_t kicks = 1;     // --kicks: play it this many times, standing between them
   bool autoKick = false;       // --auto: the paper's flow
   AutoKickOptions autoOptions;
   bool noRealtime = false;

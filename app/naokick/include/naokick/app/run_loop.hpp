@@ -20,6 +20,10 @@ struct LoopOptions {
   const std::atomic<bool>* stop = nullptr;       // set by SIGINT/SIGTERM
   std::uint64_t maxFrames = 0;                   // 0: no limit; otherwise stop after this many
   const model::JointTrajectory* kick = nullptr;  // played once the robot stands
+  /// --kicks: play `kick` this many times. The module plays a trajectory once per pointer, so
+  /// the plays alternate between `kick` and this copy of it.
+  std::uint64_t kicks = 1;
+  const model::JointTrajectory* kickAgain = nullptr;
   bool once = false;             // after the kick (or at once, if there is none) sit down and exit
   AutoKick* autoKick = nullptr;  // --auto: vision and planning decide the kick
   std::uint64_t overrunBudgetUs = 1000;  // a longer tick is counted (and logged) as an overrun
