@@ -15,6 +15,9 @@ add_library(naokick_fakelola
   src/replay_source.cpp
   src/server.cpp
   src/ball_track.cpp
+  src/fault_spec.cpp
+  src/frame_edit.cpp
+  src/fault_plan.cpp
 )
 add_library(naokick::fakelola ALIAS naokick_fakelola)
 target_include_directories(naokick_fakelola PUBLIC include)

@@ -92,6 +92,7 @@ add_executable(fakelola_unit_tests
   unit/test_fakelola_replay.cpp
   unit/test_fakelola_server.cpp
   unit/test_fakelola_lockstep.cpp
+  unit/test_fakelola_faults.cpp
   unit/test_ball_track.cpp
 )
 target_link_libraries(fakelola_unit_tests PRIVATE naokick::fakelola GTest::gtest_main nlohmann_json::nlohmann_json msgpackc-cxx)

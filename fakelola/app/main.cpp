@@ -12,6 +12,7 @@
 #include "naokick/config/number_list.hpp"
 #include "naokick/config/yaml_reader.hpp"
 #include "naokick/fakelola/echo_source.hpp"
+#include "naokick/fakelola/fault_spec.hpp"
 #include "naokick/fakelola/replay_source.hpp"
 #include "naokick/fakelola/report.hpp"
 #include "naokick/fakelola/server.hpp"
@@ -66,6 +67,14 @@ std::unique_ptr<fl::SensorSource> makeBody(fl::FakelolaOptions& o,
   return source;
 }
 
+/// --faults FILE's and then each --fault's. Throws std::invalid_argument naming the bad one.
+std::vector<fl::Fault> faultsOf(const fl::FakelolaOptions& o) {
+  std::vector<fl::Fault> faults;
+  if (!o.faultsPath.empty()) faults = fl::loadFaults(o.faultsPath);
+  for (const std::string& spec : o.faultSpecs) faults.push_back(fl::parseFault(spec));
+  return faults;
+}
+
 bool writeJson(const std::string& path, const nlohmann::json& j, const char* what) {
   if (path.empty()) return true;
   std::ofstream out(path);
@@ -96,6 +105,12 @@ int report(const fl::FakelolaOptions& o, const fl::Report& report, ph::SimSource
 int main(int argc, char** argv) {
   fl::FakelolaOptions o;
   if (const auto code = fl::parseOptions(argc, argv, o)) return *code;
+  try {
+    o.server.faults = faultsOf(o);
+  } catch (const std::exception& e) {
+    std::cerr << "fakelola: " << e.what() << "\n";
+    return 2;
+  }
   naokick::model::JointLimits limits;
   std::unique_ptr<fl::SensorSource> source;
   ph::SimSource* sim = nullptr;

@@ -78,6 +78,15 @@ void addServerOptions(CLI::App& cli, FakelolaOptions& o, const BodyOptions& body
          "a reply (default 1000)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{3600000}))
       ->needs(lockstepOpt);
+  auto* faultsOpt = cli.add_option("--faults", o.faultsPath,
+                                   "inject the faults of this file (one KIND@FRAME[:ARG]... a "
+                                   "line, see fakelola/README.md \"Faults\")");
+  auto* faultOpt =
+      cli.add_option("--fault", o.faultSpecs,
+                     "inject one fault, e.g. stall@200:3s, nan@300:Position[LHipPitch] "
+                     "(repeatable)");
+  faultsOpt->excludes(lockstepOpt);
+  faultOpt->excludes(lockstepOpt);
   cli.add_option("--report", o.reportPath, "write the report as JSON to this file");
   cli.add_option("--config", o.configDir, "folder with the YAML config files")
       ->capture_default_str();

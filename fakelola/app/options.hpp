@@ -25,7 +25,9 @@ struct FakelolaOptions {
   std::string tracePath;
   double afterClientS = 0.0;
   std::string reportPath;
-  std::string robotIds;  // "BODY,HEAD": the ids the frames report instead of the fixture's
+  std::string robotIds;    // "BODY,HEAD": the ids the frames report instead of the fixture's
+  std::string faultsPath;  // --faults: one fault spec a line
+  std::vector<std::string> faultSpecs;  // --fault: one each
 };
 
 /// Reads argv. Returns the code to exit with (0 after --help, non-zero for a bad command line,

@@ -17,6 +17,14 @@ nlohmann::json histogramJson(const std::vector<HistogramBin>& bins) {
   return {{"bin_us", 1}, {"bins", list}};
 }
 
+nlohmann::json faultsJson(const std::vector<FaultRecord>& faults) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& f : faults) {
+    list.push_back({{"spec", f.spec}, {"kind", f.kind}, {"frame", f.frame}, {"frames", f.frames}});
+  }
+  return list;
+}
+
 }  // namespace
 
 Report makeReport(const ReplyAccounting& accounting) {
@@ -53,6 +61,7 @@ nlohmann::json toJson(const Report& r) {
       {"record_dropped", r.recordDropped},
       {"final_measured_position", r.finalMeasuredPosition.values},
       {"final_commanded_stiffness", r.finalCommandedStiffness.values},
+      {"faults_injected", faultsJson(r.faultsInjected)},
   };
 }
 
@@ -94,6 +103,8 @@ std::string toText(const Report& r) {
           r.sendsSkipped, r.deadlinesSkipped, r.recordDropped);
     }
   }
+  for (const auto& f : r.faultsInjected)
+    s += fmt::format("  fault {} at frame {} ({} frames)\n", f.spec, f.frame, f.frames);
   return s;
 }
 

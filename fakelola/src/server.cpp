@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "naokick/fakelola/clock.hpp"
+#include "naokick/fakelola/fault_plan.hpp"
 #include "naokick/fakelola/joint_command.hpp"
 #include "naokick/fakelola/reply_accounting.hpp"
 #include "naokick/fakelola/reply_stream.hpp"
@@ -55,7 +56,8 @@ struct Server::Impl {
         timer(io),
         signals(io, SIGINT, SIGTERM),
         stream(jointLimits),
-        limits(jointLimits) {
+        limits(jointLimits),
+        plan(options.faults) {
     removeStaleSocket(options.socketPath);
     error_code ec;
     acceptor.open(stream_protocol(), ec);
@@ -94,6 +96,7 @@ struct Server::Impl {
     r.finalMeasuredPosition = source.measuredPosition();
     r.finalCommandedStiffness = command.stiffness;
     if (recorder) r.recordDropped = recorder->dropped();
+    r.faultsInjected = plan.fired();
     return r;
   }
 
@@ -118,13 +121,14 @@ struct Server::Impl {
     error_code ec;
     socket.non_blocking(true, ec);  // for readAvailable(); the asynchronous writes do not care
     if (ec) return clientGone(ec);
-    startRead();
+    if (!readPaused) startRead();                    // a stop_reading fault outlasts the connection
     if (options.lockstep) return lockstepAdvance();  // the first frame goes out at once
     deadline = Clock::now();  // the first frame goes out at once, then every 12 ms from here
     onDeadline(generation);
   }
 
-  void clientGone(const error_code& ec) {
+  /// `byFault`: fakelola closed it itself (half_frame) and waits for the client to come back.
+  void clientGone(const error_code& ec, bool byFault = false) {
     if (!socket.is_open()) return;
     const auto now = Clock::now();
     accounting.abandon(now, deadline);
@@ -132,8 +136,11 @@ struct Server::Impl {
     socket.close(ignored);
     timer.cancel();
     ++generation;
-    spdlog::info("client {} went away ({})", clients, ec ? ec.message() : "closed");
-    if (options.exitOnDisconnect) return stop("client_disconnected");
+    spdlog::info("client {} went away ({})", clients,
+                 byFault ? "closed by a fault"
+                 : ec    ? ec.message()
+                         : "closed");
+    if (options.exitOnDisconnect && !byFault) return stop("client_disconnected");
     startAccept();
   }
 
@@ -141,9 +148,12 @@ struct Server::Impl {
   // and readAvailable() then reads without blocking. So the deadline can read what has already
   // arrived, too, before it ends the cycle (see onDeadline).
   void startRead() {
+    readWaiting = true;
     socket.async_wait(stream_protocol::socket::wait_read,
                       [this, g = generation](const error_code& ec) {
                         if (g != generation || stopping) return;
+                        readWaiting = false;
+                        if (readPaused) return;  // stop_reading: resumeReadingIfDue() re-arms
                         if (ec) return clientGone(ec);
                         if (!readAvailable()) return;
                         // Lockstep: the open frame is answered, so the next one is due now
@@ -211,14 +221,22 @@ struct Server::Impl {
     // A reply already in the socket belongs to the frame it answers, even when fakelola itself
     // was too late to read it before this deadline (a scheduling stall): read it first, or it
     // would count as this frame's reply and this frame's reply as an extra one.
-    if (!readAvailable()) return;
+    if (!readPaused && !readAvailable()) return;
+    if (stalled()) return nextDeadline(g);
     accounting.cycleEnded();  // the previous frame's time to answer is over
     if (options.maxFrames > 0 && framesSent >= options.maxFrames) return stop("frames");
+    startBehaviourFaults();
+    if (stalled()) return nextDeadline(g);
+    resumeReadingIfDue();
     if (writing) {
       ++sendsSkipped;  // the client has not read what it was sent: LoLA would not queue more
     } else if (!sendFrame()) {
       return;
     }
+    nextDeadline(g);
+  }
+
+  void nextDeadline(std::uint64_t g) {
     // Absolute deadlines: the next one is 12 ms after this one's, never 12 ms after now. If
     // fakelola itself fell a whole cycle behind, the deadlines it missed are skipped, not bunched.
     deadline += kCycle;
@@ -233,30 +251,80 @@ struct Server::Impl {
     });
   }
 
-  /// Sends the source's next frame. False when the source has run out (then it has stopped).
+  // Faults (fault_plan.hpp): a stall sends nothing until it is over; stop_reading leaves the
+  // socket unread (the client's replies pile up) and sends on. Both last their time, across
+  // reconnects.
+  bool stalled() const { return Clock::now() < stallUntil; }
+
+  void startBehaviourFaults() {
+    while (const Fault* f = plan.behaviourBefore(framesMade)) {
+      const auto until =
+          f->forever ? Clock::time_point::max() : Clock::now() + Clock::duration(f->duration);
+      if (f->kind == FaultKind::Stall) {
+        stallUntil = until;
+      } else {
+        readPaused = true;
+        readUntil = until;
+      }
+      spdlog::warn("fault '{}' at frame {}", f->spec, framesMade);
+    }
+  }
+
+  void resumeReadingIfDue() {
+    if (!readPaused || Clock::now() < readUntil) return;
+    readPaused = false;
+    if (!readWaiting) startRead();
+  }
+
+  /// Sends the source's next frame, as the faults make it (edited, dropped, held for a burst,
+  /// cut in half). False when the source has run out (then it has stopped).
   bool sendFrame() {
-    const std::span<const char> bytes = source.nextFrame(framesSent);
-    if (bytes.empty()) {
+    const std::span<const char> made = source.nextFrame(framesMade);
+    if (made.empty()) {
       stop("replay_end");
       return false;
     }
+    const FrameOut out = plan.apply(framesMade++, made);
+    const std::size_t one[] = {out.bytes.size()};
+    switch (out.fate) {
+      case FrameFate::Drop:
+      case FrameFate::Hold:
+        return true;
+      case FrameFate::SendHeld:
+        return write(out.bytes, plan.heldSizes(), false);
+      case FrameFate::SendHalfThenClose:
+        return write(out.bytes, one, true);
+      case FrameFate::Send:
+        break;
+    }
+    return write(out.bytes, one, false);
+  }
+
+  /// Writes `bytes`, frames of `sizes` back to back; `closeAfter`: then closes the connection.
+  bool write(std::span<const char> bytes, std::span<const std::size_t> sizes, bool closeAfter) {
     std::memcpy(sendBuffer.data(), bytes.data(), bytes.size());
-    const std::size_t size = bytes.size();
     writing = true;
     const auto sentAt = Clock::now();
-    // Lockstep has no deadline to be late for; its cycle ends when the timeout would.
-    accounting.frameSent(options.lockstep ? sentAt : deadline, sentAt);
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+      // Lockstep has no deadline to be late for; its cycle ends when the timeout would.
+      accounting.frameSent(options.lockstep ? sentAt : deadline, sentAt);
+      ++framesSent;
+    }
     if (options.lockstep) deadline = sentAt + options.lockstepTimeout;
-    ++framesSent;
-    asio::async_write(socket, asio::buffer(sendBuffer.data(), size),
-                      [this, g = generation](const error_code& ec, std::size_t) {
+    asio::async_write(socket, asio::buffer(sendBuffer.data(), bytes.size()),
+                      [this, g = generation, closeAfter](const error_code& ec, std::size_t) {
                         if (g != generation || stopping) return;
                         writing = false;
-                        if (ec) return clientGone(ec);
+                        if (ec || closeAfter) return clientGone(ec, !ec && closeAfter);
                         // Lockstep: a reply that came before the write had completed waited.
                         if (options.lockstep && lockstepAnswered) lockstepAdvance();
                       });
-    if (recorder) record(lola::Direction::Sensor, {sendBuffer.data(), size});
+    if (!recorder) return true;
+    std::size_t at = 0;
+    for (const std::size_t n : sizes) {
+      record(lola::Direction::Sensor, {sendBuffer.data() + at, n});
+      at += n;
+    }
     return true;
   }
 
@@ -332,15 +400,21 @@ struct Server::Impl {
   ReplyAccounting accounting;
   JointCommand command;
   std::optional<lola::FrameLogWriter> recorder;
-  std::array<char, lola::kMaxFrameBytes> sendBuffer{};
+  FaultPlan plan;
+  std::array<char, FaultPlan::kMaxBurst * lola::kMaxFrameBytes> sendBuffer{};  // a burst's worth
+  Clock::time_point stallUntil = Clock::time_point::min();  // a stall fault: silent until then
+  Clock::time_point readUntil{};                            // stop_reading: unread until then
   Clock::time_point deadline{};  // the open cycle's end: next frame due, or lockstep timeout
   std::uint64_t generation = 0;  // bumped per connection: handlers of an old one do nothing
   std::uint64_t framesSent = 0;
+  std::uint64_t framesMade = 0;  // frames the source produced: sent, or dropped or held by a fault
   std::uint64_t clients = 0;
   std::uint64_t sendsSkipped = 0;
   std::uint64_t deadlinesSkipped = 0;
   std::uint64_t lockstepToken = 0;  // bumped per lockstep timeout armed: older expiries do nothing
   bool writing = false;
+  bool readWaiting = false;       // startRead()'s wait is pending
+  bool readPaused = false;        // a stop_reading fault is on
   bool lockstepAnswered = false;  // lockstep: the open frame has had its first reply
   bool stopping = false;
   bool warnedInvalid = false;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "naokick/fakelola/fault_spec.hpp"
 #include "naokick/fakelola/reply_accounting.hpp"
 #include "naokick/fakelola/summary.hpp"
 #include "naokick/lola/joints.hpp"
@@ -30,6 +31,7 @@ struct Report {
   std::uint64_t recordDropped = 0;     // frames the --record log had no room for
   lola::JointArray<float> finalMeasuredPosition;
   lola::JointArray<float> finalCommandedStiffness;
+  std::vector<FaultRecord> faultsInjected;  // the faults that acted, in the order given
 };
 
 /// Builds the report's timing part from the accounting.

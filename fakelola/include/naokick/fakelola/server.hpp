@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "naokick/fakelola/fault_spec.hpp"
 #include "naokick/fakelola/report.hpp"
 #include "naokick/fakelola/sensor_source.hpp"
 #include "naokick/model/joint_limits.hpp"
@@ -28,6 +30,9 @@ struct ServerOptions {
   // frame n was processed (SensorSource::command() for a valid one) or timed out.
   bool lockstep = false;
   std::chrono::milliseconds lockstepTimeout{1000};
+  // Faults to inject (fault_spec.hpp), realtime clock only: frames edited, dropped, bunched or
+  // cut, the server stalling or not reading. Frame numbers count frames made by the source.
+  std::vector<Fault> faults;
 };
 
 class Server {
