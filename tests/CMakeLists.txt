@@ -64,6 +64,35 @@ foreach(name stand_sit reconnect kick auto)
   endif()
 endforeach()
 
+# naokick against a faulty LoLA (fakelola --fault), one CTest test per fault kind. Those that
+# today's naokick does not survive are labelled faults-pending as well (docs: fakelola/README.md).
+add_executable(integration_faults integration/test_faults.cpp)
+target_link_libraries(integration_faults PRIVATE naokick::motion GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(integration_faults PRIVATE
+  NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
+  NAOKICK_BINARY="$<TARGET_FILE:naokick>"
+  NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
+add_dependencies(integration_faults naokick fakelola)
+foreach(case
+    drop=DroppedFrames burst=ABurstOfFrames nan=ANaNPosition implausible=AnImplausiblePositionOr
+    implausible_first=AnImplausiblePositionInTheFirst float64=Float64Frames
+    float64_forever=Float64ForGood missing_key=FramesWithoutPosition stall=AfterAStall
+    stall_forever=ASilentLoLA stop_reading=ALoLAThatStopsReading half_frame=HalfAFrame)
+  string(REPLACE "=" ";" parts ${case})
+  list(GET parts 0 kind)
+  list(GET parts 1 test)
+  add_test(NAME integration.faults.${kind} COMMAND integration_faults --gtest_filter=Faults.${test}*)
+  set_tests_properties(integration.faults.${kind} PROPERTIES RUN_SERIAL TRUE TIMEOUT 60 LABELS integration)
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " wrapper)
+    set_tests_properties(integration.faults.${kind} PROPERTIES
+      ENVIRONMENT "NAOKICK_TEST_NAOKICK_WRAPPER=${wrapper}" TIMEOUT 120)
+  endif()
+endforeach()
+foreach(kind implausible_first stall_forever stop_reading)
+  set_property(TEST integration.faults.${kind} APPEND PROPERTY LABELS faults-pending)
+endforeach()
+
 # The robot build runs on a CPU without AVX. qemu-x86_64 -cpu Nehalem traps what that CPU
 # lacks: a probe built with AVX must die by SIGILL under it (so the emulator really checks),
 # the same probe built for Silvermont must run, and no binary of ours contains a ymm/zmm
