@@ -46,6 +46,62 @@ safety:
   stiffness_rate_per_s: 2.0 # no stiffness step faster than this, up or down
   lost_frames_limp: 25      # after this many frames without a valid sensor frame, go limp
 
+plausibility:
+  # Each sensor frame is judged before use (docs/safety.md). A frame with a value the body cannot
+  # report counts as a faulty frame (the last safe command is repeated, the fault named and
+  # counted); safety.lost_frames_limp of them in a row sit the robot down.
+  joint_range_margin_rad: 0.15  # beyond joints.yaml's limits (the recorded sitting frame reads
+                                # HeadPitch 0.034 and LKneePitch 0.021 rad beyond them)
+  joint_speed_margin: 4.0       # × the joint's no-load speed between consecutive frames
+  max_acceleration_m_s2: 160.0  # |accelerometer|: ±16 g, beyond a MEMS full scale
+  max_gyro_rad_s: 35.0          # |gyroscope|: ±2000 °/s, a MEMS gyro's full scale
+  fsr_mass_margin: 4.0          # the 8 FSRs' sum (kg) ≤ this × the robot's mass
+  min_temperature_c: -20.0      # joint temperatures
+  max_temperature_c: 150.0
+
+deadline:
+  # Every motion ends by its planned duration plus margin_s or it is a named fault (sit down, or
+  # go limp when sitting down is what failed). A stand-up, sit-down or fall path longer than
+  # max_path_s is refused: from a plausible pose no path needs it (the longest joint range at its
+  # speed is ≈ 1 s a segment).
+  margin_s: 1.0
+  max_path_s: 10.0
+
+robot_limits:
+  # Joint temperatures: warn at 68 °C, sit down and go limp at 74 °C — the levels of Aldebaran's
+  # own ROS driver (ros-naoqi/naoqi_driver src/converters/diagnostics.cpp: temperature_warn_level_
+  # 68, temperature_error_level_ 74). LoLA's Status per joint (nao_sensor_msgs JointStatuses.msg:
+  # 1 hot, 2 very hot: stiffness reduced > 30 %, 3 critical: stiffness 0): warn at 1, sit at 2,
+  # while the joints can still carry the robot down.
+  temperature_warn_c: 68.0
+  temperature_critical_c: 74.0
+  status_warn: 1
+  status_critical: 2
+  # Battery charge (0–1): naoqi_driver reports "almost empty" at ≤ 30 % (its ERROR level; ≤ 60 %
+  # is its WARN "discharging"): warn there. No team's figure for stopping was found: 10 % is this
+  # project's choice, minutes before the robot shuts down, enough to sit.
+  battery_warn: 0.30
+  battery_critical: 0.10
+  confirm_frames: 42        # 0.5 s in a row before a level counts: one reading is not a trend
+
+fall:
+  # The torso tilted beyond tilt_rad from upright (LoLA Angles, or the accelerometer's direction)
+  # for confirm_frames in a row: stop the motion, legs soft, head and arms in, then limp.
+  # 45°: team NUST's "falling" level (team-nust-robocup FallDetector.cpp: 45° falling, 60° fallen,
+  # from the accelerometer); a kick tilts the torso by < 0.2 rad.
+  enabled: true
+  tilt_rad: 0.785
+  confirm_frames: 3
+  leg_stiffness: 0.1
+  upper_stiffness: 0.4
+  hold_s: 1.0
+  head_pitch_falling_forward_rad: -0.6   # head back, the face away from the ground
+  head_pitch_falling_backward_rad: 0.45  # chin to the chest, the back of the head off the ground
+  shoulder_pitch_rad: 1.5   # arms in along the body (left arm; the right mirrored)
+  shoulder_roll_rad: 0.1
+  elbow_yaw_rad: 0.0
+  elbow_roll_rad: -0.3
+
 balance:
   # Single support only (a kick's traction, kick and wrap-up): the torso's measured roll and
   # pitch (LoLA Angles) minus what the planned pose gives with the support sole flat, and the

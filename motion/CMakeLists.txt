@@ -7,6 +7,11 @@ add_library(naokick_motion
   src/joint_path.cpp
   src/sit_down_path.cpp
   src/motion_module.cpp
+  src/motion_module_safety.cpp
+  src/plausibility.cpp
+  src/robot_limits.cpp
+  src/fall_detector.cpp
+  src/safety_config.cpp
   src/latency_histogram.cpp
   src/sag_compensation.cpp
   src/stance_balance.cpp

@@ -11,6 +11,7 @@
 #include "naokick/config/yaml_reader.hpp"
 #include "naokick/model/stand_posture.hpp"
 #include "naokick/motion/sit_down_path.hpp"
+#include "safety_config.hpp"
 
 namespace naokick::motion {
 namespace {
@@ -138,6 +139,10 @@ MotionConfig loadMotionConfig(const model::Robot& robot, const config::ConfigDir
   c.safety = loadSafety(root.child("safety"));
   c.balance = loadBalance(root.child("balance"));
   c.sag = loadSag(root.child("sag"));
+  c.plausibility = loadPlausibility(root.child("plausibility"));
+  c.deadline = loadDeadline(root.child("deadline"));
+  c.robotLimits = loadRobotLimits(root.child("robot_limits"));
+  c.fall = loadFall(root.child("fall"), robot.limits);
   // The stiffness ramps must be possible within the safety filter's stiffness rate.
   const double maxStiffness = *std::max_element(c.stand.stiffness.begin(), c.stand.stiffness.end());
   if (maxStiffness / c.stand.stiffnessRampS > c.safety.stiffnessRatePerS + 1e-9) {

@@ -21,6 +21,8 @@ std::string_view stateName(State s) {
       return "releasing";
     case State::Holding:
       return "holding";
+    case State::FallSafe:
+      return "fall-safe";
     case State::Done:
       return "done";
   }
@@ -53,7 +55,10 @@ MotionModule::MotionModule(const model::Robot& robot, const MotionConfig& config
       config_(config),
       safety_(robot.limits, config.safety),
       balance_(config.balance, robot.model),
-      sag_(config.sag) {
+      sag_(config.sag),
+      plausibility_(robot.limits, config.plausibility, model::totalMassKg(robot.model)),
+      limits_(config.robotLimits),
+      fall_(config.fall) {
   // Even before the first frame the command is defined: limp, at the limits' safe centre.
   command_.stiffness.fill(0.0F);
   command_.position = safety_.lastPosition();
@@ -77,6 +82,9 @@ void MotionModule::resync(const lola::SensorFrame& sensors) {
     case State::Holding:  // the fault's hold is over: the robot moved, sit down from here
       startSitDown();
       break;
+    case State::FallSafe:  // the robot is on the ground or in someone's hands: let go
+      releaseHere();
+      break;
     case State::Limp:
     case State::Done:
       break;
@@ -85,20 +93,38 @@ void MotionModule::resync(const lola::SensorFrame& sensors) {
 }
 
 void MotionModule::startStandUp(const lola::SensorFrame& sensors) {
+  // From a plausible pose (judged before), inside the limits: a path through the joints' range.
   JointAngles from;
   JointStiffness stiffFrom;
-  copyToDouble(sensors.position, from);
-  copyToDouble(sensors.stiffness, stiffFrom);
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    from[i] = std::clamp(static_cast<double>(sensors.position[i]), robot_.limits[i].minRad,
+                         robot_.limits[i].maxRad);
+    stiffFrom[i] = std::clamp(static_cast<double>(sensors.stiffness[i]), 0.0, 1.0);
+  }
   position_ = from;
   stiffness_ = stiffFrom;
+  if (limits_.critical()) {  // too hot or too empty to stand: stay (or go) limp
+    stopBySafety(limits_.battery() == LimitLevel::Critical ? SafetyStop::BatteryEmpty
+                                                           : SafetyStop::JointHot);
+    if (state_ != State::Limp) releaseHere();
+    return;
+  }
   const StandConfig& s = config_.stand;
   motion_.start(from, s.postureRad, s.durationS, stiffFrom, s.stiffness, s.stiffnessRampS,
                 robot_.limits, config_.safety.speedFraction);
+  if (pathTooLong(motion_.durationS())) {
+    if (state_ != State::Limp) releaseHere();
+    return;
+  }
   state_ = State::StandingUp;
+  armDeadline(std::max(motion_.durationS(), s.stiffnessRampS));
 }
 
 void MotionModule::startSitDown() {
-  // From the pose and stiffness last commanded: no jump, and the legs stay stiff while sitting.
+  // From the pose and stiffness last commanded (through the filter: inside the limits): no jump,
+  // and the legs stay stiff while sitting.
+  for (std::size_t i = 0; i < lola::kJointCount; ++i)
+    position_[i] = static_cast<double>(safety_.lastPosition()[i]);
   const SitConfig& s = config_.sit;
   const JointStiffness stiffFrom = stiffness_;
   JointStiffness stiffTo = config_.stand.stiffness;
@@ -106,7 +132,12 @@ void MotionModule::startSitDown() {
     stiffTo[i] = std::max(stiffTo[i], stiffFrom[i]);
   sitPath_.start(position_, s.waypointsRad, s.durationS, stiffFrom, stiffTo,
                  config_.stand.stiffnessRampS, robot_.limits, config_.safety.speedFraction);
+  if (pathTooLong(sitPath_.durationS())) {
+    releaseHere();
+    return;
+  }
   state_ = State::SittingDown;
+  armDeadline(std::max(sitPath_.durationS(), config_.stand.stiffnessRampS));
 }
 
 void MotionModule::holdMeasured(const lola::SensorFrame& sensors) {
@@ -115,6 +146,7 @@ void MotionModule::holdMeasured(const lola::SensorFrame& sensors) {
 }
 
 void MotionModule::advance() {
+  checkDeadline();
   switch (state_) {
     case State::StandingUp:
       motion_.step(position_, stiffness_);
@@ -133,13 +165,12 @@ void MotionModule::advance() {
       break;
     case State::SittingDown:
       sitPath_.step(position_, stiffness_);
-      if (sitPath_.done()) {
-        // Crouched: let go of the stiffness where the robot is.
-        const JointStiffness zero{};
-        motion_.start(position_, position_, 0.0, stiffness_, zero, config_.sit.stiffnessReleaseS,
-                      robot_.limits, config_.safety.speedFraction);
-        state_ = State::Releasing;
-      }
+      if (sitPath_.done()) releaseHere();  // crouched: let go of the stiffness where it is
+      break;
+    case State::FallSafe:
+      motion_.step(position_, stiffness_);
+      if (motion_.done() && static_cast<double>(++fallHoldTicks_) * kCycleS >= config_.fall.holdS)
+        releaseHere();
       break;
     case State::Releasing:
       motion_.step(position_, stiffness_);
@@ -172,6 +203,7 @@ void MotionModule::onFault(Fault fault) noexcept {
     case State::SittingDown:
     case State::Releasing:
     case State::Holding:
+    case State::FallSafe:
     case State::Done:
       break;
   }
@@ -193,11 +225,7 @@ void MotionModule::finalise() {
   ++ticks_;
 }
 
-const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
-                                              const Requests& requests) {
-  faultyInARow_ = 0;
-  if (resyncPending_) resync(sensors);
-
+void MotionModule::handleRequests(const lola::SensorFrame& sensors, const Requests& requests) {
   const bool chestDown = sensors.touched(lola::Touch::ChestButton);
   const bool pressed = chestDown && !chestWasDown_;
   chestWasDown_ = chestDown;
@@ -226,14 +254,33 @@ const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
         lastPlayed_ = requests.play;
         playIndex_ = 0;
         state_ = State::Playing;
+        armDeadline(static_cast<double>(playing_->size()) * kCycleS);
       }
       break;
     case State::SittingDown:
     case State::Releasing:
     case State::Holding:
+    case State::FallSafe:
     case State::Done:
       break;
   }
+}
+
+const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
+                                              const Requests& requests) {
+  if (resyncPending_) plausibility_.forget();  // the robot may have moved meanwhile
+  const PlausibilityFault implausible = plausibility_.judge(sensors);
+  if (!implausible.ok()) {
+    // Never a target: the frame is treated as one that failed to decode.
+    ++stats_.implausibleFrames;
+    ++stats_.implausibleByField[static_cast<std::size_t>(implausible.field)];
+    stats_.lastImplausible = implausible;
+    return repeatLastCommand(requests);
+  }
+  faultyInARow_ = 0;
+  if (resyncPending_) resync(sensors);
+  guardRobot(sensors);
+  handleRequests(sensors, requests);
 
   balance_.observe(sensors);
   if (state_ == State::Limp || state_ == State::Done) {
@@ -253,10 +300,17 @@ const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
 }
 
 const lola::ActuatorFrame& MotionModule::tickWithoutSensors(const Requests& requests) {
+  plausibility_.skipped();
+  return repeatLastCommand(requests);
+}
+
+const lola::ActuatorFrame& MotionModule::repeatLastCommand(const Requests& requests) {
   ++faultyInARow_;
   const bool active =
       state_ == State::StandingUp || state_ == State::Standing || state_ == State::Playing;
-  if (active && (faultyInARow_ >= config_.safety.lostFramesLimp || requests.stop)) {
+  const bool lost = faultyInARow_ >= config_.safety.lostFramesLimp;
+  if (active && (lost || requests.stop)) {
+    if (lost) stopBySafety(SafetyStop::LostFrames);
     playing_ = nullptr;  // without sensors, finish nothing ambitious: sit down from here
     startSitDown();
   }

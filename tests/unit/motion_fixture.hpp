@@ -18,7 +18,7 @@ inline const motion::MotionConfig& realConfig() {
   return cfg;
 }
 
-/// A sensor frame of a robot sitting where the sit posture is, limp.
+/// A sensor frame of a robot sitting where the sit posture is, limp, cool and charged.
 inline lola::SensorFrame sittingFrame() {
   lola::SensorFrame f;
   const auto& cfg = realConfig();
@@ -26,6 +26,8 @@ inline lola::SensorFrame sittingFrame() {
     f.position[i] = static_cast<float>(cfg.sit.postureRad[i]);
   }
   f.accelerometer = {0.0F, 0.0F, -9.81F};
+  f.temperature.fill(35.0F);
+  f.battery.charge = 0.99F;
   return f;
 }
 

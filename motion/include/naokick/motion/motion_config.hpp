@@ -69,12 +69,62 @@ struct SagConfig {
   std::array<bool, 5> joints{};
 };
 
+/// What a sensor frame's values can be (plausibility.hpp): beyond these, the body did not send
+/// them. motion.yaml `plausibility`.
+struct PlausibilityConfig {
+  double jointRangeMarginRad = 0.15;  // beyond a joint's limits
+  double jointSpeedMargin = 4.0;      // × the no-load speed, between consecutive frames
+  double maxAccelerationMPerS2 = 160.0;
+  double maxGyroRadPerS = 35.0;
+  double fsrMassMargin = 4.0;  // the FSR sum ≤ this × the robot's mass
+  double minTemperatureC = -20.0;
+  double maxTemperatureC = 150.0;
+};
+
+/// How long a motion may take (motion.yaml `deadline`): its planned duration plus `marginS`;
+/// no stand-up, sit-down or fall path longer than `maxPathS`.
+struct DeadlineConfig {
+  double marginS = 1.0;
+  double maxPathS = 10.0;
+};
+
+/// The robot's own limits (robot_limits.hpp, motion.yaml `robot_limits`).
+struct RobotLimitsConfig {
+  double temperatureWarnC = 68.0;
+  double temperatureCriticalC = 74.0;
+  int statusWarn = 1;            // LoLA's joint Status: 1 hot, 2 very hot, 3 critical
+  int statusCritical = 2;        // the DCM has cut the stiffness by > 30 %: sit while it still can
+  double batteryWarn = 0.3;      // charge, 0–1
+  double batteryCritical = 0.1;  // charge, 0–1
+  int confirmFrames = 42;        // a level must hold this many frames in a row
+};
+
+/// Fall detection and the fall-safe pose (fall_detector.hpp, motion.yaml `fall`).
+struct FallConfig {
+  bool enabled = true;
+  double tiltRad = 0.785;  // the torso's tilt from upright (Angles or the accelerometer)
+  int confirmFrames = 3;
+  double legStiffness = 0.1;
+  double upperStiffness = 0.4;                // head and arms, while they move into place
+  double holdS = 1.0;                         // the fall-safe pose is held, then the stiffness goes
+  double headPitchFallingForwardRad = -0.6;   // head back, away from the ground
+  double headPitchFallingBackwardRad = 0.45;  // chin to the chest
+  double shoulderPitchRad = 1.5;  // arms in, along the body (left arm; the right mirrored)
+  double shoulderRollRad = 0.1;
+  double elbowYawRad = 0.0;
+  double elbowRollRad = -0.3;
+};
+
 struct MotionConfig {
   StandConfig stand;
   SitConfig sit;
   SafetyConfig safety;
   BalanceConfig balance;
   SagConfig sag;
+  PlausibilityConfig plausibility;
+  DeadlineConfig deadline;
+  RobotLimitsConfig robotLimits;
+  FallConfig fall;
 };
 
 /// Loads motion.yaml from `configDir` and computes the stand posture's and the sit-down's legs

@@ -7,21 +7,31 @@
 //     │                        play ▼      │ end          │                          │
 //     │                          Playing ──┘ (a planned trajectory, e.g. a kick)      │
 //     │   any active state ──fault──► Holding ──(hold 0.5 s)──┘                       │
+//     │   any moving state ──fall──► FallSafe ──(pose held)──────────► Releasing        │
 //     └──────────────────────────────────stop (already limp)─────────────────────────┘
+//
+// Every sensor frame is judged first (PlausibilityCheck): an implausible one is handled like a
+// frame that failed to decode. A critical joint temperature or battery sits the robot down; a
+// motion that overruns its deadline, or cannot be planned within deadline.max_path_s, sits down
+// (or, when the sit-down itself is what failed, lets go where it is). See docs/safety.md.
 //
 // Limp and Done command the measured pose with stiffness 0: the robot is left as it is. A fault
 // (onFault: the tick threw, the answer could not be encoded) holds the last safe command, then
 // sits down and releases whatever was asked: never a dead process with stiff joints.
 
+#include <array>
 #include <cstdint>
 #include <string_view>
 
 #include "naokick/lola/frames.hpp"
 #include "naokick/model/joint_trajectory.hpp"
 #include "naokick/model/robot.hpp"
+#include "naokick/motion/fall_detector.hpp"
 #include "naokick/motion/joint_motion.hpp"
 #include "naokick/motion/joint_path.hpp"
 #include "naokick/motion/motion_config.hpp"
+#include "naokick/motion/plausibility.hpp"
+#include "naokick/motion/robot_limits.hpp"
 #include "naokick/motion/safety_filter.hpp"
 #include "naokick/motion/sag_compensation.hpp"
 #include "naokick/motion/stance_balance.hpp"
@@ -37,7 +47,8 @@ enum class State : std::uint8_t {
   Playing,
   SittingDown,
   Releasing,
-  Holding,  // after a fault: the last safe command held, then the sit-down
+  Holding,   // after a fault: the last safe command held, then the sit-down
+  FallSafe,  // a fall: legs soft, head and arms in, held, then Releasing
   Done
 };
 std::string_view stateName(State s);
@@ -45,6 +56,28 @@ std::string_view stateName(State s);
 /// What went wrong at the loop's boundary (the first one is kept).
 enum class Fault : std::uint8_t { None, TickThrew, EncodeFailed };
 std::string_view faultName(Fault f);
+
+/// Why the module itself stopped what it was doing (the first one is kept).
+enum class SafetyStop : std::uint8_t {
+  None,
+  LostFrames,      // safety.lost_frames_limp faulty or implausible frames in a row
+  MotionTooLong,   // a path longer than deadline.max_path_s: refused
+  MotionDeadline,  // a motion ran past its planned duration plus deadline.margin_s
+  JointHot,        // robot_limits: a critical joint temperature or status
+  BatteryEmpty,    // robot_limits: a critical battery charge
+  Fall
+};
+std::string_view safetyStopName(SafetyStop s);
+
+/// What the module counted, for the report after the run (plain data, written in the tick).
+struct MotionStats {
+  std::array<std::uint64_t, kImplausibleFieldCount> implausibleByField{};
+  std::uint64_t implausibleFrames = 0;
+  PlausibilityFault lastImplausible;
+  std::uint64_t falls = 0;
+  std::uint64_t deadlineFaults = 0;  // overruns and refused paths
+  SafetyStop stop = SafetyStop::None;
+};
 
 /// What the outside world asks of this tick (chest presses are read from the frame itself).
 struct Requests {
@@ -90,12 +123,28 @@ class MotionModule {
   const SafetyFilter& safety() const { return safety_; }
   const StanceBalance& balance() const { return balance_; }
   const SagCompensation& sag() const { return sag_; }
+  const MotionStats& stats() const { return stats_; }
+  const RobotLimits& robotLimits() const { return limits_; }
+  const FallDetector& fallDetector() const { return fall_; }
   std::uint64_t ticks() const { return ticks_; }
 
  private:
   void resync(const lola::SensorFrame& sensors);
+  void handleRequests(const lola::SensorFrame& sensors, const Requests& requests);
+  /// The robot's limits and a fall, judged on a plausible frame.
+  void guardRobot(const lola::SensorFrame& sensors);
+  /// The last command again (a faulty or implausible frame); after too many, sit down.
+  const lola::ActuatorFrame& repeatLastCommand(const Requests& requests);
   void startStandUp(const lola::SensorFrame& sensors);
   void startSitDown();
+  void startFallSafe();
+  /// Hold the pose, let the stiffness go: Releasing, then Done.
+  void releaseHere();
+  void stopBySafety(SafetyStop why);
+  /// The running motion must end within `plannedS` plus the margin.
+  void armDeadline(double plannedS);
+  bool pathTooLong(double durationS);
+  void checkDeadline();
   void holdMeasured(const lola::SensorFrame& sensors);
   void advance();
   void finalise();
@@ -109,6 +158,13 @@ class MotionModule {
   SagCompensation sag_;
   JointMotion motion_;
   JointPath sitPath_;  // the sit-down, through config.sit.waypointsRad
+  PlausibilityCheck plausibility_;
+  RobotLimits limits_;
+  FallDetector fall_;
+  MotionStats stats_;
+  std::uint64_t stateTicks_ = 0;     // since the running motion started
+  std::uint64_t deadlineTicks_ = 0;  // its deadline
+  std::uint64_t fallHoldTicks_ = 0;
   State state_ = State::Limp;
   lola::ActuatorFrame command_;
   JointAngles position_;      // the motion's pose this tick, before the safety filter
