@@ -103,9 +103,8 @@ void MotionModule::startStandUp(const lola::SensorFrame& sensors) {
   }
   position_ = from;
   stiffness_ = stiffFrom;
-  if (limits_.critical()) {  // too hot or too empty to stand: stay (or go) limp
-    stopBySafety(limits_.battery() == LimitLevel::Critical ? SafetyStop::BatteryEmpty
-                                                           : SafetyStop::JointHot);
+  if (limits_.criticalNow()) {  // too hot or too empty to stand: stay (or go) limp
+    stopBySafety(limits_.batteryCriticalNow() ? SafetyStop::BatteryEmpty : SafetyStop::JointHot);
     if (state_ != State::Limp) releaseHere();
     return;
   }

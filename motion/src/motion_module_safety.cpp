@@ -97,7 +97,7 @@ void MotionModule::guardRobot(const lola::SensorFrame& sensors) {
   const bool sitting = state_ == State::SittingDown || state_ == State::Holding;
   if (limits_.critical() && !sitting) {
     stopBySafety(limits_.battery() == LimitLevel::Critical ? SafetyStop::BatteryEmpty
-                                                            : SafetyStop::JointHot);
+                                                           : SafetyStop::JointHot);
     playing_ = nullptr;
     startSitDown();
   }

@@ -121,5 +121,72 @@ TEST(NoAllocation, DecodeTickEncodeThroughAFaultWhilePlaying) {
   EXPECT_EQ(run.allocations, 0U);
 }
 
+/// One cycle through the real path: the robot's frame encoded and decoded, the tick, the
+/// command encoded and decoded, the body following it. False if a step failed.
+struct RoundTrip {
+  lola::FrameDecoder decoder;
+  lola::FrameReader reader;
+  lola::FrameBuffer sensorBytes;
+  lola::FrameBuffer actuatorBytes;
+  lola::SensorFrame decoded;
+  lola::ActuatorFrame echoed;
+
+  bool run(motion::MotionModule& module, lola::SensorFrame& body, const motion::Requests& req) {
+    if (!lola::encodeSensor(body, sensorBytes)) return false;
+    const auto bytes = sensorBytes.bytes();
+    auto w = reader.writable();
+    std::copy(bytes.begin(), bytes.end(), w.begin());
+    reader.commit(bytes.size());
+    if (reader.takeNewest(decoder, decoded) != lola::TakeResult::Frame) return false;
+    const lola::ActuatorFrame& cmd = module.tick(decoded, req);
+    if (!lola::encodeActuator(cmd, actuatorBytes)) return false;
+    if (!decoder.decodeActuator(actuatorBytes.bytes(), echoed).ok()) return false;
+    for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+      if (echoed.stiffness[i] > 0.0F) body.position[i] = echoed.position[i];
+    }
+    return true;
+  }
+};
+
+/// Issue 19: implausible frames, a hot joint, an empty battery's warning and a fall, from the
+/// stand to the fall's release, through decode → tick → encode, allocating nothing.
+TEST(NoAllocation, ImplausibleFramesRobotLimitsAndAFallAllocateNothing) {
+  const auto& cfg = test::realConfig();
+  motion::MotionModule module(test::realRobot(), cfg);
+  auto trip = std::make_unique<RoundTrip>();
+  lola::SensorFrame body = test::sittingFrame();
+  const motion::Requests requests{.stand = true, .stop = false};
+  std::optional<test::CountAllocations> counting;
+  counting.emplace();
+  int frames = 0;
+  bool ok = true;
+  for (; frames < 3000 && ok && !module.finished(); ++frames) {
+    lola::SensorFrame sent = body;
+    if (frames == 5 || frames == 400) sent.position[lola::Joint::LHipPitch] = 1e6F;
+    if (frames == 410) sent.gyroscope = {0.0F, 400.0F, 0.0F};
+    if (frames >= 450) sent.temperature[lola::Joint::RKneePitch] = 70.0F;
+    if (frames >= 450) sent.battery.charge = 0.2F;
+    if (frames >= 600) {  // tipping forward at 2 rad/s
+      const double pitch = std::min(1.5, 2.0 * motion::kCycleS * (frames - 600));
+      sent.angles = {0.0F, static_cast<float>(pitch)};
+      sent.accelerometer = {static_cast<float>(9.81 * std::sin(pitch)), 0.0F,
+                            static_cast<float>(-9.81 * std::cos(pitch))};
+    }
+    const float hip = body.position[lola::Joint::LHipPitch];
+    ok = trip->run(module, sent, requests);
+    body.position = sent.position;
+    if (sent.position[lola::Joint::LHipPitch] == 1e6F) body.position[lola::Joint::LHipPitch] = hip;
+  }
+  const std::uint64_t allocations = counting->count();
+  counting.reset();
+  ASSERT_TRUE(ok) << "frame " << frames;
+  EXPECT_TRUE(module.finished()) << motion::stateName(module.state());
+  EXPECT_EQ(allocations, 0U);
+  EXPECT_EQ(module.stats().implausibleFrames, 3U);
+  EXPECT_EQ(module.stats().falls, 1U);
+  EXPECT_EQ(module.robotLimits().counters().temperatureWarnings, 1U);
+  EXPECT_EQ(module.robotLimits().counters().batteryWarnings, 1U);
+}
+
 }  // namespace
 }  // namespace naokick

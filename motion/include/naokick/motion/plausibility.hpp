@@ -16,15 +16,15 @@ namespace naokick::motion {
 
 enum class ImplausibleField : std::uint8_t {
   None,
-  Position,     // outside the joint's limits plus the margin (or not finite)
-  Speed,        // moved faster than the joint can since the last plausible frame
+  Position,  // outside the joint's limits plus the margin (or not finite)
+  Speed,     // moved faster than the joint can since the last plausible frame
   Accelerometer,
   Gyroscope,
   Angles,
-  Fsr,          // a negative sum, or more than the robot's mass × the margin
+  Fsr,  // a negative sum, or more than the robot's mass × the margin
   Temperature,
-  Status,       // a joint status beyond 0–3
-  Battery,      // a charge outside 0–1
+  Status,   // a joint status beyond 0–3
+  Battery,  // a charge outside 0–1
   Count
 };
 inline constexpr std::size_t kImplausibleFieldCount =

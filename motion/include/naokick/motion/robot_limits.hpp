@@ -36,6 +36,17 @@ class RobotLimits {
     return temperature_.confirmed == LimitLevel::Critical ||
            battery_.confirmed == LimitLevel::Critical;
   }
+  /// The last frame alone was critical, or a critical level holds: nothing starts on it.
+  bool criticalNow() const {
+    return critical() || temperatureCriticalNow() || batteryCriticalNow();
+  }
+  bool batteryCriticalNow() const {
+    return battery_.candidate == LimitLevel::Critical || battery_.confirmed == LimitLevel::Critical;
+  }
+  bool temperatureCriticalNow() const {
+    return temperature_.candidate == LimitLevel::Critical ||
+           temperature_.confirmed == LimitLevel::Critical;
+  }
   const RobotLimitCounters& counters() const { return counters_; }
 
  private:
