@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace naokick::app {
 namespace {
@@ -17,6 +18,41 @@ nlohmann::json configJson(const config::ConfigDir& dir) {
   nlohmann::json overrides = nlohmann::json::array();
   for (const auto& o : dir.overrides()) overrides.push_back(o.string());
   return {{"dir", dir.defaults().string()}, {"overrides", overrides}};
+}
+
+/// What the module judged and stopped by itself (docs/safety.md): implausible frames by field,
+/// the robot's limits, falls, motion deadlines, the first safety stop.
+nlohmann::json motionSafetyJson(const motion::MotionModule& m) {
+  const motion::MotionStats& st = m.stats();
+  nlohmann::json byField = nlohmann::json::object();
+  for (std::size_t f = 1; f < motion::kImplausibleFieldCount; ++f) {
+    const auto field = static_cast<motion::ImplausibleField>(f);
+    byField[std::string(motion::implausibleFieldName(field))] = st.implausibleByField[f];
+  }
+  const motion::PlausibilityFault& last = st.lastImplausible;
+  nlohmann::json lastJson = {{"field", motion::implausibleFieldName(last.field)},
+                             {"value", last.value}};
+  lastJson["joint"] = last.joint >= 0
+                          ? nlohmann::json(lola::kJointNames[static_cast<std::size_t>(last.joint)])
+                          : nlohmann::json(nullptr);
+  const motion::RobotLimitCounters& rl = m.robotLimits().counters();
+  nlohmann::json limits = {{"temperature_warnings", rl.temperatureWarnings},
+                           {"temperature_critical", rl.temperatureCritical},
+                           {"battery_warnings", rl.batteryWarnings},
+                           {"battery_critical", rl.batteryCritical},
+                           {"hottest_c", rl.hottestC},
+                           {"lowest_charge", rl.lowestCharge}};
+  limits["hottest_joint"] =
+      rl.hottestJoint >= 0
+          ? nlohmann::json(lola::kJointNames[static_cast<std::size_t>(rl.hottestJoint)])
+          : nlohmann::json(nullptr);
+  return {{"implausible_frames", st.implausibleFrames},
+          {"implausible_by_field", byField},
+          {"last_implausible", lastJson},
+          {"robot_limits", limits},
+          {"falls", st.falls},
+          {"deadline_faults", st.deadlineFaults},
+          {"safety_stop", motion::safetyStopName(st.stop)}};
 }
 
 /// Plans the kick asked for on the command line before anything moves: a refused plan is
@@ -115,6 +151,7 @@ nlohmann::json Session::report(const lola::ClientStats& cs) const {
       {"tick_exceptions", report_.tickExceptions},
       {"exit", exitReasonName(report_.reason)},
       {"kicks_played", module_->playsCompleted()},
+      {"motion_safety", motionSafetyJson(*module_)},
   };
   if (cl_.kickRequested()) j["kick"] = kick_.summary;
   if (vision_) j["auto"] = vision_->summary();
