@@ -20,6 +20,7 @@ add_executable(motion_unit_tests
   unit/test_sag_compensation.cpp
   unit/test_sit_down.cpp
   unit/test_motion_plausibility.cpp
+  unit/test_safety_config.cpp
 )
 target_link_libraries(motion_unit_tests PRIVATE naokick::motion GTest::gtest_main)
 target_compile_definitions(motion_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")

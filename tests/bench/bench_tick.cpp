@@ -29,6 +29,9 @@ lola::SensorFrame sitting() {
   f.robotConfig[1].assign("6.0.0");
   f.robotConfig[2].assign("P0000074A03S84F00006");
   f.robotConfig[3].assign("6.0.0");
+  f.accelerometer = {0.0F, 0.0F, -9.81F};
+  f.temperature.fill(35.0F);
+  f.battery.charge = 0.99F;  // an empty battery would refuse the stand-up (docs/safety.md)
   return f;
 }
 

@@ -93,7 +93,9 @@ class MotionModule {
   /// Keeps references to both: they must outlive the module (const data, loaded once).
   MotionModule(const model::Robot& robot, const MotionConfig& config);
 
-  /// Real-time. A valid sensor frame arrived: advance one cycle and return the command.
+  /// Real-time. A decoded sensor frame arrived: judged for plausibility first (an implausible
+  /// one is counted in stats() and answered like tickWithoutSensors), then the robot's limits
+  /// and a fall, then one cycle; returns the command.
   const lola::ActuatorFrame& tick(const lola::SensorFrame& sensors, const Requests& requests);
   /// Real-time. A frame arrived that failed to decode: repeat the last safe command; after
   /// safety.lost_frames_limp of them in a row, sit down from where the command is.
