@@ -250,6 +250,17 @@ add_test(NAME sim.after_client_option COMMAND integration_sim_kick
 set_tests_properties(sim.table2_kick sim.straight_kick sim.left_kick sim.stand_sit
                      sim.after_client_option PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
+# A push topples the physics body: naokick falls safe and finishes (docs/safety.md).
+add_executable(integration_sim_fall integration/test_sim_fall.cpp)
+target_link_libraries(integration_sim_fall PRIVATE naokick::lola GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(integration_sim_fall PRIVATE
+  NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
+  NAOKICK_BINARY="$<TARGET_FILE:naokick>"
+  NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
+add_dependencies(integration_sim_fall naokick fakelola)
+add_test(NAME sim.fall COMMAND integration_sim_fall)
+set_tests_properties(sim.fall PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
+
 # naokick-tool experiment (docs/experiments.md): its pure parts (placement draws, the floor
 # through the foot's curvature, judging a trial, aggregating trials), the --dms estimate of a
 # rendered frame, and one kick end to end.

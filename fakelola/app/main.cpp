@@ -4,9 +4,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "naokick/config/number_list.hpp"
@@ -47,6 +49,12 @@ std::unique_ptr<fl::SensorSource> makeBody(fl::FakelolaOptions& o,
     if (!o.modelPath.empty() && !s->body().saveXml(o.modelPath))
       throw std::runtime_error("cannot write the model to '" + o.modelPath + "'");
     if (!o.tracePath.empty()) s->keepTrace(20000);  // 4 min of frames, reserved up front
+    if (!o.push.empty()) {
+      const auto v = naokick::config::parseNumberList(o.push, 3, "--push (frame,fx,fy in N)");
+      if (v[0] < 0 || v[0] != std::floor(v[0]))
+        throw std::invalid_argument("--push: the frame must be a whole number ≥ 0, not " + o.push);
+      s->schedulePush(static_cast<std::uint64_t>(v[0]), Eigen::Vector3d(v[1], v[2], 0.0));
+    }
     sim = s.get();
     source = std::move(s);
     o.server.mode = "sim";

@@ -26,6 +26,7 @@ struct FakelolaOptions {
   double afterClientS = 0.0;
   std::string reportPath;
   std::string robotIds;  // "BODY,HEAD": the ids the frames report instead of the fixture's
+  std::string push;      // --sim: "FRAME,FX,FY": push the torso (N) for 0.1 s from FRAME
 };
 
 /// Reads argv. Returns the code to exit with (0 after --help, non-zero for a bad command line,

@@ -146,6 +146,11 @@ void SimBody::stepFrame() {
   }
 }
 
+void SimBody::pushTorso(const Eigen::Vector3d& forceN) {
+  mjtNum* f = data_->xfrc_applied + 6 * torsoBody_;  // force, then torque
+  for (int k = 0; k < 3; ++k) f[k] = forceN[k];
+}
+
 std::optional<Eigen::Vector3d> SimBody::footBallNormal() const {
   std::optional<Eigen::Vector3d> normal;
   double deepest = 0.0;

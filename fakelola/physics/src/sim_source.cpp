@@ -121,6 +121,8 @@ std::span<const char> SimSource::nextFrame(std::uint64_t frame) {
   }
   if (released_) {
     body_.setServoCommand(cmd.position, cmd.stiffness);
+    const bool pushing = frame >= pushFrame_ && frame < pushFrame_ + kPushFrames;
+    body_.pushTorso(pushing ? pushForceN_ : Eigen::Vector3d::Zero());
     body_.stepFrame();
     const double tilt = body_.torsoTiltRad();
     double& maxTilt = withoutClient_ ? maxTiltWithoutClientRad_ : maxTiltRad_;

@@ -54,6 +54,9 @@ class SimBody {
                        const lola::JointArray<float>& stiffness);
   /// Advances one 12 ms LoLA frame.
   void stepFrame();
+  /// An outside force on the torso (world frame, N, at its CoM) for the frames that follow,
+  /// until changed: a push, to test what the module does in a fall. Zero: none.
+  void pushTorso(const Eigen::Vector3d& forceN);
 
   double timeS() const;
   /// Joint angles (hands: the commanded value; the model has no hands).

@@ -61,6 +61,12 @@ class SimSource final : public fakelola::SensorSource {
   /// keeps a departed client's last positions and stiffnesses (it does not make the robot
   /// safe itself), so what the body does then is what the module left it in.
   void runWithoutClient(double seconds);
+  /// Pushes the torso with `forceN` (world frame) for kPushFrames from frame `frame` on.
+  void schedulePush(std::uint64_t frame, const Eigen::Vector3d& forceN) {
+    pushFrame_ = frame;
+    pushForceN_ = forceN;
+  }
+  static constexpr std::uint64_t kPushFrames = 8;  // ≈ 0.1 s
   /// Keeps one row a frame (time, torso, both ankles, ball, CoM, tilt) in a buffer reserved
   /// here for `maxFrames`, for writeTrace(). Call before the run.
   void keepTrace(std::size_t maxFrames);
@@ -85,6 +91,8 @@ class SimSource final : public fakelola::SensorSource {
   double maxTiltRad_ = 0.0;
   std::uint64_t nextFrame_ = 0;  // the frame after the last one made
   bool withoutClient_ = false;   // runWithoutClient() has begun
+  std::uint64_t pushFrame_ = 0;
+  Eigen::Vector3d pushForceN_ = Eigen::Vector3d::Zero();
   double withoutClientS_ = 0.0;
   bool fellWithoutClient_ = false;
   double fellWithoutClientAtS_ = -1.0;
