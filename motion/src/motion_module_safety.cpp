@@ -76,6 +76,10 @@ void MotionModule::startFallSafe() {
   const double rampS = 1.0 / config_.safety.stiffnessRatePerS;
   motion_.start(position_, pose, 0.0, stiffness_, stiffness, rampS, robot_.limits,
                 config_.safety.speedFraction);
+  if (pathTooLong(motion_.durationS())) {
+    releaseHere();
+    return;
+  }
   fallHoldTicks_ = 0;
   state_ = State::FallSafe;
   armDeadline(std::max(motion_.durationS(), rampS) + config_.fall.holdS);
