@@ -19,6 +19,8 @@ add_executable(motion_unit_tests
   unit/test_stance_balance.cpp
   unit/test_sag_compensation.cpp
   unit/test_sit_down.cpp
+  unit/test_motion_plausibility.cpp
+  unit/test_safety_config.cpp
 )
 target_link_libraries(motion_unit_tests PRIVATE naokick::motion GTest::gtest_main)
 target_compile_definitions(motion_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
@@ -278,6 +280,17 @@ add_test(NAME sim.after_client_option COMMAND integration_sim_kick
          --gtest_filter=SimSitDown.AfterTheClient*)
 set_tests_properties(sim.table2_kick sim.straight_kick sim.left_kick sim.stand_sit sim.kicks
                      sim.after_client_option PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
+
+# A push topples the physics body: naokick falls safe and finishes (docs/safety.md).
+add_executable(integration_sim_fall integration/test_sim_fall.cpp)
+target_link_libraries(integration_sim_fall PRIVATE naokick::lola GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(integration_sim_fall PRIVATE
+  NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
+  NAOKICK_BINARY="$<TARGET_FILE:naokick>"
+  NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
+add_dependencies(integration_sim_fall naokick fakelola)
+add_test(NAME sim.fall COMMAND integration_sim_fall)
+set_tests_properties(sim.fall PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
 # naokick-tool experiment (docs/experiments.md): its pure parts (placement draws, the floor
 # through the foot's curvature, judging a trial, aggregating trials), the --dms estimate of a

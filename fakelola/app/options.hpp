@@ -28,6 +28,7 @@ struct FakelolaOptions {
   std::string robotIds;    // "BODY,HEAD": the ids the frames report instead of the fixture's
   std::string faultsPath;  // --faults: one fault spec a line
   std::vector<std::string> faultSpecs;  // --fault: one each
+  std::string push;  // --sim: "FRAME,FX,FY": push the torso (N) for 0.1 s from FRAME
 };
 
 /// Reads argv. Returns the code to exit with (0 after --help, non-zero for a bad command line,
