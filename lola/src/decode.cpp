@@ -65,9 +65,13 @@ class StrictVisitor {
     static_cast<std::uint8_t*>(target())[element_] = static_cast<std::uint8_t>(v);
     return true;
   }
-  bool visit_negative_integer(std::int64_t) {
+  // msgpack-c hands every signed encoding (int8 … int64) here, whatever its sign: a Status
+  // of 0–3 sent as a signed int is fine, a real negative is out of range.
+  bool visit_negative_integer(std::int64_t v) {
     if (!elementOf(ValueKind::Status)) return true;
-    return failHere(DecodeFault::OutOfRange);
+    if (v < 0 || v > 3) return failHere(DecodeFault::OutOfRange);
+    static_cast<std::uint8_t*>(target())[element_] = static_cast<std::uint8_t>(v);
+    return true;
   }
   bool visit_float32(float v) {
     if (!elementOf(ValueKind::Float32)) return true;

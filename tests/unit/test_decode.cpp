@@ -236,6 +236,65 @@ TEST_F(MalformedSensor, DuplicateKeyAndScalarValueAndStatusRange) {
   EXPECT_EQ(s.element, 7U);
 }
 
+/// The good frame with its 25 Status values replaced by `encodings` (one msgpack int each).
+std::vector<char> withStatusEncodings(const SensorFrame& good,
+                                      const std::vector<std::vector<unsigned char>>& encodings) {
+  FrameBuffer full;
+  EXPECT_TRUE(encodeSensor(good, full));
+  std::vector<char> bytes(full.bytes().begin(), full.bytes().end());
+  const std::string_view key = "\xa6Status";
+  auto at = std::search(bytes.begin(), bytes.end(), key.begin(), key.end()) + 7;
+  EXPECT_EQ(static_cast<unsigned char>(*at), 0xdcU);  // array16 of 25, then 25 fixints
+  at += 3;
+  const auto pos = at - bytes.begin();
+  bytes.erase(at, at + 25);
+  std::vector<char> status;
+  for (const auto& e : encodings) status.insert(status.end(), e.begin(), e.end());
+  bytes.insert(bytes.begin() + pos, status.begin(), status.end());
+  return bytes;
+}
+
+TEST_F(MalformedSensor, StatusSentAsSignedIntegersOfZeroToThreeIsAccepted) {
+  std::vector<std::vector<unsigned char>> enc;
+  for (int i = 0; i < 25; ++i) {
+    const auto v = static_cast<unsigned char>(i % 4);
+    switch (i % 4) {
+      case 0:
+        enc.push_back({0xd0, v});
+        break;  // int8
+      case 1:
+        enc.push_back({0xd1, 0, v});
+        break;  // int16
+      case 2:
+        enc.push_back({0xd2, 0, 0, 0, v});
+        break;  // int32
+      default:
+        enc.push_back({0xd3, 0, 0, 0, 0, 0, 0, 0, v});
+        break;  // int64
+    }
+  }
+  const auto bytes = withStatusEncodings(good, enc);
+  SensorFrame f;
+  const DecodeResult r = decoder.decodeSensor(bytes, f);
+  ASSERT_TRUE(r.ok()) << r.describe();
+  for (std::size_t i = 0; i < kJointCount; ++i) EXPECT_EQ(f.status[i], i % 4) << "joint " << i;
+}
+
+TEST_F(MalformedSensor, SignedStatusThatIsNegativeOrAboveThreeIsOutOfRange) {
+  std::vector<std::vector<unsigned char>> enc(25, std::vector<unsigned char>{0x00});
+  enc[4] = {0xd0, 0xff};  // int8 -1
+  const DecodeResult neg = decode(withStatusEncodings(good, enc));
+  EXPECT_EQ(neg.fault, DecodeFault::OutOfRange);
+  EXPECT_EQ(neg.key.view(), "Status");
+  EXPECT_EQ(neg.element, 4U);
+  EXPECT_EQ(neg.describe(), "out_of_range at key 'Status' element 4");
+  enc[4] = {0x00};
+  enc[9] = {0xd1, 0x00, 0x04};  // int16 4
+  const DecodeResult big = decode(withStatusEncodings(good, enc));
+  EXPECT_EQ(big.fault, DecodeFault::OutOfRange);
+  EXPECT_EQ(big.element, 9U);
+}
+
 TEST_F(MalformedSensor, UnknownKeysInSensorFramesAreSkippedAndCounted) {
   FrameBuffer full;
   ASSERT_TRUE(encodeSensor(good, full));
