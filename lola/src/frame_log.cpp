@@ -43,7 +43,7 @@ FrameLogWriter::~FrameLogWriter() {
   std::fclose(file_);
 }
 
-void FrameLogWriter::push(Direction direction, std::span<const char> bytes) {
+void FrameLogWriter::push(Direction direction, std::span<const char> bytes, FrameKind kind) {
   if (bytes.size() > kMaxFrameBytes) {
     dropped_.fetch_add(1, std::memory_order_relaxed);
     return;
@@ -53,9 +53,25 @@ void FrameLogWriter::push(Direction direction, std::span<const char> bytes) {
                                                std::chrono::steady_clock::now() - start_)
                                                .count());
   slot.direction = direction;
+  slot.kind = direction == Direction::Actuator ? FrameKind::Answered : kind;
   slot.size = static_cast<std::uint16_t>(bytes.size());
   std::copy(bytes.begin(), bytes.end(), slot.bytes.begin());
-  if (!ring_->push(slot)) dropped_.fetch_add(1, std::memory_order_relaxed);
+  if (!ring_->push(slot)) {
+    dropped_.fetch_add(1, std::memory_order_relaxed);
+  } else if (direction == Direction::Actuator) {
+    actuatorPushed_.fetch_add(1, std::memory_order_relaxed);
+  } else {
+    sensorPushed_[static_cast<std::size_t>(slot.kind)].fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
+RecorderCounts FrameLogWriter::counts() const {
+  RecorderCounts c;
+  for (std::size_t k = 0; k < kFrameKindCount; ++k)
+    c.sensor[k] = sensorPushed_[k].load(std::memory_order_relaxed);
+  c.actuator = actuatorPushed_.load(std::memory_order_relaxed);
+  c.dropped = dropped();
+  return c;
 }
 
 void FrameLogWriter::drain() {
@@ -67,11 +83,13 @@ void FrameLogWriter::drain() {
     bool any = false;
     while (ring_->pop(slot)) {
       any = true;
-      p.pack_array(3);
+      const bool plain = slot.kind == FrameKind::Answered;  // the version-1 shape
+      p.pack_array(plain ? 3 : 4);
       p.pack_uint64(slot.timeNs);
       p.pack_uint8(static_cast<std::uint8_t>(slot.direction));
       p.pack_bin(slot.size);
       p.pack_bin_body(slot.bytes.data(), slot.size);
+      if (!plain) p.pack_uint8(static_cast<std::uint8_t>(slot.kind));
       written_.fetch_add(1, std::memory_order_relaxed);
     }
     if (any) std::fflush(file_);
@@ -80,20 +98,60 @@ void FrameLogWriter::drain() {
   }
 }
 
+namespace {
+
+// Every declared length is bounded before msgpack-c allocates for it: a header is an array of
+// 3 with a short string, a record an array of 3 or 4 with one bin of at most kMaxFrameBytes.
+const msgpack::unpack_limit kHeaderLimit(3, 0, 64, 0, 0, 2);
+const msgpack::unpack_limit kRecordLimit(4, 0, 0, kMaxFrameBytes, 0, 2);
+
+msgpack::object_handle unpackBounded(const std::vector<char>& data, std::size_t& offset,
+                                     const msgpack::unpack_limit& limit) {
+  return msgpack::unpack(data.data(), data.size(), offset, nullptr, nullptr, limit);
+}
+
+LogRecord recordFrom(const msgpack::object& o) {
+  const auto& a = o.via.array;
+  if (o.type != msgpack::type::ARRAY || (a.size != 3 && a.size != 4) ||
+      a.ptr[2].type != msgpack::type::BIN) {
+    throw std::runtime_error(
+        "record is not [time, direction, bin] or [time, direction, bin, kind]");
+  }
+  LogRecord r;
+  r.timeNs = a.ptr[0].as<std::uint64_t>();
+  const auto dir = a.ptr[1].as<std::uint32_t>();
+  if (dir > 1) throw std::runtime_error(fmt::format("direction {}", dir));
+  r.direction = static_cast<Direction>(dir);
+  const auto& bin = a.ptr[2].via.bin;
+  r.bytes.assign(bin.ptr, bin.ptr + bin.size);
+  if (a.size == 4) {
+    const auto kind = a.ptr[3].as<std::uint32_t>();
+    if (kind >= kFrameKindCount) throw std::runtime_error(fmt::format("kind {}", kind));
+    r.kind = static_cast<FrameKind>(kind);
+  }
+  return r;
+}
+
+}  // namespace
+
 FrameLogReader::FrameLogReader(const std::string& path) : path_(path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(fmt::format("cannot read frame log '{}'", path));
   data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  msgpack::object_handle h;
   try {
-    h = msgpack::unpack(data_.data(), data_.size(), offset_);
+    msgpack::object_handle h = unpackBounded(data_, offset_, kHeaderLimit);
     const auto header = h.get().as<std::tuple<std::string, std::uint32_t, std::uint64_t>>();
     if (std::get<0>(header) != kFrameLogMagic) throw std::runtime_error("bad magic");
-    if (std::get<1>(header) != kFrameLogVersion) {
+    version_ = std::get<1>(header);
+    if (version_ < 1 || version_ > kFrameLogVersion) {
       throw std::runtime_error(
-          fmt::format("version {} (this build reads {})", std::get<1>(header), kFrameLogVersion));
+          fmt::format("version {} (this build reads 1 to {})", version_, kFrameLogVersion));
     }
     startUnixNs_ = std::get<2>(header);
+  } catch (const msgpack::size_overflow& e) {
+    throw std::runtime_error(fmt::format(
+        "'{}' is not a naokick frame log: the header declares a length beyond its limit ({})", path,
+        e.what()));
   } catch (const std::exception& e) {
     throw std::runtime_error(fmt::format("'{}' is not a naokick frame log: {}", path, e.what()));
   }
@@ -103,25 +161,30 @@ std::optional<LogRecord> FrameLogReader::next() {
   if (offset_ >= data_.size()) return std::nullopt;
   const std::size_t at = offset_;
   try {
-    msgpack::object_handle h = msgpack::unpack(data_.data(), data_.size(), offset_);
-    const msgpack::object& o = h.get();
-    if (o.type != msgpack::type::ARRAY || o.via.array.size != 3 ||
-        o.via.array.ptr[2].type != msgpack::type::BIN) {
-      throw std::runtime_error("record is not [time, direction, bin]");
-    }
-    LogRecord r;
-    r.timeNs = o.via.array.ptr[0].as<std::uint64_t>();
-    const auto dir = o.via.array.ptr[1].as<std::uint32_t>();
-    if (dir > 1) throw std::runtime_error(fmt::format("direction {}", dir));
-    r.direction = static_cast<Direction>(dir);
-    const auto& bin = o.via.array.ptr[2].via.bin;
-    r.bytes.assign(bin.ptr, bin.ptr + bin.size);
-    return r;
+    msgpack::object_handle h = unpackBounded(data_, offset_, kRecordLimit);
+    return recordFrom(h.get());
   } catch (const msgpack::insufficient_bytes&) {
-    // A log cut short (the recorder was killed mid-write): the complete records stand.
+    // Cut short mid-write: the complete records stand, the rest is counted. More bytes left
+    // than any record can take means a bad length in the middle, not a cut-short end.
+    const std::size_t left = data_.size() - at;
+    if (left > kMaxRecordBytes) {
+      throw std::runtime_error(fmt::format(
+          "frame log '{}' is damaged at byte {}: a record claims more bytes than the {} left "
+          "after it",
+          path_, at, left));
+    }
     offset_ = data_.size();
+    unreadBytes_ = left;
+    unreadOffset_ = at;
     return std::nullopt;
+  } catch (const msgpack::size_overflow& e) {
+    offset_ = data_.size();
+    throw std::runtime_error(fmt::format(
+        "frame log '{}' is damaged at byte {}: a declared length beyond its limit ({}; frames "
+        "are at most {} bytes)",
+        path_, at, e.what(), kMaxFrameBytes));
   } catch (const std::exception& e) {
+    offset_ = data_.size();
     throw std::runtime_error(
         fmt::format("frame log '{}' is damaged at byte {}: {}", path_, at, e.what()));
   }
