@@ -6,7 +6,9 @@ set(NAOKICK_FIXTURES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 add_executable(naokick_unit_tests
   unit/test_decode.cpp
   unit/test_encode.cpp
+  unit/test_frame_reader.cpp
   unit/test_frame_log.cpp
+  unit/test_client.cpp
 )
 target_link_libraries(naokick_unit_tests PRIVATE naokick::lola GTest::gtest_main nlohmann_json::nlohmann_json msgpackc-cxx)
 target_compile_definitions(naokick_unit_tests PRIVATE NAOKICK_FIXTURES_DIR="${NAOKICK_FIXTURES_DIR}")
@@ -27,7 +29,7 @@ gtest_discover_tests(motion_unit_tests)
 
 # Its own executable: it replaces the global operator new to count allocations.
 add_executable(no_allocation_tests unit/test_no_allocation.cpp unit/allocation_counter.cpp)
-target_link_libraries(no_allocation_tests PRIVATE naokick::motion GTest::gtest_main)
+target_link_libraries(no_allocation_tests PRIVATE naokick::motion naokick::lola GTest::gtest_main)
 target_compile_definitions(no_allocation_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 if(NOT NAOKICK_SANITIZE)  # ASan brings its own operator new
   gtest_discover_tests(no_allocation_tests)
@@ -64,6 +66,23 @@ foreach(name stand_sit reconnect kick auto)
       ENVIRONMENT "NAOKICK_TEST_NAOKICK_WRAPPER=${wrapper}" TIMEOUT 400)
   endif()
 endforeach()
+
+# SIGINT/SIGTERM end naokick in bounded time against a LoLA that is silent, stops reading,
+# sends half a frame or floods (a misbehaving peer of the test's own, tests/unit/lola_peer.hpp).
+add_executable(integration_stop_bound integration/test_stop_bound.cpp)
+target_link_libraries(integration_stop_bound PRIVATE naokick::lola GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(integration_stop_bound PRIVATE
+  NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
+  NAOKICK_FIXTURES_DIR="${NAOKICK_FIXTURES_DIR}"
+  NAOKICK_BINARY="$<TARGET_FILE:naokick>")
+add_dependencies(integration_stop_bound naokick)
+add_test(NAME integration.stop_bound COMMAND integration_stop_bound)
+set_tests_properties(integration.stop_bound PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 LABELS integration)
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " wrapper)
+  set_tests_properties(integration.stop_bound PROPERTIES
+    ENVIRONMENT "NAOKICK_TEST_NAOKICK_WRAPPER=${wrapper}" TIMEOUT 400)
+endif()
 
 # The robot build runs on a CPU without AVX. qemu-x86_64 -cpu Nehalem traps what that CPU
 # lacks: a probe built with AVX must die by SIGILL under it (so the emulator really checks),

@@ -31,9 +31,25 @@ inline std::vector<char> markedFrame(float marker) {
 /// A framed but faulty sensor frame: a map whose only key is right but whose value is wrong.
 inline std::vector<char> faultyFrame() {
   // {"Angles": [1.0 as float64, 0]}: wrong_type at Angles
-  return {static_cast<char>(0x81), static_cast<char>(0xa6), 'A', 'n', 'g', 'l', 'e', 's',
-          static_cast<char>(0x92), static_cast<char>(0xcb), 0x3f, static_cast<char>(0xf0),
-          0, 0, 0, 0, 0, 0, 0x00};
+  return {static_cast<char>(0x81),
+          static_cast<char>(0xa6),
+          'A',
+          'n',
+          'g',
+          'l',
+          'e',
+          's',
+          static_cast<char>(0x92),
+          static_cast<char>(0xcb),
+          0x3f,
+          static_cast<char>(0xf0),
+          0,
+          0,
+          0,
+          0,
+          0,
+          0,
+          0x00};
 }
 
 inline void append(std::vector<char>& to, const std::vector<char>& bytes) {

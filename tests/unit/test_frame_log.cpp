@@ -106,7 +106,8 @@ TEST(FrameLog, ABadLengthMidFileNamesTheOffsetInsteadOfEndingQuietly) {
   bytes[binAt] = static_cast<char>(0xc6);
   std::vector<char> bin32 = {0, 0, 0x10, 0};  // 4096 bytes
   bytes.insert(bytes.begin() + static_cast<long>(binAt + 1), bin32.begin(), bin32.end());
-  bytes.erase(bytes.begin() + static_cast<long>(binAt + 5), bytes.begin() + static_cast<long>(binAt + 7));
+  bytes.erase(bytes.begin() + static_cast<long>(binAt + 5),
+              bytes.begin() + static_cast<long>(binAt + 7));
   writeFile(path, bytes);
   const std::string e2 = errorOf([&] { readFrameLog(path); });
   EXPECT_NE(e2.find("damaged at byte " + std::to_string(header)), std::string::npos) << e2;

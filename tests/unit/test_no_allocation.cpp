@@ -12,8 +12,10 @@
 #include "motion_fixture.hpp"
 #include "naokick/lola/decode.hpp"
 #include "naokick/lola/encode.hpp"
+#include "naokick/lola/frame_log.hpp"
 #include "naokick/lola/frame_reader.hpp"
 #include "naokick/motion/motion_module.hpp"
+#include "temp_dir.hpp"
 
 namespace naokick {
 namespace {
@@ -119,6 +121,41 @@ TEST(NoAllocation, DecodeTickEncodeThroughAFaultWhilePlaying) {
   EXPECT_LT(run.frames, 1200) << "done before the second chest press";
   EXPECT_GT(run.frames, 500 + 42 + 100) << "the hold and a sit-down of seconds";
   EXPECT_EQ(run.allocations, 0U);
+}
+
+/// The reader's other paths with a recorder: stale frames, a faulty frame and garbage in one
+/// read, each pushed to the recorder's ring; nothing allocated.
+TEST(NoAllocation, TheReaderRecordsStaleFaultyAndGarbageWithoutAllocating) {
+  test::TempDir dir("noalloc");
+  lola::FrameLogWriter log((dir / "r.log").string());
+  lola::FrameReader reader;
+  reader.setRecorder(&log);
+  lola::FrameDecoder decoder;
+  lola::FrameBuffer frame;
+  ASSERT_TRUE(lola::encodeSensor(test::sittingFrame(), frame));
+  const std::vector<char> faulty = {static_cast<char>(0x81), static_cast<char>(0xa1), 'x', 0x01};
+  const std::vector<char> garbage(300, static_cast<char>(0xc1));
+  lola::SensorFrame out;
+  int frames = 0;
+  std::optional<test::CountAllocations> counting;
+  counting.emplace();
+  for (int k = 0; k < 50; ++k) {
+    for (const auto& piece : {std::span<const char>(frame.bytes()), std::span<const char>(faulty),
+                              std::span<const char>(garbage), std::span<const char>(frame.bytes()),
+                              std::span<const char>(frame.bytes())}) {
+      const auto w = reader.writable();
+      std::copy(piece.begin(), piece.end(), w.begin());
+      reader.commit(piece.size());
+      reader.decode(decoder);
+    }
+    if (reader.takeNewest(decoder, out) == lola::TakeResult::Frame) ++frames;
+  }
+  const std::uint64_t allocations = counting->count();
+  counting.reset();
+  EXPECT_EQ(allocations, 0U);
+  EXPECT_EQ(frames, 50);
+  EXPECT_EQ(reader.stats().dropped, 100U);
+  EXPECT_EQ(reader.stats().resyncs, 50U);
 }
 
 }  // namespace

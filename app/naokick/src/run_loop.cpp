@@ -15,6 +15,8 @@ std::string_view exitReasonName(ExitReason r) {
       return "finished";
     case ExitReason::LostLoLAWhileStopping:
       return "lost-lola-while-stopping";
+    case ExitReason::StopTimedOut:
+      return "stop-timed-out";
     case ExitReason::EncodeFailed:
       return "encode-failed";
     case ExitReason::Fault:
@@ -33,12 +35,16 @@ struct Loop {
   const LoopOptions& options;
   LoopReport& report;
   lola::FrameBuffer out;
-  motion::Requests requests;  // what the next tick is asked (AutoKick sets `play` after a tick)
-  Clock::time_point lostSince{};
+  motion::Requests requests;   // what the next tick is asked (AutoKick sets `play` after a tick)
+  Clock::time_point stopAt{};  // when a stop was first asked
+  Clock::time_point lastDelivered{};  // when a reply to a valid frame last went out whole
+  std::uint64_t stallsAtStop = 0;     // client.stalledPeers() when the stop was asked
   std::uint64_t frame = 0;
 
-  /// Encodes and sends one answer, timing the tick from `t0`. False when nothing could be encoded.
-  bool answer(const lola::ActuatorFrame& cmd, Clock::time_point t0) {
+  /// Encodes and sends one answer, timing the tick from `t0`. False when nothing could be
+  /// encoded. `validFrame`: the sensor frame it answers was valid (recorded as Answered; stale and
+  /// faulty frames the client's reader records).
+  bool answer(const lola::ActuatorFrame& cmd, Clock::time_point t0, bool validFrame) {
     if (!lola::encodeActuator(cmd, out)) {
       module.onFault(motion::Fault::EncodeFailed);
       if (!lola::encodeActuator(module.releaseLastSafeCommand(), out)) {
@@ -56,10 +62,14 @@ struct Loop {
       if (report.overruns <= 10 || (report.overruns & (report.overruns - 1)) == 0)
         events.post({EventKind::Overrun, frame, module.state(), module.state(), tickUs});
     }
-    if (!client.send(out.bytes())) ++report.sendFailures;
+    const lola::SendResult sent = client.send(out.bytes());
+    if (sent == lola::SendResult::Failed) ++report.sendFailures;
+    if (sent != lola::SendResult::Sent) ++report.repliesNotSent;
+    if (sent == lola::SendResult::Sent && validFrame) lastDelivered = Clock::now();
     if (options.recorder != nullptr) {
-      options.recorder->push(lola::Direction::Sensor, client.lastFrameBytes());
-      options.recorder->push(lola::Direction::Actuator, out.bytes());
+      if (validFrame) options.recorder->push(lola::Direction::Sensor, client.lastFrameBytes());
+      if (sent != lola::SendResult::Skipped)
+        options.recorder->push(lola::Direction::Actuator, out.bytes());
     }
     ++report.framesAnswered;
     return true;
@@ -84,11 +94,10 @@ struct Loop {
 
   /// One valid frame: tick (behind the error boundary), answer, and let --auto see the result.
   bool onFrame(const lola::SensorFrame& sensors, Clock::time_point t0) {
-    lostSince = {};
     const lola::ActuatorFrame& cmd =
         guardedTick(module, report,
                     [&]() -> const lola::ActuatorFrame& { return module.tick(sensors, requests); });
-    if (!answer(cmd, t0)) return false;
+    if (!answer(cmd, t0, true)) return false;
     // An input from this tick for the next: the plan it hands over is played one tick later.
     if (options.autoKick != nullptr) options.autoKick->afterTick(sensors, module.state(), requests);
     return true;
@@ -103,14 +112,25 @@ struct Loop {
                               [&]() -> const lola::ActuatorFrame& {
                                 return module.tickWithoutSensors(requests);
                               }),
-                  t0);
+                  t0, false);
   }
 
-  /// Without LoLA nothing can be made safe; once asked to stop, give it a second to return.
-  bool lostTooLong(Clock::time_point t0) {
-    if (!requests.stop || client.connected()) return false;
-    if (lostSince == Clock::time_point{}) lostSince = t0;
-    if (t0 - lostSince <= std::chrono::seconds(1)) return false;
+  /// Once asked to stop, leave when LoLA takes no replies to valid frames (silent, garbage,
+  /// half a frame, gone) for stopWithoutLoLA or stops reading them (a stalled send) — nothing
+  /// can sit without it — and in any case after stopGrace. Checked before each receive(), which
+  /// blocks ≤ pollTimeout or one back-off.
+  bool stopOverdue(Clock::time_point now) {
+    if (!requests.stop) return false;
+    if (stopAt == Clock::time_point{}) {
+      stopAt = now;
+      stallsAtStop = client.stalledPeers();
+    }
+    if (now - stopAt > options.stopGrace) {
+      report.reason = ExitReason::StopTimedOut;
+      return true;
+    }
+    const bool stalled = client.stalledPeers() > stallsAtStop;
+    if (!stalled && now - std::max(stopAt, lastDelivered) <= options.stopWithoutLoLA) return false;
     report.reason = ExitReason::LostLoLAWhileStopping;
     return true;
   }
@@ -123,9 +143,13 @@ struct Loop {
       events.post({EventKind::Connected, frame, module.state(), module.state(), 0});
       pending = Clock::now() - options.firstFrameAt < kFirstFrameMaxAge;
       if (pending) sensors = *options.firstFrame;
+      if (!pending && options.recorder != nullptr)
+        options.recorder->push(lola::Direction::Sensor, client.lastFrameBytes(),
+                               lola::FrameKind::Stale);
     }
     for (;;) {
       requests.stop = stopAsked();
+      if (stopOverdue(Clock::now())) return;
       const motion::State before = module.state();
       const lola::ReceiveStatus status =
           pending ? lola::ReceiveStatus::Frame : client.receive(sensors);
@@ -137,11 +161,9 @@ struct Loop {
           events.post({EventKind::Connected, frame, before, before, 0});
           continue;
         case lola::ReceiveStatus::Disconnected:
-          lostSince = t0;
           events.post({EventKind::Disconnected, frame, before, before, 0});
           continue;
         case lola::ReceiveStatus::Timeout:
-          if (lostTooLong(t0)) return;
           continue;
         case lola::ReceiveStatus::FaultyFrame:
           if (!onFaultyFrame(t0)) return;
@@ -166,8 +188,10 @@ struct Loop {
 void runLoop(lola::Client& client, motion::MotionModule& module, EventLog& events,
              const LoopOptions& options, LoopReport& report) {
   lola::SensorFrame sensors;
-  Loop loop{client, module, events, options, report, {}, {}, {}, 0};
+  Loop loop{client, module, events, options, report, {}, {}, {}, {}, 0, 0};
+  client.setRecorder(options.recorder);
   loop.run(sensors);
+  client.setRecorder(nullptr);
 }
 
 }  // namespace naokick::app

@@ -68,18 +68,24 @@ void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool
     options.firstFrame = &first->frame;
     options.firstFrameAt = first->receivedAt;
   }
+  // The sit and the release as configured, and a second more (docs/naokick.md).
+  const auto& sit = config_->motion.sit;
+  options.stopGrace = std::chrono::milliseconds(
+      static_cast<std::int64_t>(1000.0 * (sit.durationS + sit.stiffnessReleaseS + 1.0)));
   runLoop(client, *module_, events, options, report_);
   if (vision_) vision_->stop();
+  if (recorder_) recorded_ = recorder_->counts();
   recorder_.reset();  // flushes
 }
 
 std::string Session::summaryLine(const lola::ClientStats& cs) const {
   const auto& stiff = module_->lastCommand().stiffness;
   return fmt::format(
-      "naokick: {} frames answered, {} faulty, {} dropped as stale, {} connects, tick p50 {} us "
+      "naokick: {} frames answered, {} faulty, {} dropped as stale, {} connects, {} stalled, tick "
+      "p50 {} us "
       "p99 {} us max {} us, {} overruns (> {} us), final state {}, final max stiffness {:.3f}, "
       "fault: {}, exit: {}",
-      report_.framesAnswered, report_.faultyFrames, cs.reader.dropped, cs.connects,
+      report_.framesAnswered, report_.faultyFrames, cs.reader.dropped, cs.connects, cs.stalledPeers,
       report_.tickMicros.percentile(0.5), report_.tickMicros.percentile(0.99),
       report_.tickMicros.max(), report_.overruns, config_->realtime.overrunBudgetUs,
       motion::stateName(module_->state()), *std::max_element(stiff.begin(), stiff.end()),
@@ -92,9 +98,15 @@ nlohmann::json Session::report(const lola::ClientStats& cs) const {
   nlohmann::json j = {
       {"frames_answered", report_.framesAnswered},
       {"faulty_frames", report_.faultyFrames},
+      {"invalid_frames", cs.reader.invalid},
       {"send_failures", report_.sendFailures},
+      {"replies_not_sent", report_.repliesNotSent},
+      {"partial_sends", cs.partialSends},
+      {"skipped_replies", cs.skippedReplies},
+      {"lola_stopped_reading", cs.stalledPeers},
       {"stale_frames_dropped", cs.reader.dropped},
       {"resyncs", cs.reader.resyncs},
+      {"skipped_bytes", cs.reader.skippedBytes},
       {"connects", cs.connects},
       {"disconnects", cs.disconnects},
       {"tick_us", histogramJson(report_.tickMicros)},
@@ -116,6 +128,13 @@ nlohmann::json Session::report(const lola::ClientStats& cs) const {
       {"exit", exitReasonName(report_.reason)},
       {"kicks_played", module_->playsCompleted()},
   };
+  if (recorded_) {
+    j["recorded"] = {{"answered", recorded_->sensor[0]},
+                     {"stale", recorded_->sensor[1]},
+                     {"faulty", recorded_->sensor[2]},
+                     {"actuator", recorded_->actuator},
+                     {"dropped", recorded_->dropped}};
+  }
   if (cl_.kickRequested()) j["kick"] = kick_.summary;
   if (vision_) j["auto"] = vision_->summary();
   return j;

@@ -27,6 +27,11 @@ struct LoopOptions {
   /// first if it is younger than kFirstFrameMaxAge, else left for the next (LoLA's newest).
   const lola::SensorFrame* firstFrame = nullptr;
   std::chrono::steady_clock::time_point firstFrameAt{};
+  /// Once asked to stop, the loop leaves when no reply to a valid frame has gone out for this
+  /// long (LoLA silent, not reading, sending garbage or half a frame): nothing can sit then.
+  std::chrono::milliseconds stopWithoutLoLA{1000};
+  /// …and in any case this long after the stop: the sit and the release, and a margin.
+  std::chrono::milliseconds stopGrace{4500};
 };
 
 /// Half a cycle: an answer later than this would come after LoLA's next frame.
@@ -34,16 +39,18 @@ inline constexpr std::chrono::milliseconds kFirstFrameMaxAge{6};
 
 enum class ExitReason : std::uint8_t {
   Finished,
-  LostLoLAWhileStopping,
-  EncodeFailed,  // no answer could be encoded any more, even the fault's
-  Fault,         // a fault (the module's fault()): held, sat down and released, then exited
+  LostLoLAWhileStopping,  // no reply went out for LoopOptions::stopWithoutLoLA after a stop
+  StopTimedOut,           // not done LoopOptions::stopGrace after a stop
+  EncodeFailed,           // no answer could be encoded any more, even the fault's
+  Fault,  // a fault (the module's fault()): held, sat down and released, then exited
 };
 std::string_view exitReasonName(ExitReason r);
 
 struct LoopReport {
   std::uint64_t framesAnswered = 0;
   std::uint64_t faultyFrames = 0;
-  std::uint64_t sendFailures = 0;
+  std::uint64_t sendFailures = 0;    // replies that found no connection or failed
+  std::uint64_t repliesNotSent = 0;  // skipped or left part-written (SendResult other than Sent)
   ExitReason reason = ExitReason::Finished;
   motion::LatencyHistogram tickMicros;  // compute time of one tick (decode excluded)
   std::uint64_t overruns = 0;           // ticks longer than LoopOptions::overrunBudgetUs

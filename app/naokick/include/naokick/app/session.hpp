@@ -61,6 +61,7 @@ class Session {
   std::unique_ptr<lola::FrameLogWriter> recorder_;
   std::unique_ptr<motion::MotionModule> module_;
   LoopReport report_;
+  std::optional<lola::RecorderCounts> recorded_;  // what --record took, once the run is over
   std::vector<RealtimeStep> realtimeSteps_;
 };
 
