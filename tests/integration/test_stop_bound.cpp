@@ -28,8 +28,8 @@ StopRun stopAgainst(const std::string& name, PeerBehaviour behaviour, int frames
   const fs::path dir = scratchDir("stop-" + name);
   const fs::path sock = dir / "lola.sock";
   LolaPeer peer(sock.string(), behaviour, readBytes("lola-sensor-sitting.msgpack"), frames);
-  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--stand", "--no-realtime",
-                    "--report", (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
+  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--stand", "--no-realtime", "--report",
+                    (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
                    (dir / "nao.txt").string());
   std::this_thread::sleep_for(runFor);
   StopRun run;
@@ -42,8 +42,8 @@ StopRun stopAgainst(const std::string& name, PeerBehaviour behaviour, int frames
   run.signalToExit = Clock::now() - t0;
   run.log = readText(dir / "nao.txt");
   if (run.exitCode && fs::exists(dir / "nao.json")) run.report = readJsonFile(dir / "nao.json");
-  std::cout << name << ": exit " << (run.exitCode ? std::to_string(*run.exitCode) : "none")
-            << " " << std::chrono::duration<double>(run.signalToExit).count() << " s after the "
+  std::cout << name << ": exit " << (run.exitCode ? std::to_string(*run.exitCode) : "none") << " "
+            << std::chrono::duration<double>(run.signalToExit).count() << " s after the "
             << "signal; " << run.report.dump() << "\n";
   return run;
 }

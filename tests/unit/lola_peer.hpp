@@ -20,10 +20,10 @@
 namespace naokick::test {
 
 enum class PeerBehaviour {
-  Silent,         // accepts, never sends, never reads
+  Silent,           // accepts, never sends, never reads
   SendsNeverReads,  // a frame every 12 ms, never reads
-  HalfFrame,      // `frames` frames every 12 ms (reading replies), then half a frame, silence
-  Floods,         // frames as fast as the socket takes them, replies read and thrown away
+  HalfFrame,        // `frames` frames every 12 ms (reading replies), then half a frame, silence
+  Floods,           // frames as fast as the socket takes them, replies read and thrown away
 };
 
 class LolaPeer {

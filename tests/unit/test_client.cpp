@@ -1,5 +1,3 @@
-#include "naokick/lola/client.hpp"
-
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -8,6 +6,7 @@
 
 #include "frame_bytes.hpp"
 #include "lola_peer.hpp"
+#include "naokick/lola/client.hpp"
 #include "temp_dir.hpp"
 
 namespace naokick::lola {
@@ -105,7 +104,8 @@ TEST(Client, APartWrittenReplyIsFinishedBeforeTheNextSoTheStreamStaysValid) {
   std::size_t at = 0;
   for (std::size_t k = 0; k < expected.size(); ++k) {
     ActuatorFrame got;
-    const DecodeResult d = decoder.decodeActuator({received.data() + at, received.size() - at}, got);
+    const DecodeResult d =
+        decoder.decodeActuator({received.data() + at, received.size() - at}, got);
     ASSERT_TRUE(d.ok()) << "reply " << k << ": " << d.describe();
     EXPECT_FLOAT_EQ(got.position[0], static_cast<float>(k));
     at += d.consumed;

@@ -141,8 +141,7 @@ TEST(FrameReader, GarbageInRandomShortReadsIsSkippedToTheNextFrame) {
     Feed f;
     for (std::size_t at = 0; at < bytes.size();) {
       const std::size_t n = std::min<std::size_t>(1 + rng() % 700, bytes.size() - at);
-      f.push({bytes.begin() + static_cast<long>(at), bytes.begin() + static_cast<long>(at + n)},
-             n);
+      f.push({bytes.begin() + static_cast<long>(at), bytes.begin() + static_cast<long>(at + n)}, n);
       at += n;
     }
     EXPECT_LE(f.faulty, 1) << "trial " << trial;
