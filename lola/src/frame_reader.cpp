@@ -96,6 +96,16 @@ void FrameReader::onFaulty(const DecodeResult& r, std::span<const char> bytes) {
   if (recorder_ != nullptr) recorder_->push(Direction::Sensor, bytes, FrameKind::Faulty);
 }
 
+/// The first plausible start in (from, to) where a valid frame decodes, or `to`. A cut-off
+/// frame followed by a whole one parses as one long value that takes the whole one's bytes:
+/// a valid frame inside it shows where the stream really goes on.
+std::size_t FrameReader::validFrameWithin(FrameDecoder& decoder, std::size_t from, std::size_t to) {
+  for (std::size_t p = plausibleStart(from + 1); p < to; p = plausibleStart(p + 1)) {
+    if (decoder.decodeSensor({buffer_.data() + p, size_ - p}, scratch_).ok()) return p;
+  }
+  return to;
+}
+
 void FrameReader::decode(FrameDecoder& decoder) {
   std::size_t start = 0;
   while (start < size_) {
@@ -106,6 +116,25 @@ void FrameReader::decode(FrameDecoder& decoder) {
       if (start == size_) break;
     }
     const DecodeResult r = decoder.decodeSensor({buffer_.data() + start, size_ - start}, scratch_);
+    // Still incomplete with more bytes than a robot's frame, or faulty: a valid frame may begin
+    // inside. Then what comes before it was no frame. (Rare: only faults get here.)
+    const bool suspect = r.fault == DecodeFault::Incomplete ? size_ - start > kSensorFrameBytes
+                                                            : r.framed() && !r.ok();
+    if (suspect) {
+      const std::size_t to = r.framed() ? start + r.consumed : size_;
+      const std::size_t valid = validFrameWithin(decoder, start, to);
+      if (valid < to) {
+        if (!skipping_) {
+          ++stats_.resyncs;
+          stats_.lastFault = r;
+          faultPending_ = true;
+          skipping_ = true;
+        }
+        skip(start, valid);
+        start = valid;
+        continue;
+      }
+    }
     if (r.fault == DecodeFault::Incomplete) break;
     // Not msgpack, no end within kMaxFrameBytes, or msgpack but not a map (garbage often is):
     // no frame starts here, look one byte on.

@@ -151,6 +151,43 @@ TEST(FrameReader, GarbageInRandomShortReadsIsSkippedToTheNextFrame) {
   }
 }
 
+/// Garbage, cut-off frames and whole frames in random order and random short reads, then two
+/// whole frames: the newest is always handed out, and the buffer never fills.
+TEST(FrameReader, RandomMixesOfGarbageAndCutOffFramesAlwaysEndOnTheNewestFrame) {
+  std::mt19937 rng(7);
+  const auto whole = markedFrame(1.0F);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<char> bytes;
+    for (int k = 0; k < 6; ++k) {
+      switch (rng() % 3) {
+        case 0: {
+          std::vector<char> garbage(rng() % 3000);
+          for (char& c : garbage) c = static_cast<char>(rng());
+          append(bytes, garbage);
+          break;
+        }
+        case 1:
+          bytes.insert(bytes.end(), whole.begin(),
+                       whole.begin() + static_cast<long>(rng() % whole.size()));
+          break;
+        default:
+          append(bytes, whole);
+      }
+    }
+    append(bytes, whole);
+    append(bytes, markedFrame(2.0F));
+    Feed f;
+    for (std::size_t at = 0; at < bytes.size();) {
+      const std::size_t n = std::min<std::size_t>(1 + rng() % 1500, bytes.size() - at);
+      f.push({bytes.begin() + static_cast<long>(at), bytes.begin() + static_cast<long>(at + n)}, n);
+      at += n;
+    }
+    EXPECT_FLOAT_EQ(f.out.position[0], 2.0F) << "trial " << trial;
+    EXPECT_EQ(f.reader.stats().overflows, 0U);
+    EXPECT_EQ(f.reader.buffered(), 0U);
+  }
+}
+
 TEST(FrameReader, AFaultyFrameAloneIsAnsweredOnceAsFaulty) {
   Feed f;
   f.push(test::faultyFrame(), 5);

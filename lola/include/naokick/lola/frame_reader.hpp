@@ -3,7 +3,11 @@
 // soon as its bytes are in (so the buffer never fills with valid frames), and when several
 // frames are queued keeps only the newest (the robot's state now matters, not 24 ms ago).
 // Bytes that are not a frame (garbage, a frame longer than kMaxFrameBytes) are skipped to the
-// next plausible frame start and count as one fault, however many reads they span.
+// next plausible frame start (a map whose first key is a string) and count as one fault,
+// however many reads they span. A cut-off frame parses on into the next one; a valid frame
+// found inside such a faulty or overlong value is where the stream goes on. A valid frame
+// whose start a cut-off one swallowed while it was still arriving may be lost with it; the
+// frames after it are read.
 
 #include <array>
 #include <cstddef>
@@ -61,6 +65,7 @@ class FrameReader {
  private:
   using FrameBytes = std::array<char, kMaxFrameBytes>;
   std::size_t plausibleStart(std::size_t from) const;
+  std::size_t validFrameWithin(FrameDecoder& decoder, std::size_t from, std::size_t to);
   void skip(std::size_t from, std::size_t to);
   void flushSkipped();
   void onValid(std::span<const char> bytes);
