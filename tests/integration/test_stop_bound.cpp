@@ -24,13 +24,21 @@ struct StopRun {
 
 /// naokick (--stand) against `behaviour`; `sig` after `runFor`; how long it took to end.
 StopRun stopAgainst(const std::string& name, PeerBehaviour behaviour, int frames,
-                    std::chrono::milliseconds runFor, int sig) {
+                    std::chrono::milliseconds runFor, int sig, bool record = false) {
   const fs::path dir = scratchDir("stop-" + name);
   const fs::path sock = dir / "lola.sock";
   LolaPeer peer(sock.string(), behaviour, readBytes("lola-sensor-sitting.msgpack"), frames);
-  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--stand", "--no-realtime", "--report",
-                    (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
-                   (dir / "nao.txt").string());
+  std::vector<std::string> argv = {NAOKICK_BINARY,
+                                   "--lola",
+                                   sock.string(),
+                                   "--stand",
+                                   "--no-realtime",
+                                   "--report",
+                                   (dir / "nao.json").string(),
+                                   "--config",
+                                   NAOKICK_CONFIG_DIR};
+  if (record) argv.insert(argv.end(), {"--record", (dir / "nao.framelog").string()});
+  ChildProcess nao(argv, (dir / "nao.txt").string());
   std::this_thread::sleep_for(runFor);
   StopRun run;
   EXPECT_TRUE(nao.running()) << readText(dir / "nao.txt");
@@ -70,10 +78,15 @@ TEST(StopBound, ALoLAThatStopsReadingDoesNotFreezeNaokick) {
 }
 
 TEST(StopBound, AFloodOfFramesDoesNotKeepNaokickFromSittingAndExiting) {
-  const StopRun r = stopAgainst("flood", PeerBehaviour::Floods, 0, 1000ms, SIGINT);
+  const StopRun r = stopAgainst("flood", PeerBehaviour::Floods, 0, 1000ms, SIGINT, true);
   ASSERT_TRUE(r.exitCode.has_value()) << r.log;
   EXPECT_EQ(r.report["resyncs"].get<int>(), 0);
   EXPECT_GT(r.report["stale_frames_dropped"].get<int>(), 0);
+  // --record took answered and stale frames and says so (the ring drops what the disk cannot
+  // take in a flood, counted).
+  EXPECT_GT(r.report["recorded"]["answered"].get<int>(), 0);
+  EXPECT_GT(r.report["recorded"]["stale"].get<int>(), 0);
+  EXPECT_EQ(r.report["recorded"]["faulty"].get<int>(), 0);
 }
 
 }  // namespace
