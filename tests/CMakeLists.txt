@@ -34,9 +34,9 @@ endif()
 
 # app/naokick and its config: per-robot override folders chosen by the ids LoLA reports and
 # layered over the defaults, what a test robot's camera extrinsic and own DMS weights change,
-# and the tick's error boundary.
+# the tick's error boundary, and strict configs (duplicate, unknown keys, impossible values).
 add_executable(app_unit_tests unit/test_config_layers.cpp unit/test_robot_overrides.cpp
-  unit/test_tick_boundary.cpp unit/test_realtime_config.cpp)
+  unit/test_tick_boundary.cpp unit/test_realtime_config.cpp unit/test_strict_config.cpp)
 target_link_libraries(app_unit_tests PRIVATE naokick::app naokick::vision_offline GTest::gtest_main)
 target_compile_definitions(app_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(app_unit_tests)

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "yaml_checks.hpp"
+
 namespace naokick::config {
 
 namespace {
@@ -12,8 +14,13 @@ YAML::Node loadFile(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) {
     throw ConfigError(fmt::format("{}: config file not found", file.string()));
   }
+  if (std::filesystem::is_directory(file)) {
+    throw ConfigError(fmt::format("{}: is a directory, not a config file", file.string()));
+  }
   try {
-    return YAML::LoadFile(file.string());
+    YAML::Node root = YAML::LoadFile(file.string());
+    detail::refuseDuplicateKeys(root, file.string());
+    return root;
   } catch (const YAML::Exception& e) {
     throw ConfigError(fmt::format("{}: not valid YAML: {}", file.string(), e.what()));
   }
@@ -35,7 +42,7 @@ void mergeOver(YAML::Node base, const YAML::Node& over, const std::string& path,
                                   path.empty() ? "(top)" : path, kindName(over)));
   }
   for (const auto& kv : over) {
-    const auto key = kv.first.as<std::string>();
+    const auto key = kv.first.Scalar();  // a name: refuseDuplicateKeys checked it
     const std::string p = path.empty() ? key : path + "." + key;
     YAML::Node target = base[key];
     if (!base.IsMap() || !target) {
@@ -83,16 +90,38 @@ void YamlNode::refuseMoved(const std::string& key, const std::string& nowAt) con
 
 bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
 
-YamlNode YamlNode::child(const std::string& key) const {
-  const std::string p = path_.empty() ? key : path_ + "." + key;
-  if (!node_.IsMap()) fail("is not a map");
-  const YAML::Node c = node_[key];
-  if (!c) throw ConfigError(fmt::format("{}: {}: missing", file_, p));
-  std::string file = file_;
+std::string YamlNode::keyPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::string YamlNode::fileOf(const std::string& keyPath) const {
   if (origins_) {
-    if (const auto it = origins_->find(p); it != origins_->end()) file = it->second;
+    if (const auto it = origins_->find(keyPath); it != origins_->end()) return it->second;
   }
-  return YamlNode(c, std::move(file), p, origins_);
+  return file_;
+}
+
+const YAML::Node& YamlNode::node() const {
+  reads_->whole.insert(path_);
+  return node_;
+}
+
+std::vector<std::string> YamlNode::keys() const {
+  if (!node_.IsMap()) fail(fmt::format("is {}, not a map", kindName(node_)));
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.Scalar());
+  return out;
+}
+
+YamlNode YamlNode::child(const std::string& key) const {
+  const std::string p = keyPath(key);
+  if (!node_.IsMap())
+    fail(fmt::format("is {}, not a map (looking for '{}')", kindName(node_), key));
+  const YAML::Node c = node_[key];
+  if (!c)
+    throw ConfigError(fmt::format("{}: {}: missing{}", file_, p, detail::didYouMean(key, keys())));
+  reads_->read.insert(p);
+  return YamlNode(c, fileOf(p), p, origins_, reads_);
 }
 
 double YamlNode::number(const std::string& key) const {
@@ -112,6 +141,20 @@ double YamlNode::number(const std::string& key, double lo, double hi) const {
   const double v = number(key);
   if (v < lo || v > hi) child(key).fail(fmt::format("{} is outside [{}, {}]", v, lo, hi));
   return v;
+}
+
+double YamlNode::positive(const std::string& key, double hi) const {
+  const double v = number(key);
+  if (!(v > 0.0) || v > hi)
+    child(key).fail(fmt::format("{} is not in (0, {}]: must be above 0", v, hi));
+  return v;
+}
+
+int YamlNode::integer(const std::string& key, int lo, int hi) const {
+  const double v = number(key);
+  if (v != std::round(v)) child(key).fail(fmt::format("{} is not a whole number", v));
+  if (v < lo || v > hi) child(key).fail(fmt::format("{} is outside [{}, {}]", v, lo, hi));
+  return static_cast<int>(v);
 }
 
 std::vector<double> YamlNode::numbers(const std::string& key, std::size_t count) const {
@@ -142,8 +185,7 @@ bool YamlNode::boolean(const std::string& key) const {
 lola::JointArray<double> YamlNode::jointMap(const std::string& key) const {
   const YamlNode m = child(key);
   if (!m.node_.IsMap()) m.fail("is not a map of joint names");
-  for (const auto& kv : m.node_) {
-    const auto name = kv.first.as<std::string>();
+  for (const auto& name : m.keys()) {
     if (!lola::jointFromName(name)) m.fail(fmt::format("unknown joint '{}'", name));
   }
   lola::JointArray<double> out;

@@ -66,6 +66,7 @@ KickConfig readKickConfig(const config::YamlNode& root) {
   c.comMarginM = margins.number("com_margin_m", 0.0, 0.05);
   c.footClearanceM = margins.number("foot_clearance_m", 0.0, 0.05);
   c.groundClearanceM = margins.number("ground_clearance_m", 0.0, 0.03);
+  root.refuseUnread();
   return c;
 }
 

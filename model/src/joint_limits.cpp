@@ -9,13 +9,15 @@ namespace naokick::model {
 using config::YamlNode;
 
 JointLimits loadJointLimits(const std::filesystem::path& file) {
-  return readJointLimits(YamlNode::load(file));
+  const YamlNode root = YamlNode::load(file);
+  JointLimits limits = readJointLimits(root);
+  root.refuseUnread();
+  return limits;
 }
 
 JointLimits readJointLimits(const YamlNode& root) {
   const YamlNode joints = root.child("joints");
-  for (const auto& kv : joints.node()) {
-    const auto name = kv.first.as<std::string>();
+  for (const auto& name : joints.keys()) {
     if (!lola::jointFromName(name)) joints.fail(fmt::format("unknown joint '{}'", name));
   }
   JointLimits limits;

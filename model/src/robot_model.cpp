@@ -35,7 +35,7 @@ Eigen::Vector3d axis(const YamlNode& axes, const std::string& key,
 LinkMass link(const YamlNode& masses, const std::string& key) {
   const YamlNode l = masses.child(key);
   LinkMass m;
-  m.massKg = l.number("mass_kg", 0.0, 5.0);
+  m.massKg = l.positive("mass_kg", 5.0);  // every link of a NAO weighs something
   m.comM = vector3(l, "com_m");
   if (m.comM.norm() > 0.3)
     l.child("com_m").fail("is more than 0.3 m from its joint: not in metres?");
@@ -67,13 +67,13 @@ void loadLinks(const YamlNode& links, RobotModel& m) {
   m.hipOffsetZM = links.number("hip_offset_z_m", 0.01, 0.3);
   m.thighLengthM = links.number("thigh_length_m", 0.01, 0.5);
   m.tibiaLengthM = links.number("tibia_length_m", 0.01, 0.5);
-  m.footHeightM = links.number("foot_height_m", 0.0, 0.2);
-  m.neckOffsetZM = links.number("neck_offset_z_m", 0.0, 0.3);
-  m.shoulderOffsetYM = links.number("shoulder_offset_y_m", 0.0, 0.3);
-  m.shoulderOffsetZM = links.number("shoulder_offset_z_m", 0.0, 0.3);
-  m.upperArmLengthM = links.number("upper_arm_length_m", 0.0, 0.3);
+  m.footHeightM = links.positive("foot_height_m", 0.2);
+  m.neckOffsetZM = links.positive("neck_offset_z_m", 0.3);
+  m.shoulderOffsetYM = links.positive("shoulder_offset_y_m", 0.3);
+  m.shoulderOffsetZM = links.positive("shoulder_offset_z_m", 0.3);
+  m.upperArmLengthM = links.positive("upper_arm_length_m", 0.3);
   m.elbowOffsetYM = links.number("elbow_offset_y_m", 0.0, 0.1);
-  m.lowerArmLengthM = links.number("lower_arm_length_m", 0.0, 0.3);
+  m.lowerArmLengthM = links.positive("lower_arm_length_m", 0.3);
   m.handOffsetXM = links.number("hand_offset_x_m", 0.0, 0.3);
   m.handOffsetZM = links.number("hand_offset_z_m", -0.1, 0.1);
 }
@@ -121,10 +121,10 @@ void loadMasses(const YamlNode& masses, RobotModel& m) {
 }
 
 void loadSoleAndStand(const YamlNode& sole, const YamlNode& stand, RobotModel& m) {
-  m.sole.frontM = sole.number("front_m", 0.0, 0.3);
-  m.sole.backM = sole.number("back_m", 0.0, 0.3);
-  m.sole.innerM = sole.number("inner_m", 0.0, 0.2);
-  m.sole.outerM = sole.number("outer_m", 0.0, 0.2);
+  m.sole.frontM = sole.positive("front_m", 0.3);
+  m.sole.backM = sole.positive("back_m", 0.3);
+  m.sole.innerM = sole.positive("inner_m", 0.2);
+  m.sole.outerM = sole.positive("outer_m", 0.2);
   const double legM = m.thighLengthM + m.tibiaLengthM + m.footHeightM;
   m.stand.hipHeightM = stand.number("hip_height_m", m.footHeightM, legM);
   m.stand.feetApartM = stand.number("feet_apart_m", 0.0, 0.4);
@@ -161,9 +161,7 @@ std::vector<Eigen::Vector2d> frontPoints(const YamlNode& list) {
 
 FootFront loadFootFront(const YamlNode& front) {
   FootFront f;
-  const double degree = front.number("degree", 1.0, 8.0);
-  if (degree != std::floor(degree)) front.child("degree").fail("is not a whole number");
-  f.degree = static_cast<int>(degree);
+  f.degree = front.integer("degree", 1, 8);
   f.pointsInRightSoleM = frontPoints(front.child("points_in_right_sole_m"));
   FootContourFit fit = fitFootContour(f.pointsInRightSoleM, f.degree);
   if (!fit.ok()) front.child("points_in_right_sole_m").fail("cannot be fitted: " + fit.message);

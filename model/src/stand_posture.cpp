@@ -79,9 +79,7 @@ JointAngles standPosture(const RobotModel& m, const model::JointLimits& limits) 
 JointAngles readUpperBody(const config::YamlNode& section, const std::string& key,
                           const JointLimits& limits) {
   const config::YamlNode m = section.child(key);
-  if (!m.node().IsMap()) m.fail("is not a map of joint names");
-  for (const auto& kv : m.node()) {
-    const auto name = kv.first.as<std::string>();
+  for (const auto& name : m.keys()) {
     const auto joint = lola::jointFromName(name);
     if (!joint) m.fail(fmt::format("unknown joint '{}'", name));
     if (lola::isLegJoint(*joint)) {

@@ -57,7 +57,7 @@ SitConfig loadSit(const model::Robot& robot, const JointAngles& standRad, const 
   c.crouch.feetApartM = m.stand.feetApartM;
   c.crouch.torsoPitchRad = crouch.number("torso_pitch_rad", -0.5, 1.0);
   c.crouch.comForwardM = crouch.number("com_forward_m", -0.05, 0.05);
-  const int waypoints = static_cast<int>(sit.number("waypoints", 1, 50));
+  const int waypoints = sit.integer("waypoints", 1, 50);
   c.waypointsRad = sitDownWaypoints(m, robot.limits, standRad, sitUpper, c.crouch, waypoints,
                                     "motion.yaml: sit.crouch");
   c.postureRad = c.waypointsRad.back();
@@ -70,7 +70,7 @@ SafetyConfig loadSafety(const YamlNode& safety) {
   SafetyConfig c;
   c.speedFraction = safety.number("speed_fraction", 0.05, 1.0);
   c.stiffnessRatePerS = safety.number("stiffness_rate_per_s", 0.1, 100.0);
-  c.lostFramesLimp = static_cast<int>(safety.number("lost_frames_limp", 1, 10000));
+  c.lostFramesLimp = safety.integer("lost_frames_limp", 1, 10000);
   return c;
 }
 
@@ -91,7 +91,8 @@ std::array<bool, 5> sagJoints(const YamlNode& list) {
   if (!list.node().IsSequence()) list.fail("must be a list of joint names");
   std::array<bool, 5> joints{};
   for (const YAML::Node& n : list.node()) {
-    const std::string name = n.IsScalar() ? n.as<std::string>() : std::string();
+    if (!n.IsScalar()) list.fail("has an entry that is not a joint name (a list or a map)");
+    const std::string name = n.Scalar();
     const auto it = std::find(kSagJointNames.begin(), kSagJointNames.end(), name);
     if (it == kSagJointNames.end()) {
       list.fail(
@@ -107,9 +108,8 @@ std::array<bool, 5> sagJoints(const YamlNode& list) {
 SagConfig loadSag(const YamlNode& sag) {
   SagConfig c;
   c.enabled = sag.boolean("enabled");
-  const double latency = sag.number("latency_frames", 1, 7);
-  if (latency != std::round(latency)) sag.child("latency_frames").fail("must be a whole number");
-  c.latencyFrames = static_cast<int>(latency);
+  c.latencyFrames = sag.integer("latency_frames", 1, 7);
+  const double latency = c.latencyFrames;
   c.gainPerFrame = sag.number("gain_per_frame", 0.0, 1.0);
   // An integral that sees its own effect L frames late, c += g·(sag − c[L frames ago]), is
   // stable only below g = 2·sin(π / (2·(2L + 1))): 0.445 at L = 3.
@@ -145,6 +145,7 @@ MotionConfig loadMotionConfig(const model::Robot& robot, const config::ConfigDir
         .fail(fmt::format("ramping to {} in {} s is faster than safety.stiffness_rate_per_s = {}",
                           maxStiffness, c.stand.stiffnessRampS, c.safety.stiffnessRatePerS));
   }
+  root.refuseUnread();
   return c;
 }
 

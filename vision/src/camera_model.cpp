@@ -44,18 +44,18 @@ CameraConfig loadCameraConfig(const std::filesystem::path& file) {
 
 CameraConfig readCameraConfig(const config::YamlNode& root) {
   const config::YamlNode image = root.child("image");
-  const int width = static_cast<int>(image.number("width", 16, 4096));
-  const int height = static_cast<int>(image.number("height", 16, 4096));
+  const int width = image.integer("width", 16, 4096);
+  const int height = image.integer("height", 16, 4096);
   CameraConfig cfg;
   cfg.top = loadCalibration(root.child("top"), width, height);
   cfg.bottom = loadCalibration(root.child("bottom"), width, height);
   const config::YamlNode b = root.child("ball_detector");
   BallDetectorParams& p = cfg.ballDetector;
-  p.hueLowMax = static_cast<int>(b.number("hue_low_max", 0, 179));
-  p.hueHighMin = static_cast<int>(b.number("hue_high_min", 0, 180));
-  p.saturationMin = static_cast<int>(b.number("saturation_min", 0, 255));
-  p.valueMin = static_cast<int>(b.number("value_min", 0, 255));
-  p.minAreaPx = static_cast<int>(b.number("min_area_px", 1, 1e6));
+  p.hueLowMax = b.integer("hue_low_max", 0, 179);
+  p.hueHighMin = b.integer("hue_high_min", 0, 180);
+  p.saturationMin = b.integer("saturation_min", 0, 255);
+  p.valueMin = b.integer("value_min", 0, 255);
+  p.minAreaPx = b.integer("min_area_px", 1, 1000000);
   p.minFillRatio = b.number("min_fill_ratio", 0.0, 1.0);
   p.minCircularity = b.number("min_circularity", 0.0, 1.0);
   return cfg;

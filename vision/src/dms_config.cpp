@@ -20,12 +20,6 @@ std::string text(const config::YamlNode& node, const std::string& key) {
   return c.node().as<std::string>();
 }
 
-int integer(const config::YamlNode& node, const std::string& key, double lo, double hi) {
-  const double v = node.number(key, lo, hi);
-  if (v != std::floor(v)) node.child(key).fail(fmt::format("{} is not an integer", v));
-  return static_cast<int>(v);
-}
-
 std::vector<std::string> names(const config::YamlNode& node, const std::string& key) {
   const config::YamlNode c = node.child(key);
   if (!c.node().IsSequence() || c.node().size() == 0) c.fail("is not a list of network names");
@@ -97,10 +91,11 @@ DmsNetworkConfig loadNetwork(const config::YamlNode& n, const std::string& name,
   c.weights = weights.is_absolute() ? weights : dir.resolve(weights);
   if (n.has("dataset")) {
     const config::YamlNode d = n.child("dataset");
-    if (d.has("train")) c.dataset.train = integer(d, "train", 1, 1e6);
-    if (d.has("test")) c.dataset.test = integer(d, "test", 0, 1e6);
-    if (d.has("eval")) c.dataset.eval = integer(d, "eval", 0, 1e7);
-    if (d.has("seed")) c.dataset.seed = static_cast<std::uint64_t>(integer(d, "seed", 0, 2e9));
+    if (d.has("train")) c.dataset.train = d.integer("train", 1, 1000000);
+    if (d.has("test")) c.dataset.test = d.integer("test", 0, 1000000);
+    if (d.has("eval")) c.dataset.eval = d.integer("eval", 0, 10000000);
+    if (d.has("seed"))
+      c.dataset.seed = static_cast<std::uint64_t>(d.integer("seed", 0, 2000000000));
   }
   if (n.has("training")) c.training = dms::readTrainOptions(n.child("training"));
   return c;
@@ -142,10 +137,10 @@ DmsConfig loadDmsConfig(const std::filesystem::path& file) {
 
 DmsConfig readDmsConfig(const config::YamlNode& root, const config::ConfigDir& dir) {
   const config::YamlNode nets = root.child("networks");
-  if (!nets.node().IsMap() || nets.node().size() == 0) nets.fail("is not a map of networks");
+  const std::vector<std::string> networkNames = nets.keys();
+  if (networkNames.empty()) nets.fail("is not a map of networks");
   DmsConfig cfg;
-  for (const auto& kv : nets.node()) {
-    const auto name = kv.first.as<std::string>();
+  for (const auto& name : networkNames) {
     cfg.networks.push_back(loadNetwork(nets.child(name), name, dir));
   }
   const config::YamlNode use = root.child("use");
@@ -161,6 +156,7 @@ DmsConfig readDmsConfig(const config::YamlNode& root, const config::ConfigDir& d
       }
     }
   }
+  root.refuseUnread();
   return cfg;
 }
 

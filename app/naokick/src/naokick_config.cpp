@@ -6,7 +6,7 @@ std::unique_ptr<NaokickConfig> loadNaokickConfig(const config::ConfigDir& dir) {
   model::Robot robot = model::loadRobot(dir);
   motion::MotionConfig motion = motion::loadMotionConfig(robot, dir);
   const config::YamlNode camera = dir.load("camera.yaml");
-  return std::make_unique<NaokickConfig>(NaokickConfig{
+  auto config = std::make_unique<NaokickConfig>(NaokickConfig{
       dir,
       std::move(robot),
       std::move(motion),
@@ -16,6 +16,8 @@ std::unique_ptr<NaokickConfig> loadNaokickConfig(const config::ConfigDir& dir) {
       vision::readCaptureSettings(camera),
       vision::readDmsConfig(dir.load("dms.yaml"), dir),
   });
+  camera.refuseUnread();  // both readers of camera.yaml have run
+  return config;
 }
 
 void lookAtTheBall(NaokickConfig& config) {
