@@ -36,7 +36,8 @@ endif()
 # layered over the defaults, what a test robot's camera extrinsic and own DMS weights change,
 # the tick's error boundary, and strict configs (duplicate, unknown keys, impossible values).
 add_executable(app_unit_tests unit/test_config_layers.cpp unit/test_robot_overrides.cpp
-  unit/test_tick_boundary.cpp unit/test_realtime_config.cpp unit/test_strict_config.cpp)
+  unit/test_tick_boundary.cpp unit/test_realtime_config.cpp unit/test_strict_config.cpp
+  unit/test_command_line.cpp)
 target_link_libraries(app_unit_tests PRIVATE naokick::app naokick::vision_offline GTest::gtest_main)
 target_compile_definitions(app_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(app_unit_tests)
@@ -268,6 +269,13 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME experiment.one_kick COMMAND experiment_one_kick_test)
   set_tests_properties(experiment.one_kick PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 LABELS experiment)
 endif()
+
+# naokick-tool's command-line checks: bad pixels, head poses, seeds, angles refused, exit ≠ 0.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME tool.input_checks
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tool/check_tool_input.py
+                 $<TARGET_FILE:naokick-tool> ${CMAKE_SOURCE_DIR}/config)
+set_tests_properties(tool.input_checks PROPERTIES TIMEOUT 60)
 
 # The tree's own rules: the folders' include arrows run one way (scripts/check-layers); README
 # fits a screen, every doc link resolves, no table is split (scripts/check-docs); no function

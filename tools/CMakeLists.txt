@@ -6,13 +6,14 @@
 # (through naokick::image_io, not OpenCV's imgcodecs: naokick-tool is in the robot's bundle).
 add_library(naokick_tool_common
   common/src/number_list.cpp
+  common/src/cli_checks.cpp
   common/src/child_process.cpp
   common/src/plot_canvas.cpp
 )
 add_library(naokick::tool_common ALIAS naokick_tool_common)
 target_include_directories(naokick_tool_common PUBLIC common/include)
 target_link_libraries(naokick_tool_common
-  PUBLIC nlohmann_json::nlohmann_json opencv_core opencv_imgproc
+  PUBLIC nlohmann_json::nlohmann_json opencv_core opencv_imgproc CLI11::CLI11
   PRIVATE naokick::config naokick::image_io fmt::fmt)
 
 # naokick-tool jitter: fakelola + naokick for N frames beside cyclictest, idle or loaded.

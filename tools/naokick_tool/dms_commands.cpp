@@ -16,6 +16,7 @@
 #include "naokick/config/config_dir.hpp"
 #include "naokick/dms/mlp_io.hpp"
 #include "naokick/model/joint_limits.hpp"
+#include "naokick/tool/cli_checks.hpp"
 #include "naokick/tool/number_list.hpp"
 #include "naokick/vision/dms_config.hpp"
 #include "naokick/vision/dms_placer.hpp"
@@ -80,11 +81,36 @@ std::vector<nv::DmsSample> readSet(const fs::path& dir, const char* name) {
 
 // ---- dms ---------------------------------------------------------------------------------
 
+/// --pixel inside the 640×480 image.
+std::vector<double> pixelOf(const DmsOptions& o) {
+  const auto px = parseNumberList(o.pixel, 2, "--pixel (u,v: column,row on the 640×480 image)");
+  if (px[0] < 0.0 || px[0] >= 640.0 || px[1] < 0.0 || px[1] >= 480.0) {
+    throw UsageError(fmt::format(
+        "--pixel: ({}, {}) is outside the 640×480 image (0 ≤ u < 640, 0 ≤ v < 480)", px[0], px[1]));
+  }
+  return px;
+}
+
+/// --head within the head joints' limits (joints.yaml).
+std::vector<double> headOf(const DmsOptions& o) {
+  const auto head = parseNumberList(o.head, 2, "--head (yaw,pitch in degrees)");
+  const model::JointLimits limits = model::readJointLimits(configOf(o).load("joints.yaml"));
+  for (const auto& [i, joint] : {std::pair{std::size_t{0}, lola::Joint::HeadYaw},
+                                 std::pair{std::size_t{1}, lola::Joint::HeadPitch}}) {
+    const model::JointLimit& l = limits[joint];
+    if (!l.contains(head[i] * kDeg)) {
+      throw UsageError(fmt::format("--head: {} = {}° is beyond its limits [{:.1f}°, {:.1f}°]",
+                                   lola::name(joint), head[i], l.minRad / kDeg, l.maxRad / kDeg));
+    }
+  }
+  return head;
+}
+
 int runDms(const DmsOptions& o) {
   const nv::DmsConfig cfg = dmsConfig(o);
   const nv::DmsPlacer placer(cfg);
-  const auto px = parseNumberList(o.pixel, 2, "--pixel (u,v: column,row on the 640×480 image)");
-  const auto head = parseNumberList(o.head, 2, "--head (yaw,pitch in degrees)");
+  const auto px = pixelOf(o);
+  const auto head = headOf(o);
   if (o.camera != "top" && o.camera != "bottom") throw UsageError("--camera: top or bottom");
   if (o.object != "ball" && o.object != "target") throw UsageError("--object: ball or target");
   const nv::Camera camera = o.camera == "top" ? nv::Camera::Top : nv::Camera::Bottom;
@@ -106,7 +132,7 @@ int runDms(const DmsOptions& o) {
                       {"image_frame_I", {image.x, image.y}},
                       {"head_deg", {head[0], head[1]}},
                       {"placed", p.placed},
-                      {"network", p.placed ? p.network : nullptr},
+                      {"network", p.placed ? nlohmann::json(p.network) : nlohmann::json()},
                       {"point_height_m", height}};
   if (p.placed) j["ground_R"] = {p.groundR.x(), p.groundR.y()};
   if (pin) j["pinhole_R"] = {pin->x(), pin->y()};
@@ -120,8 +146,10 @@ int runDms(const DmsOptions& o) {
       std::cout << fmt::format("{} in {{R}}: x = {:.4f} m, y = {:.4f} m   (network '{}')\n",
                                o.object, p.groundR.x(), p.groundR.y(), p.network);
     } else {
-      std::cout << fmt::format("no DMS network serves the {} camera at head yaw {}°, pitch {}°\n",
-                               o.camera, head[0], head[1]);
+      std::cerr << fmt::format(
+          "naokick-tool: dms: no DMS network serves the {} camera at head yaw {}°, pitch {}° "
+          "(dms.yaml: networks, use)\n",
+          o.camera, head[0], head[1]);
     }
     if (pin) {
       std::cout << fmt::format("pinhole (no distortion model): x = {:.4f} m, y = {:.4f} m\n",
@@ -438,8 +466,10 @@ void addDmsCommands(CLI::App& app, std::function<int()>& run) {
   tr->add_option("--data", o->data, "dms-dataset's directory")->required();
   tr->add_option("--out", o->out, "weights file (default: the network's weights in dms.yaml)");
   tr->add_option("--optimizer", o->optimizer, "gd (the paper's gradient descent) | adam");
-  tr->add_option("--iterations", o->iterations, "full-batch iterations (default: dms.yaml)");
-  tr->add_option("--learning-rate", o->learningRate, "η (default: dms.yaml)");
+  tr->add_option("--iterations", o->iterations, "full-batch iterations (default: dms.yaml)")
+      ->check(CLI::Range(1, 100000000));
+  tr->add_option("--learning-rate", o->learningRate, "η (default: dms.yaml)")
+      ->check(finiteIn(1e-12, 10.0));
   tr->add_option("--loss-csv", o->lossCsv, "write the loss curve as CSV");
   tr->add_option("--loss-png", o->lossPng, "write the loss curve as PNG (the paper's Fig. 7)");
   tr->add_flag("--quiet", o->quiet, "no progress bar");
@@ -453,6 +483,7 @@ void addDmsCommands(CLI::App& app, std::function<int()>& run) {
   ev->add_option("--weights", o->weights, "weights file (default: the network's in dms.yaml)");
   ev->add_option("--calibration-images", o->calibrationImages,
                  "checkerboards for the calibrateCamera baseline (0: skip it)")
+      ->check(CLI::Range(0, 1000))
       ->default_val(20);
   ev->add_option("--scatter", o->scatter, "PNG of true vs estimated test positions (Fig. 8)");
   ev->add_option("--errors-csv", o->errorsCsv, "every eval pair's truth and estimates as CSV");

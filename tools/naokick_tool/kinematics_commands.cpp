@@ -27,6 +27,7 @@ struct Options {
   std::string leg = "left";
   std::string joints;
   std::string sole;
+  bool allowBeyondLimits = false;  // fk, com: compute for angles outside joints.yaml's limits
 };
 
 kin::Side sideOf(const std::string& leg) {
@@ -52,6 +53,10 @@ kin::RobotModel robotModel(const Options& o) {
   return kin::loadRobotModel(std::filesystem::path(o.configDir) / "nao_v6.yaml");
 }
 
+model::JointLimits jointLimits(const Options& o) {
+  return model::loadJointLimits(std::filesystem::path(o.configDir) / "joints.yaml");
+}
+
 /// --joints as one leg's or the whole body's angles; `what` says what they are in an error.
 template <typename Angles>
 Angles jointsOf(const Options& o, const char* what) {
@@ -61,9 +66,24 @@ Angles jointsOf(const Options& o, const char* what) {
   return q;
 }
 
+/// An angle beyond its joint's limits is refused (no real NAO can take it) unless
+/// --allow-beyond-limits is given.
+void checkLimit(const Options& o, const model::JointLimits& limits, lola::Joint joint, double q) {
+  const model::JointLimit& l = limits[joint];
+  if (o.allowBeyondLimits || l.contains(q)) return;
+  throw UsageError(
+      fmt::format("--joints: {} = {} rad is beyond its limits [{}, {}] (joints.yaml); "
+                  "--allow-beyond-limits computes it anyway",
+                  lola::name(joint), q, l.minRad, l.maxRad));
+}
+
 int runFk(const Options& o) {
   const kin::RobotModel model = robotModel(o);
   const auto leg = jointsOf<kin::LegAngles>(o, "--joints (hyp,hr,hp,kp,ap,ar in rad)");
+  const model::JointLimits limits = jointLimits(o);
+  for (std::size_t i = 0; i < leg.size(); ++i) {
+    checkLimit(o, limits, kin::lolaJoint(sideOf(o.leg), static_cast<kin::LegJoint>(i)), leg[i]);
+  }
   const Eigen::Isometry3d sole = kin::soleInTorso(model, sideOf(o.leg), leg);
   const Eigen::Vector3d rpy = kin::rpyFromRotation(sole.linear());
   print(o, {{"leg", o.leg}, {"position", vec(sole.translation())}, {"rpy", vec(rpy)}},
@@ -74,8 +94,7 @@ int runFk(const Options& o) {
 
 int runIk(const Options& o) {
   const kin::RobotModel model = robotModel(o);
-  const model::JointLimits limits =
-      model::loadJointLimits(std::filesystem::path(o.configDir) / "joints.yaml");
+  const model::JointLimits limits = jointLimits(o);
   const std::vector<double> v =
       parseNumberList(o.sole, 6, "--sole (x,y,z in m, roll,pitch,yaw in rad)");
   const Eigen::Isometry3d target = kin::poseFromXyzRpy({v[0], v[1], v[2]}, {v[3], v[4], v[5]});
@@ -102,6 +121,9 @@ int runIk(const Options& o) {
 int runCom(const Options& o) {
   const kin::RobotModel model = robotModel(o);
   const auto q = jointsOf<kin::JointAngles>(o, "--joints (25 angles in LoLA order, rad)");
+  const model::JointLimits limits = jointLimits(o);
+  for (std::size_t i = 0; i < q.size(); ++i)
+    checkLimit(o, limits, static_cast<lola::Joint>(i), q[i]);
   const Eigen::Vector3d torso = kin::comInTorso(model, q);
   const Eigen::Vector3d robot = kin::comInRobotFrame(model, q);
   const double mass = kin::totalMassKg(model);
@@ -132,6 +154,8 @@ void addKinematicsCommands(CLI::App& app, std::function<int()>& run) {
   common(fk);
   legOption(fk);
   fk->add_option("--joints", o->joints, "hyp,hr,hp,kp,ap,ar (rad)")->required();
+  fk->add_flag("--allow-beyond-limits", o->allowBeyondLimits,
+               "compute for angles beyond joints.yaml's limits instead of refusing them");
   fk->callback([&run, o] { run = [o] { return runFk(*o); }; });
 
   CLI::App* ik =
@@ -147,6 +171,8 @@ void addKinematicsCommands(CLI::App& app, std::function<int()>& run) {
   common(com);
   com->add_option("--joints", o->joints, "25 comma-separated angles in LoLA order (rad)")
       ->required();
+  com->add_flag("--allow-beyond-limits", o->allowBeyondLimits,
+                "compute for angles beyond joints.yaml's limits instead of refusing them");
   com->callback([&run, o] { run = [o] { return runCom(*o); }; });
 }
 

@@ -6,9 +6,24 @@
 #include <algorithm>
 
 #include "naokick/config/config_dir.hpp"
+#include "naokick/config/number_list.hpp"
 
 namespace naokick::app {
 namespace {
+
+/// `count` finite numbers, checked when the command line is read, not later mid-run.
+CLI::Validator numberList(std::size_t count, const char* what) {
+  return CLI::Validator(
+      [count, what](std::string& text) -> std::string {
+        try {
+          (void)config::parseNumberList(text, count, what);
+        } catch (const config::NumberListError& e) {
+          return e.what();
+        }
+        return std::string();
+      },
+      "X,Y,...");
+}
 
 struct KickOptions {
   CLI::Option* ball;
@@ -28,18 +43,22 @@ void addRunOptions(CLI::App& cli, CommandLine& o) {
                  "record every sensor and actuator frame to this frame log");
   cli.add_option("--report", o.reportPath, "write the run's report as JSON here");
   cli.add_option("--max-frames", o.maxFrames,
-                 "sit down and exit after this many frames (0: never)");
+                 "sit down and exit after this many frames (0: never)")
+      ->check(CLI::NonNegativeNumber);  // "-1" would wrap to 2^64 - 1
   cli.add_flag("--once", o.once, "after standing (and the kick, if any) sit down and exit");
 }
 
 KickOptions addKickOptions(CLI::App& cli, CommandLine& o) {
   KickOptions k{};
   k.ball =
-      cli.add_option("--kick-ball", o.kick.ball, "kick the ball at x,y in {R} (m) once standing");
-  k.target = cli.add_option("--kick-target", o.kick.target, "toward the target x,y in {R} (m)");
+      cli.add_option("--kick-ball", o.kick.ball, "kick the ball at x,y in {R} (m) once standing")
+          ->check(numberList(2, "--kick-ball"));
+  k.target = cli.add_option("--kick-target", o.kick.target, "toward the target x,y in {R} (m)")
+                 ->check(numberList(2, "--kick-target"));
   k.goal = cli.add_option(
-      "--kick-goal", o.kick.goal,
-      "toward the goal with posts x1,y1,x2,y2 in {R} (m), target by the paper's rule");
+                  "--kick-goal", o.kick.goal,
+                  "toward the goal with posts x1,y1,x2,y2 in {R} (m), target by the paper's rule")
+               ->check(numberList(4, "--kick-goal"));
   k.target->excludes(k.goal);
   k.autoFlag = cli.add_flag(
       "--auto", o.autoKick,
@@ -107,7 +126,8 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& out) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+    const int code = cli.exit(e);  // prints the help or the error
+    return code == 0 ? 0 : 2;      // CLI11's own codes (105, ...) would say nothing more
   }
   if (const auto why = misuse(out)) {
     spdlog::error("{}", *why);

@@ -22,6 +22,7 @@
 #include "naokick/kick/kick_geometry.hpp"
 #include "naokick/model/joint_limits.hpp"
 #include "naokick/model/robot_model.hpp"
+#include "naokick/tool/cli_checks.hpp"
 #include "naokick/tool/number_list.hpp"
 
 namespace naokick::tool {
@@ -295,7 +296,9 @@ void addExperimentCommand(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--placement-sigma", o->placementSigmaM,
                   "the ball's placement error: N(0, sigma^2) in x and in y, m")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the placement errors")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the placement errors")
+      ->check(wholeNonNegative())  // "-1" would wrap to 2^64 - 1
+      ->capture_default_str();
   auto* sweep = cmd->add_option("--sweep", o->sweep,
                                 "the paper's settings instead of --ball/--target: table2, "
                                 "target-y (Fig. 12), ball-grid (Fig. 13)");

@@ -1,0 +1,57 @@
+// naokick's command line (issue 19, defect 9): numeric options that make no sense (a negative
+// count, NaN, a wrong number of numbers) are refused with exit 2 when it is read.
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "naokick/app/command_line.hpp"
+
+namespace naokick::app {
+namespace {
+
+/// parseCommandLine's exit code for `args` (after the program name), or -1 to go on.
+int exitCodeOf(std::vector<std::string> args, CommandLine& out) {
+  args.insert(args.begin(), "naokick");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  const auto code = parseCommandLine(static_cast<int>(argv.size()), argv.data(), out);
+  return code ? *code : -1;
+}
+
+int exitCodeOf(std::vector<std::string> args) {
+  CommandLine out;
+  return exitCodeOf(std::move(args), out);
+}
+
+TEST(CommandLine, SensibleNumbersAreTaken) {
+  CommandLine out;
+  EXPECT_EQ(exitCodeOf({"--max-frames", "500", "--kick-ball", "0.15,0.05", "--kick-target",
+                        "1.0,0.2", "--realtime-priority", "40"},
+                       out),
+            -1);
+  EXPECT_EQ(out.maxFrames, 500U);
+  EXPECT_EQ(out.kick.ball, "0.15,0.05");
+}
+
+TEST(CommandLine, ANegativeFrameCountIsRefusedNotWrapped) {
+  EXPECT_EQ(exitCodeOf({"--max-frames", "-1"}), 2);
+  EXPECT_EQ(exitCodeOf({"--max-frames", "nan"}), 2);
+}
+
+TEST(CommandLine, KickPositionsThatAreNotFiniteNumbersAreRefusedAtOnce) {
+  EXPECT_EQ(exitCodeOf({"--kick-ball", "nan,0.05", "--kick-target", "1,0"}), 2);
+  EXPECT_EQ(exitCodeOf({"--kick-ball", "0.15,0.05", "--kick-target", "1,inf"}), 2);
+  EXPECT_EQ(exitCodeOf({"--kick-ball", "0.15", "--kick-target", "1,0"}), 2);
+  EXPECT_EQ(exitCodeOf({"--kick-ball", "0.15,0.05", "--kick-goal", "1,0.5,1"}), 2);
+}
+
+TEST(CommandLine, RealtimeNumbersOutOfRangeAreRefused) {
+  EXPECT_EQ(exitCodeOf({"--realtime-priority", "100"}), 2);
+  EXPECT_EQ(exitCodeOf({"--cpu", "-2"}), 2);
+  EXPECT_EQ(exitCodeOf({"--overrun-budget-us", "0"}), 2);
+}
+
+}  // namespace
+}  // namespace naokick::app
