@@ -102,6 +102,17 @@ TEST_F(BrokenKickConfig, MissingPhasesSection) {
   expectError("phases", "missing");
 }
 
+TEST_F(BrokenKickConfig, ADuplicateKeyIsRefusedNotOneOfThemKept) {
+  replace("radius_m: 0.0325", "radius_m: 0.0325\n  radius_m: 0.05");
+  expectError("ball.radius_m", "is given twice (lines 8 and 9)");
+}
+
+TEST_F(BrokenKickConfig, AKeyNothingReadsIsRefusedWithASuggestion) {
+  replace("com_margin_m: 0.020", "com_margin_m: 0.020\n  foot_clearence_m: 0.02");
+  expectError("margins.foot_clearence_m",
+              "unknown key: nothing reads it, did you mean 'foot_clearance_m'?");
+}
+
 TEST(KickConfigFile, MissingFileIsNamed) {
   try {
     (void)loadKickConfig("/nonexistent/kick.yaml");

@@ -98,6 +98,18 @@ TEST_F(BrokenConfig, KeysLeftWhereTheyWereBeforeTheyMovedAreNamed) {
       << error();
 }
 
+TEST_F(BrokenConfig, FractionalCountsAndJointKeysThatAreNotNamesAreRefused) {
+  dir.replace("motion.yaml", "lost_frames_limp: 25", "lost_frames_limp: 1.5");
+  EXPECT_NE(error().find("motion.yaml: safety.lost_frames_limp: 1.5 is not a whole number"),
+            std::string::npos)
+      << error();
+  dir.restore("motion.yaml");
+  dir.replace("joints.yaml", "  HeadYaw:", "  [HeadYaw]:");
+  EXPECT_NE(error().find("joints.yaml: joints: line 5: a key that is not a name"),
+            std::string::npos)
+      << error();
+}
+
 TEST_F(BrokenConfig, TooFastStiffnessRampIsRefused) {
   dir.replace("motion.yaml", "stiffness_ramp_s: 1.0", "stiffness_ramp_s: 0.1");
   EXPECT_NE(error().find("faster than safety.stiffness_rate_per_s"), std::string::npos) << error();
@@ -123,6 +135,10 @@ TEST_F(BrokenConfig, SagSectionIsReadAndChecked) {
   dir.restore("motion.yaml");
   dir.replace("motion.yaml", "joints: [HipRoll]", "joints: [HipYawPitch]");
   EXPECT_NE(error().find("'HipYawPitch' is not one of"), std::string::npos) << error();
+  dir.restore("motion.yaml");
+  dir.replace("motion.yaml", "joints: [HipRoll]", "joints: [[HipRoll]]");
+  EXPECT_NE(error().find("sag.joints: has an entry that is not a joint name"), std::string::npos)
+      << error();
 }
 
 }  // namespace
