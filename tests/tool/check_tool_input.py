@@ -17,7 +17,11 @@ CASES = [
     (["fk", "--joints", "0,0,0,3,0,0"], 2, "LKneePitch = 3 rad is beyond its limits"),
     # All zeros: the elbows cannot be straight (ElbowRoll ≤ −0.0349 rad).
     (["com", "--joints", ",".join(["0"] * 25)], 2, "LElbowRoll = 0 rad is beyond its limits"),
+    (["render", "--out", "x.png", "--seed", "-1"], 2, "--seed: '-1' is not a whole number ≥ 0"),
+    (["render", "--out", "x.png", "--noise", "nan"], 2, "--noise: 'nan' is not finite"),
     (["dms-train", "--network", "bottom", "--data", ".", "--iterations", "-3"], 2, "--iterations"),
+    (["render", "--out", "x.png", "--seed", "-1"], 2, "--seed: '-1' is not a whole number ≥ 0"),
+    (["render", "--out", "x.png", "--noise", "nan"], 2, "--noise: 'nan' is not finite"),
     (["dms-train", "--network", "bottom", "--data", ".", "--learning-rate", "nan"], 2,
      "--learning-rate: 'nan' is not finite"),
     (["dms-eval", "--network", "bottom", "--data", ".", "--calibration-images", "-1"], 2,

@@ -10,6 +10,7 @@
 
 #include "naokick/config/config_dir.hpp"
 #include "naokick/model/joint_limits.hpp"
+#include "naokick/tool/cli_checks.hpp"
 #include "naokick/tool/number_list.hpp"
 #include "naokick/vision/image_io.hpp"
 #include "naokick/vision_offline/dms_dataset.hpp"
@@ -111,8 +112,10 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run) {
   r->add_option("--field", o->field, "robot on the field: x,y (m), heading (deg); 0,0 = centre")
       ->default_val("2.5,0,0");
   r->add_option("--head", o->head, "head yaw,pitch in degrees")->default_val("0,25");
-  r->add_option("--noise", o->noise, "sensor noise σ (digital levels)")->default_val(2.0);
-  r->add_option("--seed", o->seed, "noise seed")->default_val(1);
+  r->add_option("--noise", o->noise, "sensor noise σ (digital levels)")
+      ->check(finiteIn(0.0, 255.0))
+      ->default_val(2.0);
+  r->add_option("--seed", o->seed, "noise seed")->check(wholeNonNegative())->default_val(1);
   r->add_option("--out", o->out, "PNG file")->required();
   r->add_flag("--json", o->json, "ground truth as JSON");
   r->callback([&run, o] { run = [o] { return runRender(*o); }; });
