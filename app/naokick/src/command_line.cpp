@@ -25,6 +25,16 @@ CLI::Validator numberList(std::size_t count, const char* what) {
       "X,Y,...");
 }
 
+/// Digits only: for an unsigned count, where "-1" would wrap to 2^64 − 1.
+CLI::Validator wholeNonNegative() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos) return {};
+        return "'" + text + "' is not a whole number ≥ 0";
+      },
+      "UINT");
+}
+
 struct KickOptions {
   CLI::Option* ball;
   CLI::Option* target;
@@ -42,9 +52,8 @@ void addRunOptions(CLI::App& cli, CommandLine& o) {
   cli.add_option("--record", o.recordPath,
                  "record every sensor and actuator frame to this frame log");
   cli.add_option("--report", o.reportPath, "write the run's report as JSON here");
-  cli.add_option("--max-frames", o.maxFrames,
-                 "sit down and exit after this many frames (0: never)")
-      ->check(CLI::NonNegativeNumber);  // "-1" would wrap to 2^64 - 1
+  cli.add_option("--max-frames", o.maxFrames, "sit down and exit after this many frames (0: never)")
+      ->check(wholeNonNegative());
   cli.add_flag("--once", o.once, "after standing (and the kick, if any) sit down and exit");
 }
 
@@ -52,13 +61,13 @@ KickOptions addKickOptions(CLI::App& cli, CommandLine& o) {
   KickOptions k{};
   k.ball =
       cli.add_option("--kick-ball", o.kick.ball, "kick the ball at x,y in {R} (m) once standing")
-          ->check(numberList(2, "--kick-ball"));
+          ->check(numberList(2, "x,y in m"));
   k.target = cli.add_option("--kick-target", o.kick.target, "toward the target x,y in {R} (m)")
-                 ->check(numberList(2, "--kick-target"));
+                 ->check(numberList(2, "x,y in m"));
   k.goal = cli.add_option(
                   "--kick-goal", o.kick.goal,
                   "toward the goal with posts x1,y1,x2,y2 in {R} (m), target by the paper's rule")
-               ->check(numberList(4, "--kick-goal"));
+               ->check(numberList(4, "x1,y1,x2,y2 in m"));
   k.target->excludes(k.goal);
   k.autoFlag = cli.add_flag(
       "--auto", o.autoKick,
