@@ -6,9 +6,34 @@
 #include <algorithm>
 
 #include "naokick/config/config_dir.hpp"
+#include "naokick/config/number_list.hpp"
 
 namespace naokick::app {
 namespace {
+
+/// `count` finite numbers, checked when the command line is read, not later mid-run.
+CLI::Validator numberList(std::size_t count, const char* what) {
+  return CLI::Validator(
+      [count, what](std::string& text) -> std::string {
+        try {
+          (void)config::parseNumberList(text, count, what);
+        } catch (const config::NumberListError& e) {
+          return e.what();
+        }
+        return std::string();
+      },
+      "X,Y,...");
+}
+
+/// Digits only: for an unsigned count, where "-1" would wrap to 2^64 − 1.
+CLI::Validator wholeNonNegative() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos) return {};
+        return "'" + text + "' is not a whole number ≥ 0";
+      },
+      "UINT");
+}
 
 struct KickOptions {
   CLI::Option* ball;
@@ -27,19 +52,22 @@ void addRunOptions(CLI::App& cli, CommandLine& o) {
   cli.add_option("--record", o.recordPath,
                  "record every sensor and actuator frame to this frame log");
   cli.add_option("--report", o.reportPath, "write the run's report as JSON here");
-  cli.add_option("--max-frames", o.maxFrames,
-                 "sit down and exit after this many frames (0: never)");
+  cli.add_option("--max-frames", o.maxFrames, "sit down and exit after this many frames (0: never)")
+      ->check(wholeNonNegative());
   cli.add_flag("--once", o.once, "after standing (and the kick, if any) sit down and exit");
 }
 
 KickOptions addKickOptions(CLI::App& cli, CommandLine& o) {
   KickOptions k{};
   k.ball =
-      cli.add_option("--kick-ball", o.kick.ball, "kick the ball at x,y in {R} (m) once standing");
-  k.target = cli.add_option("--kick-target", o.kick.target, "toward the target x,y in {R} (m)");
+      cli.add_option("--kick-ball", o.kick.ball, "kick the ball at x,y in {R} (m) once standing")
+          ->check(numberList(2, "x,y in m"));
+  k.target = cli.add_option("--kick-target", o.kick.target, "toward the target x,y in {R} (m)")
+                 ->check(numberList(2, "x,y in m"));
   k.goal = cli.add_option(
-      "--kick-goal", o.kick.goal,
-      "toward the goal with posts x1,y1,x2,y2 in {R} (m), target by the paper's rule");
+                  "--kick-goal", o.kick.goal,
+                  "toward the goal with posts x1,y1,x2,y2 in {R} (m), target by the paper's rule")
+               ->check(numberList(4, "x1,y1,x2,y2 in m"));
   k.target->excludes(k.goal);
   cli.add_option("--kicks", o.kicks,
                  "with --kick-ball: play the kick this many times, standing between them (a soak)")
@@ -111,7 +139,8 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& out) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+    const int code = cli.exit(e);  // prints the help or the error
+    return code == 0 ? 0 : 2;      // CLI11's own codes (105, ...) would say nothing more
   }
   if (const auto why = misuse(out)) {
     spdlog::error("{}", *why);
