@@ -10,8 +10,14 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(NAOKICK_BUILD_TESTS "Build the unit and integration tests" ON)
 option(NAOKICK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(NAOKICK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NAOKICK_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; the fuzz preset)" OFF)
 
 add_compile_options(-Wall -Wextra -Werror)
+if(NAOKICK_FUZZ)
+  # The fuzz build is clang's; where clang warns on library code that GCC passes, the warning is
+  # named here (docs/fuzzing.md), narrowly, rather than changed in code fuzz/ does not own.
+  add_compile_options(-Wno-unused-const-variable)
+endif()
 if(NAOKICK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -58,4 +64,8 @@ add_subdirectory(cross)
 if(NAOKICK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(NAOKICK_FUZZ)
+  add_subdirectory(fuzz)
 endif()

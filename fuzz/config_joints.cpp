@@ -1,0 +1,18 @@
+// Fuzz target: joints.yaml as model::readJointLimits reads it. Only config::ConfigError may
+// come out.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "config_fuzz.hpp"
+#include "naokick/config/yaml_reader.hpp"
+#include "naokick/model/joint_limits.hpp"
+
+using namespace naokick;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const fuzz::ScratchConfig scratch("joints.yaml");
+  const auto& file = scratch.write(data, size);
+  fuzz::expectOnlyConfigError([&] { (void)model::readJointLimits(config::YamlNode::load(file)); });
+  return 0;
+}
