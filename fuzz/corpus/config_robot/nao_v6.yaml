@@ -1,0 +1,142 @@
+# NAO v6 robot model for naokick's kinematics: link offsets, joint axes, masses and centres of
+# mass, the sole outline, the stand posture and the foot's front. SI units: m, kg, rad. Joint limits are NOT here: they
+# live in joints.yaml (one place). Sources: ../shared/nao-v6-facts.md §2–§3 (Aldebaran 2.8
+# "links"/"masses" pages, B-Human robotDimensions.cfg and massCalibration.cfg, NaoTH NaoInfo).
+# Every field is required; a missing or malformed one stops start-up with its key path named.
+
+links:
+  hip_offset_y_m: 0.050      # hips at (0, ±0.050, −0.085) in the torso frame
+  hip_offset_z_m: 0.085
+  thigh_length_m: 0.100      # hip to knee
+  tibia_length_m: 0.1029     # knee to ankle
+  foot_height_m: 0.04519     # ankle-roll axis to the sole (the V5 URDF's 45.11 mm is older)
+  neck_offset_z_m: 0.1265    # torso to the HeadYaw axis
+  # Arms: Aldebaran 2.8 NAO "links" page (not in the facts sheet; identical for V5 and V6).
+  shoulder_offset_y_m: 0.098
+  shoulder_offset_z_m: 0.100
+  upper_arm_length_m: 0.105  # shoulder to elbow, along x
+  elbow_offset_y_m: 0.015    # shoulder to elbow, along y (outward)
+  lower_arm_length_m: 0.05595  # elbow to wrist
+  hand_offset_x_m: 0.05775   # wrist to the hand's reference point
+  hand_offset_z_m: 0.01231
+
+# From the HeadPitch frame. Camera frame: x along the optical axis, y left, z up.
+cameras:
+  top:
+    x_m: 0.05871
+    z_m: 0.06364
+    pitch_down_rad: 0.0209440   # 1.2°
+  bottom:
+    x_m: 0.05071
+    z_m: 0.01774
+    pitch_down_rad: 0.6928957   # 39.7°
+
+# Unit vectors in the torso frame at zero pose (normalised on load). The analytic leg IK is
+# derived for exactly these axes: the loader refuses any other. Roll = x, pitch = y, yaw = z.
+axes:
+  LHipYawPitch: [0.0, 0.7071, -0.7071]
+  RHipYawPitch: [0.0, 0.7071, 0.7071]   # driven by the same motor (LHipYawPitch, index 7)
+  HipRoll: [1.0, 0.0, 0.0]
+  HipPitch: [0.0, 1.0, 0.0]
+  KneePitch: [0.0, 1.0, 0.0]
+  AnklePitch: [0.0, 1.0, 0.0]
+  AnkleRoll: [1.0, 0.0, 0.0]
+  HeadYaw: [0.0, 0.0, 1.0]
+  HeadPitch: [0.0, 1.0, 0.0]
+  ShoulderPitch: [0.0, 1.0, 0.0]
+  ShoulderRoll: [0.0, 0.0, 1.0]
+  ElbowYaw: [1.0, 0.0, 0.0]
+  ElbowRoll: [0.0, 0.0, 1.0]
+  WristYaw: [1.0, 0.0, 0.0]
+
+# Each link's mass (kg) and centre of mass (m) in its joint's frame at zero pose. Arms and legs
+# are given for the LEFT side; the right side is the mirror image (y negated). facts §3 lists
+# g and mm: 1049.6 g → 1.0496 kg, −4.13 mm → −0.00413 m.
+masses:
+  torso:    {mass_kg: 1.0496,  com_m: [-0.00413, 0.0, 0.04342]}   # in the torso frame
+  neck:     {mass_kg: 0.07842, com_m: [-0.00001, 0.0, -0.02742]}  # HeadYaw
+  head:     {mass_kg: 0.65937, com_m: [0.00109, 0.00146, 0.05719]} # HeadPitch
+  shoulder: {mass_kg: 0.09304, com_m: [-0.00165, -0.02663, 0.00014]}  # ShoulderPitch
+  biceps:   {mass_kg: 0.15777, com_m: [0.02455, 0.00563, 0.0033]}     # ShoulderRoll
+  elbow:    {mass_kg: 0.06483, com_m: [-0.02744, 0.0, -0.00014]}      # ElbowYaw
+  forearm:  {mass_kg: 0.07761, com_m: [0.02556, 0.00281, 0.00076]}    # ElbowRoll
+  hand:     {mass_kg: 0.18533, com_m: [0.03434, -0.00088, 0.00308]}   # WristYaw (wrist + hand)
+  pelvis:   {mass_kg: 0.06981, com_m: [-0.00781, -0.01114, 0.02661]}  # HipYawPitch
+  hip:      {mass_kg: 0.14053, com_m: [-0.01549, 0.00029, -0.00515]}  # HipRoll
+  thigh:    {mass_kg: 0.38968, com_m: [0.00138, 0.00221, -0.05373]}   # HipPitch
+  tibia:    {mass_kg: 0.30142, com_m: [0.00453, 0.00225, -0.04936]}   # KneePitch
+  ankle:    {mass_kg: 0.13416, com_m: [0.00045, 0.00029, 0.00685]}    # AnklePitch
+  foot:     {mass_kg: 0.17184, com_m: [0.02542, 0.0033, -0.03239]}    # AnkleRoll
+
+# The sole as a rectangle in the sole frame (origin on the sole, below the ankle-roll axis;
+# x forward, y left). B-Human robotDimensions.cfg via facts §2: front 114, back 48, inner 38,
+# outer 48 mm. (kick-feasibility.md rounded this to x −0.050…+0.110; we use the source values.)
+sole:
+  front_m: 0.114
+  back_m: 0.048
+  inner_m: 0.038   # towards the other foot
+  outer_m: 0.048
+
+# The stand, in readable numbers; standPosture() turns them into leg joint angles by IK.
+stand:
+  hip_height_m: 0.220        # hip-joint centres above the ground
+  feet_apart_m: 0.100        # sole centre lines apart = hip width: legs vertical seen from the front
+  torso_pitch_rad: 0.0       # upright
+  com_forward_m: 0.0         # CoM ground point ahead of the centre of the feet (0 = over it)
+  # The stand's head, arms and hands. The legs are not listed: they are computed by leg IK at
+  # start-up from the numbers above (hip height, feet apart, torso pitch, CoM over the centre of
+  # the feet), with the arms and head below taken into the CoM.
+  upper_body_rad:
+    HeadYaw: 0.0
+    HeadPitch: 0.0
+    LShoulderPitch: 1.50
+    LShoulderRoll: 0.15
+    LElbowYaw: -1.20
+    LElbowRoll: -0.50
+    LWristYaw: 0.0
+    RShoulderPitch: 1.50
+    RShoulderRoll: -0.15
+    RElbowYaw: 1.20
+    RElbowRoll: 0.50
+    RWristYaw: 0.0
+    LHand: 0.0
+    RHand: 0.0
+
+foot_front:
+  # The front contour x = f(y) is fitted by least squares to these points; degree of f:
+  degree: 4
+  # Points [x_m, y_m] in the RIGHT foot's sole frame (the left foot is the mirror, y → −y).
+  # Sampled from the paper's fit (8), which is written in {R} for the standing right foot
+  # (sole origin at y_R = −0.05): x = f(y_R), y = y_R + 0.05, y_R from −0.085 to −0.015 (Fig. 5's
+  # range; the tip is at y_R ≈ −0.05, the inner side is y > 0 here). Replace with measured points
+  # when a foot is measured; the fit and the kick's contact solve only use this range.
+  points_in_right_sole_m:
+    - [0.0781870626, -0.0350]   # y_R = -0.0850
+    - [0.0827351067, -0.0325]   # y_R = -0.0825
+    - [0.0865642240, -0.0300]   # y_R = -0.0800
+    - [0.0897625855, -0.0275]   # y_R = -0.0775
+    - [0.0924113086, -0.0250]   # y_R = -0.0750
+    - [0.0945844572, -0.0225]   # y_R = -0.0725
+    - [0.0963490415, -0.0200]   # y_R = -0.0700
+    - [0.0977650181, -0.0175]   # y_R = -0.0675
+    - [0.0988852901, -0.0150]   # y_R = -0.0650
+    - [0.0997557068, -0.0125]   # y_R = -0.0625
+    - [0.1004150640, -0.0100]   # y_R = -0.0600
+    - [0.1008951039, -0.0075]   # y_R = -0.0575
+    - [0.1012205151, -0.0050]   # y_R = -0.0550
+    - [0.1014089325, -0.0025]   # y_R = -0.0525
+    - [0.1014709375, +0.0000]   # y_R = -0.0500
+    - [0.1014100578, +0.0025]   # y_R = -0.0475
+    - [0.1012227676, +0.0050]   # y_R = -0.0450
+    - [0.1008984873, +0.0075]   # y_R = -0.0425
+    - [0.1004195840, +0.0100]   # y_R = -0.0400
+    - [0.0997613708, +0.0125]   # y_R = -0.0375
+    - [0.0988921076, +0.0150]   # y_R = -0.0350
+    - [0.0977730003, +0.0175]   # y_R = -0.0325
+    - [0.0963582015, +0.0200]   # y_R = -0.0300
+    - [0.0945948100, +0.0225]   # y_R = -0.0275
+    - [0.0924228711, +0.0250]   # y_R = -0.0250
+    - [0.0897753764, +0.0275]   # y_R = -0.0225
+    - [0.0865782640, +0.0300]   # y_R = -0.0200
+    - [0.0827504183, +0.0325]   # y_R = -0.0175
+    - [0.0782036701, +0.0350]   # y_R = -0.0150
