@@ -70,8 +70,8 @@ foreach(name stand_sit reconnect kick auto)
   endif()
 endforeach()
 
-# naokick against a faulty LoLA (fakelola --fault), one CTest test per fault kind. Those that
-# today's naokick does not survive are labelled faults-pending as well (docs: fakelola/README.md).
+# naokick against a faulty LoLA (fakelola --fault), one CTest test per fault kind
+# (docs: fakelola/README.md).
 add_executable(integration_faults integration/test_faults.cpp)
 target_link_libraries(integration_faults PRIVATE naokick::motion GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(integration_faults PRIVATE
@@ -94,9 +94,6 @@ foreach(case
     set_tests_properties(integration.faults.${kind} PROPERTIES
       ENVIRONMENT "NAOKICK_TEST_NAOKICK_WRAPPER=${wrapper}" TIMEOUT 120)
   endif()
-endforeach()
-foreach(kind implausible_first stall_forever stop_reading)
-  set_property(TEST integration.faults.${kind} APPEND PROPERTY LABELS faults-pending)
 endforeach()
 # SIGINT/SIGTERM end naokick in bounded time against a LoLA that is silent, stops reading,
 # sends half a frame or floods (a misbehaving peer of the test's own, tests/unit/lola_peer.hpp).

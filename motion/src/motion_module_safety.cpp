@@ -92,7 +92,11 @@ void MotionModule::guardRobot(const lola::SensorFrame& sensors) {
                       state_ == State::Playing || state_ == State::SittingDown ||
                       state_ == State::Holding;
   if (!moving) return;
-  if (fell) {
+  // A fall is judged only where the torso should be upright: a NAO sitting leans 57° (the real
+  // robot's frame in NaoTH's Lola.h, our fixture), so standing up and sitting down lean past
+  // any fall threshold on their way.
+  const bool upright = state_ == State::Standing || state_ == State::Playing;
+  if (fell && upright) {
     ++stats_.falls;
     stopBySafety(SafetyStop::Fall);
     startFallSafe();

@@ -3,8 +3,7 @@
 // run must show what docs (fakelola/README.md "Faults") say naokick does: no invalid reply, no
 // command outside the joint limits or faster than the joint, the robot standing where it stood
 // until the SIGINT, and naokick gone within kStopBound of it — sat down where LoLA still
-// answers. Tests of faults today's naokick does not survive carry the CTest label
-// faults-pending (tests/CMakeLists.txt).
+// answers.
 
 #include <gtest/gtest.h>
 
@@ -46,6 +45,7 @@ struct FaultyRecording {
   std::vector<lola::SensorFrame> sensors;
   std::vector<std::uint64_t> sensorUnixNs;
   std::vector<lola::ActuatorFrame> commands;
+  std::vector<std::size_t> sensorsBefore;  // per command: how many sensors were decoded before it
   std::size_t undecodableSensors = 0;
 };
 
@@ -67,6 +67,7 @@ FaultyRecording readFaultyRecording(const fs::path& log) {
       const auto res = decoder.decodeActuator(r->bytes, f);
       if (!res.ok()) throw std::runtime_error("recorded actuator frame: " + res.describe());
       rec.commands.push_back(f);
+      rec.sensorsBefore.push_back(rec.sensors.size());
     }
   }
   return rec;
@@ -151,7 +152,9 @@ void expectFired(const FaultRun& run, const std::string& kind) {
   EXPECT_TRUE(fired) << kind << " did not fire: " << run.fake["faults_injected"].dump();
 }
 
-/// Every command within the joint limits and no step faster than the joint.
+/// Every command within the joint limits and no step faster than the joint. A limp joint's
+/// target moves nothing (LoLA applies a position with its stiffness): where the previous command
+/// left a joint limp, the step is measured from where the joint was last measured instead.
 void expectSafeCommands(const FaultRun& run) {
   const auto& cmds = run.rec.commands;
   ASSERT_FALSE(cmds.empty());
@@ -160,8 +163,13 @@ void expectSafeCommands(const FaultRun& run) {
       const float q = cmds[k].position[i];
       ASSERT_TRUE(robot().limits[i].contains(q))
           << lola::kJointNames[i] << " = " << q << " at command " << k;
-      if (k == 0) continue;
-      const double dq = std::abs(q - cmds[k - 1].position[i]);
+      if (k == 0 || cmds[k].stiffness[i] == 0.0F) continue;
+      const std::size_t seen = run.rec.sensorsBefore[k];
+      if (cmds[k - 1].stiffness[i] == 0.0F && seen == 0) continue;
+      const double from = cmds[k - 1].stiffness[i] > 0.0F
+                              ? cmds[k - 1].position[i]
+                              : run.rec.sensors[seen - 1].position[i];
+      const double dq = std::abs(q - from);
       ASSERT_LE(dq, robot().limits[i].speedRadPerS * lola::kCycleS + 1e-5)
           << lola::kJointNames[i] << " moves " << dq / lola::kCycleS << " rad/s at command " << k;
     }
@@ -266,7 +274,12 @@ TEST(Faults, AnImplausiblePositionInTheFirstFramesIsNotWhereTheStandStarts) {
   ASSERT_GT(run.rec.sensors.size(), 3U);
   const float real = run.rec.sensors[3].position[hip];  // the first plausible frame
   const double steps = 4 * robot().limits[hip].speedRadPerS * lola::kCycleS;
-  EXPECT_NEAR(run.rec.commands.front().position[hip], real, steps)
+  // The first command that drives the joint (stiffness > 0) is near where it really is.
+  const auto& cmds = run.rec.commands;
+  std::size_t firstStiff = 0;
+  while (firstStiff < cmds.size() && cmds[firstStiff].stiffness[hip] == 0.0F) ++firstStiff;
+  ASSERT_LT(firstStiff, cmds.size()) << "the hip was never driven";
+  EXPECT_NEAR(cmds[firstStiff].position[hip], real, steps)
       << "the stand-up started from the impossible LHipPitch";
 }
 
@@ -318,7 +331,11 @@ TEST(Faults, ASilentLoLADoesNotKeepNaokickFromStopping) {
 TEST(Faults, ALoLAThatStopsReadingDoesNotFreezeNaokick) {
   const FaultRun run = runWithFaults("stop-reading", {"stop_reading@320"}, 8s);
   expectFired(run, "stop_reading");
-  EXPECT_GT(run.fake["sends_skipped"].get<int>(), 0) << "naokick's socket never filled";
+  // naokick's replies filled the socket and it saw that LoLA stopped reading (not frozen in a
+  // write, which would have left fakelola's own frames unsent: sends_skipped).
+  ASSERT_TRUE(run.nao.is_object()) << "naokick wrote no report";
+  EXPECT_GE(run.nao["lola_stopped_reading"].get<int>(), 1) << run.nao.dump();
+  EXPECT_EQ(run.fake["sends_skipped"].get<int>(), 0) << "naokick stopped reading its frames";
   expectSafeAndStoppable(run);
 }
 

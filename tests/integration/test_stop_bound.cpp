@@ -6,6 +6,7 @@
 #include <csignal>
 
 #include "../unit/fixtures.hpp"
+#include "naokick/lola/encode.hpp"
 #include "../unit/lola_peer.hpp"
 #include "loop_run.hpp"
 
@@ -22,12 +23,26 @@ struct StopRun {
   std::string log;
 };
 
+/// The real sitting frame with the torso upright: the peer never moves, so a frame leaning 57°
+/// (a NAO sitting) would be a fall once naokick stands — and a flood stands it up in < 1 s.
+std::vector<char> uprightSittingFrame() {
+  const std::vector<char> bytes = readBytes("lola-sensor-sitting.msgpack");
+  lola::FrameDecoder decoder;
+  lola::SensorFrame f;
+  EXPECT_TRUE(decoder.decodeSensor({bytes.data(), bytes.size()}, f).ok());
+  f.angles = {0.0F, 0.0F};
+  f.accelerometer = {0.0F, 0.0F, -9.81F};
+  lola::FrameBuffer out;
+  EXPECT_TRUE(lola::encodeSensor(f, out));
+  return {out.bytes().begin(), out.bytes().end()};
+}
+
 /// naokick (--stand) against `behaviour`; `sig` after `runFor`; how long it took to end.
 StopRun stopAgainst(const std::string& name, PeerBehaviour behaviour, int frames,
                     std::chrono::milliseconds runFor, int sig, bool record = false) {
   const fs::path dir = scratchDir("stop-" + name);
   const fs::path sock = dir / "lola.sock";
-  LolaPeer peer(sock.string(), behaviour, readBytes("lola-sensor-sitting.msgpack"), frames);
+  LolaPeer peer(sock.string(), behaviour, uprightSittingFrame(), frames);
   std::vector<std::string> argv = {NAOKICK_BINARY,
                                    "--lola",
                                    sock.string(),

@@ -322,5 +322,28 @@ TEST(FallDetection, AKicksTiltAndOneWildFrameAreNoFall) {
   EXPECT_EQ(m.stats().falls, 0U);
 }
 
+// A real NAO v6 sitting leans its torso 0.99 rad (57°) forward: the frame in NaoTH's Lola.h,
+// Angles (−0.024, 0.991), accelerometer (8.67, 0.29, −5.49), our fixture. Standing up from it
+// and sitting back down into it is no fall; before, the stand-up went to FallSafe at once.
+TEST(FallDetection, StandingUpFromTheRealSittingLeanAndSittingBackIsNoFall) {
+  const auto& cfg = realConfig();
+  MotionModule m(realRobot(), cfg);
+  Body body;
+  body.frame.angles = {-0.0239685F, 0.990951F};
+  body.frame.accelerometer = {8.66997F, 0.287402F, -5.48939F};
+  for (int n = 0; n < 40; ++n) body.follow(m.tick(body.frame, kStand));
+  EXPECT_EQ(m.state(), State::StandingUp);
+  tilt(body.frame, 0.0);  // upright once it stands
+  ASSERT_GT(runUntil(m, body, State::Standing, 2000, kStand), 0);
+  Requests stop = kStand;
+  stop.stop = true;
+  for (int n = 0; n < 20; ++n) body.follow(m.tick(body.frame, stop));
+  ASSERT_EQ(m.state(), State::SittingDown);
+  tilt(body.frame, 0.99);  // leaning into the sitting pose again
+  EXPECT_LT(runToDoneSafely(m, body, 2000), 2000);
+  EXPECT_EQ(m.stats().falls, 0U);
+  EXPECT_EQ(m.stats().stop, SafetyStop::None);
+}
+
 }  // namespace
 }  // namespace naokick::motion
