@@ -166,9 +166,8 @@ void expectSafeCommands(const FaultRun& run) {
       if (k == 0 || cmds[k].stiffness[i] == 0.0F) continue;
       const std::size_t seen = run.rec.sensorsBefore[k];
       if (cmds[k - 1].stiffness[i] == 0.0F && seen == 0) continue;
-      const double from = cmds[k - 1].stiffness[i] > 0.0F
-                              ? cmds[k - 1].position[i]
-                              : run.rec.sensors[seen - 1].position[i];
+      const double from = cmds[k - 1].stiffness[i] > 0.0F ? cmds[k - 1].position[i]
+                                                          : run.rec.sensors[seen - 1].position[i];
       const double dq = std::abs(q - from);
       ASSERT_LE(dq, robot().limits[i].speedRadPerS * lola::kCycleS + 1e-5)
           << lola::kJointNames[i] << " moves " << dq / lola::kCycleS << " rad/s at command " << k;

@@ -6,9 +6,9 @@
 #include <csignal>
 
 #include "../unit/fixtures.hpp"
-#include "naokick/lola/encode.hpp"
 #include "../unit/lola_peer.hpp"
 #include "loop_run.hpp"
+#include "naokick/lola/encode.hpp"
 
 namespace naokick::test {
 namespace {
