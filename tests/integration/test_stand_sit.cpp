@@ -126,8 +126,9 @@ TEST(StandSit, NaokickStandsHoldsAndSitsAgainstFakelolaEcho) {
   }
 }
 
-// An overrun is a tick longer than the budget: with a 1 µs budget nearly every tick is one,
-// each counted and the first logged, and the robot still stands and sits as usual.
+// An overrun is a tick longer than the budget: with a 1 µs budget (the least there is) some
+// ticks are over it — how many depends on the machine, a tick takes about 1 µs — each counted
+// and the first logged, and the robot still stands and sits as usual.
 TEST(StandSit, TicksOverTheBudgetAreCountedAndLogged) {
   const fs::path dir = scratchDir("overruns");
   const fs::path sock = dir / "lola.sock";
@@ -146,7 +147,15 @@ TEST(StandSit, TicksOverTheBudgetAreCountedAndLogged) {
   fake.waitFor(10s);
   const auto nrep = readJsonFile(dir / "nao.json");
   const auto overruns = nrep["overruns"]["count"].get<std::uint64_t>();
-  EXPECT_GT(overruns, nrep["frames_answered"].get<std::uint64_t>() / 4) << nrep.dump();
+  const auto answered = nrep["frames_answered"].get<std::uint64_t>();
+  EXPECT_GE(overruns, 1U) << nrep.dump();
+  EXPECT_LE(overruns, answered);
+  // The worst tick is over the budget exactly when there is an overrun; a median tick over it
+  // means at least half of them are.
+  EXPECT_GT(nrep["overruns"]["worst_us"].get<std::uint64_t>(), 1U);
+  if (nrep["tick_us"]["p50"].get<double>() > 1.0) {
+    EXPECT_GE(overruns, answered / 2) << nrep.dump();
+  }
   EXPECT_EQ(nrep["overruns"]["budget_us"].get<int>(), 1);
   EXPECT_NE(readText(dir / "nao.txt").find("tick overran its budget"), std::string::npos);
   // --no-realtime: every step is configured off, none attempted.
