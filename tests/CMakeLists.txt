@@ -88,7 +88,7 @@ foreach(case
   list(GET parts 0 kind)
   list(GET parts 1 test)
   add_test(NAME integration.faults.${kind} COMMAND integration_faults --gtest_filter=Faults.${test}*)
-  set_tests_properties(integration.faults.${kind} PROPERTIES RUN_SERIAL TRUE TIMEOUT 60 LABELS integration)
+  set_tests_properties(integration.faults.${kind} PROPERTIES RUN_SERIAL TRUE TIMEOUT 60 LABELS "integration;faults")
   if(CMAKE_CROSSCOMPILING_EMULATOR)
     list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " wrapper)
     set_tests_properties(integration.faults.${kind} PROPERTIES
@@ -105,7 +105,7 @@ target_compile_definitions(integration_stop_bound PRIVATE
   NAOKICK_BINARY="$<TARGET_FILE:naokick>")
 add_dependencies(integration_stop_bound naokick)
 add_test(NAME integration.stop_bound COMMAND integration_stop_bound)
-set_tests_properties(integration.stop_bound PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 LABELS integration)
+set_tests_properties(integration.stop_bound PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 LABELS "integration;faults")
 if(CMAKE_CROSSCOMPILING_EMULATOR)
   list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " wrapper)
   set_tests_properties(integration.stop_bound PROPERTIES
