@@ -97,6 +97,12 @@ sole:
   inner_m: 0.038   # towards the other foot
   outer_m: 0.048
 
+# The feet's force sensors (LoLA `FSR`, kg each), the LEFT foot's in its sole frame, in LoLA's
+# order FrontLeft, FrontRight, RearLeft, RearRight; the right foot is the mirror image (y → −y).
+# B-Human and NaoTH via facts §2. The balance reads the centre of pressure from them.
+fsr:
+  left_foot_xy_m: [[0.07025, 0.0299], [0.07025, -0.0231], [-0.03025, 0.0299], [-0.02965, -0.0191]]
+
 # The stand, in readable numbers; standPosture() turns them into leg joint angles by IK.
 stand:
   hip_height_m: 0.220        # hip-joint centres above the ground

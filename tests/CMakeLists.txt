@@ -20,6 +20,7 @@ add_executable(motion_unit_tests
   unit/test_motion_config.cpp
   unit/test_number_list.cpp
   unit/test_stance_balance.cpp
+  unit/test_centre_of_pressure.cpp
   unit/test_sag_compensation.cpp
   unit/test_sit_down.cpp
   unit/test_motion_plausibility.cpp

@@ -153,23 +153,48 @@ void loadSoleAndStand(const YamlNode& sole, const YamlNode& stand, RobotModel& m
   m.stand.comForwardM = stand.number("com_forward_m", -0.1, 0.1);
 }
 
+/// Point i of a list of [x_m, y_m] pairs, finite.
+Eigen::Vector2d pointOf(const YamlNode& list, std::size_t i) {
+  const YAML::Node p = list.node()[i];
+  if (!p.IsSequence() || p.size() != 2)
+    list.fail(fmt::format("point {} is not a pair [x_m, y_m]", i));
+  Eigen::Vector2d v;
+  for (std::size_t j = 0; j < 2; ++j) {
+    try {
+      v[static_cast<Eigen::Index>(j)] = p[j].as<double>();
+    } catch (const YAML::Exception&) {
+      list.fail(fmt::format("point {} element {} is not a number", i, j));
+    }
+  }
+  if (!v.allFinite()) list.fail(fmt::format("point {} is not finite", i));
+  return v;
+}
+
+/// The left foot's four FSRs, FL FR RL RR: front ahead of rear, left of right.
+FsrLayout loadFsrLayout(const YamlNode& fsr) {
+  const YamlNode list = fsr.child("left_foot_xy_m");
+  if (!list.node().IsSequence() || list.node().size() != 4) {
+    list.fail("is not a list of 4 [x_m, y_m] points (FrontLeft, FrontRight, RearLeft, RearRight)");
+  }
+  FsrLayout l;
+  for (std::size_t i = 0; i < 4; ++i) {
+    l.leftFootXyM[i] = pointOf(list, i);
+    if (l.leftFootXyM[i].cwiseAbs().maxCoeff() > 0.15) {
+      list.fail(fmt::format("point {} is not under a NAO foot: not in metres?", i));
+    }
+  }
+  const auto& p = l.leftFootXyM;
+  if (!(p[0].x() > p[2].x() && p[1].x() > p[3].x() && p[0].y() > p[1].y() && p[2].y() > p[3].y())) {
+    list.fail("the front sensors must lie ahead of the rear ones and the left of the right ones");
+  }
+  return l;
+}
+
 std::vector<Eigen::Vector2d> frontPoints(const YamlNode& list) {
   if (!list.node().IsSequence()) list.fail("is not a list of [x_m, y_m] points");
   std::vector<Eigen::Vector2d> points;
   for (std::size_t i = 0; i < list.node().size(); ++i) {
-    const YAML::Node p = list.node()[i];
-    if (!p.IsSequence() || p.size() != 2) {
-      list.fail(fmt::format("point {} is not a pair [x_m, y_m]", i));
-    }
-    Eigen::Vector2d v;
-    for (std::size_t j = 0; j < 2; ++j) {
-      try {
-        v[static_cast<Eigen::Index>(j)] = p[j].as<double>();
-      } catch (const YAML::Exception&) {
-        list.fail(fmt::format("point {} element {} is not a number", i, j));
-      }
-    }
-    if (!v.allFinite()) list.fail(fmt::format("point {} is not finite", i));
+    const Eigen::Vector2d v = pointOf(list, i);
     // The contour is a few centimetres ahead of and beside the ankle: anything else is not metres.
     if (v.x() < -0.05 || v.x() > 0.25 || std::abs(v.y()) > 0.1) {
       list.fail(fmt::format("point {} ({}, {}) is not on a NAO foot's front: not in metres?", i,
@@ -203,6 +228,7 @@ RobotModel readRobotModel(const YamlNode& root) {
   loadAxes(root.child("axes"), m);
   loadMasses(root.child("masses"), m);
   loadSoleAndStand(root.child("sole"), root.child("stand"), m);
+  m.fsr = loadFsrLayout(root.child("fsr"));
   m.footFront = loadFootFront(root.child("foot_front"));
   return m;
 }

@@ -28,11 +28,6 @@ int idOf(const mjModel* m, mjtObj type, const char* name) {
 
 bool isHand(Joint j) { return j == Joint::LHand || j == Joint::RHand; }
 
-/// FSR positions in the foot's sole plane (x, y from the ankle), left foot: FL, FR, RL, RR
-/// (B-Human, NaoTH; facts §2). The right foot is the mirror image.
-constexpr std::array<std::array<double, 2>, 4> kLeftFsrXyM{
-    {{0.07025, 0.0299}, {0.07025, -0.0231}, {-0.03025, 0.0299}, {-0.02965, -0.0191}}};
-
 }  // namespace
 
 SimBody::SimBody(const std::string& mjcf, const PhysicsConfig& physics,
@@ -270,7 +265,7 @@ double SimBody::torsoTiltRad() const {
   return std::acos(std::clamp(r(2, 2), -1.0, 1.0));
 }
 
-std::array<float, 8> SimBody::fsr() const {
+std::array<float, 8> SimBody::fsr(const model::FsrLayout& layout) const {
   std::array<float, 8> out{};
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& con = data_->contact[c];
@@ -288,9 +283,10 @@ std::array<float, 8> SimBody::fsr() const {
     const double dx = con.pos[0] - x[0], dy = con.pos[1] - x[1], dz = con.pos[2] - x[2];
     const double px = r[0] * dx + r[3] * dy + r[6] * dz;
     double py = r[1] * dx + r[4] * dy + r[7] * dz;
-    if (foot == 1) py = -py;  // the right foot mirrored onto the left's layout
-    const double front = kLeftFsrXyM[0][0], rear = kLeftFsrXyM[2][0];
-    const double yLeft = kLeftFsrXyM[0][1], yRight = kLeftFsrXyM[1][1];
+    if (foot == 1) py = -py;              // the right foot mirrored onto the left's layout
+    const auto& xy = layout.leftFootXyM;  // the left foot's FL FR RL RR (nao_v6.yaml fsr)
+    const double front = xy[0].x(), rear = xy[2].x();
+    const double yLeft = xy[0].y(), yRight = xy[1].y();
     const double u = std::clamp((px - rear) / (front - rear), 0.0, 1.0);
     double v = std::clamp((py - yRight) / (yLeft - yRight), 0.0, 1.0);  // 1: the sensor at +y
     // On the right foot +y (mirrored) is its inner side, where its FR and RR sit.

@@ -178,7 +178,7 @@ std::span<const char> SimSource::nextFrame(std::uint64_t frame) {
     frame_.accelerometer = {acc.x(), acc.y(), acc.z()};
     frame_.gyroscope = {gyro.x(), gyro.y(), gyro.z()};
     frame_.angles = {angles.x(), angles.y()};
-    frame_.fsr = body_.fsr();
+    frame_.fsr = body_.fsr(robot_.fsr);
   }  // held: the still, upright template values
   frame_.touch[static_cast<std::size_t>(lola::Touch::ChestButton)] = presses_.value(frame);
   if (trace_.size() < traceCapacity_) addTraceRow(frameTimeS, ball, cmd);

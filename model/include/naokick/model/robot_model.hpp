@@ -49,6 +49,19 @@ struct SoleOutline {
   }
 };
 
+/// Where the four force sensors of a foot sit (nao_v6.yaml `fsr`): the LEFT foot's, in its sole
+/// frame, in LoLA's order FrontLeft, FrontRight, RearLeft, RearRight. The right foot is the
+/// mirror image (y → −y): its FrontLeft (inner) is the mirror of the left foot's FrontRight.
+struct FsrLayout {
+  std::array<Eigen::Vector2d, 4> leftFootXyM{};
+  /// Sensor i (LoLA's order) of that side's foot in its sole frame.
+  Eigen::Vector2d positionInSoleM(Side s, std::size_t i) const {
+    if (s == Side::Left) return leftFootXyM[i];
+    const Eigen::Vector2d& p = leftFootXyM[i ^ 1U];  // FL ↔ FR, RL ↔ RR
+    return {p.x(), -p.y()};
+  }
+};
+
 struct StandNumbers {
   double hipHeightM = 0.0;  // hip-joint centres above the ground
   double feetApartM = 0.0;  // between the two sole frame origins, along y of {R}
@@ -90,6 +103,7 @@ struct RobotModel {
   std::array<std::array<LinkMass, kLegLinkCount>, 2> leg{};  // [side][link], right mirrored
 
   SoleOutline sole;
+  FsrLayout fsr;
   StandNumbers stand;
   FootFront footFront;
 

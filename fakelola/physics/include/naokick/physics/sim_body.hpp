@@ -13,6 +13,7 @@
 
 #include "naokick/lola/joints.hpp"
 #include "naokick/model/joint_limits.hpp"
+#include "naokick/model/robot_model.hpp"
 #include "naokick/physics/physics_config.hpp"
 #include "naokick/physics/servo.hpp"
 
@@ -77,7 +78,7 @@ class SimBody {
   /// The angle between the torso's z axis and the vertical, rad.
   double torsoTiltRad() const;
   /// Sole load (kg) at the 8 FSRs: LFoot FL, FR, RL, RR, then RFoot.
-  std::array<float, 8> fsr() const;
+  std::array<float, 8> fsr(const model::FsrLayout& layout) const;
   Eigen::Vector3d ballPositionM() const;
   Eigen::Vector3d ballVelocityMps() const;
   /// Sets the ball rolling without slipping at `velocityMps` over ground (its spin to match),
