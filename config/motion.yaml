@@ -121,6 +121,20 @@ balance:
   roll_hip_share: 1.0       # of the roll correction at the hip: at the ankle it tips the sole
   pitch_hip_share: 0.0      # of the pitch correction at the hip; the rest at the ankle
   max_correction_rad: 0.15
+  # The support foot's centre of pressure from its FSRs (nao_v6.yaml fsr) against the plan's
+  # ZMP (moved into the sensors' rectangle: they can place a CoP nowhere else): an error past
+  # the dead band makes the ankle (pitch) and hip (roll, roll_hip_share) give way toward the
+  # measured CoP, so that the sole stays flat. Inert below cop_min_load_kg on the support foot,
+  # while the swing foot still carries that much, and for a plan without a ZMP (the stand, the
+  # sit-down). OFF (gains 0) by default: in the physics body it holds the support foot
+  # (Table II: turned 0.12° instead of 0.52°; a 1.2 m/s swing: 0.6° instead of 11.4°) but moves
+  # the body the plan does not know of, and Table II's ball went 1.4° low (13/20 within ±1.5°
+  # instead of 19/20). 0.5 rad/m each and a 0.010 m band are what was measured
+  # (docs/physics.md, "The centre of pressure").
+  cop_dead_band_m: 0.010
+  cop_pitch_gain_rad_per_m: 0.0
+  cop_roll_gain_rad_per_m: 0.0
+  cop_min_load_kg: 1.0
 
 sag:
   # Single support only: each support-leg joint's error (commanded latency_frames ago against

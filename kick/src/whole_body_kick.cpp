@@ -352,6 +352,8 @@ struct Builder {
     const Vector3d inSole =
         f.supportSole.inverse(Eigen::Isometry) * Vector3d(z.zmpM.x(), z.zmpM.y(), 0.0);
     noteZmpMargin(kin::soleEdgeMarginM(f.body.robot.model.sole, f.support, inSole.head<2>()), t);
+    // The previous tick's pose (the middle of the three): where its CoP should be.
+    if (keep && tick > 0) out.kick.trajectory->setZmpInSupportSole(tick - 1, inSole.head<2>());
     const double yawArm = std::abs(z.yawMomentNm) / std::max(z.normalForceN, 1e-6);
     if (yawArm > d.maxYawArmM) {
       d.maxYawArmM = yawArm;

@@ -85,6 +85,10 @@ BalanceConfig loadBalance(const YamlNode& bal) {
   c.rollHipShare = bal.number("roll_hip_share", 0.0, 1.0);
   c.pitchHipShare = bal.number("pitch_hip_share", 0.0, 1.0);
   c.maxCorrectionRad = bal.number("max_correction_rad", 0.0, 0.3);
+  c.copDeadBandM = bal.number("cop_dead_band_m", 0.0, 0.04);
+  c.copPitchGainRadPerM = bal.number("cop_pitch_gain_rad_per_m", 0.0, 50.0);
+  c.copRollGainRadPerM = bal.number("cop_roll_gain_rad_per_m", 0.0, 50.0);
+  c.copMinLoadKg = bal.number("cop_min_load_kg", 0.1, 10.0);
   return c;
 }
 

@@ -291,11 +291,18 @@ const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
                                 : Support::Both;
     sag_.observe(sensors, support, balance_.imuLive());
     advance();
-    balance_.apply(position_, support, sensors);
+    balance_.apply(position_, support, sensors, plannedZmpAnswered());
     sag_.apply(position_, support);
   }
   finalise();
   return command_;
+}
+
+std::optional<Eigen::Vector2d> MotionModule::plannedZmpAnswered() const {
+  if (state_ != State::Playing || playing_ == nullptr) return std::nullopt;
+  const auto latency = static_cast<std::size_t>(config_.sag.latencyFrames);
+  if (playIndex_ < latency) return std::nullopt;
+  return playing_->zmpInSupportSole(playIndex_ - latency);
 }
 
 const lola::ActuatorFrame& MotionModule::tickWithoutSensors(const Requests& requests) {

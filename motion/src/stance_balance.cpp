@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "naokick/model/centre_of_pressure.hpp"
 #include "naokick/model/forward_kinematics.hpp"
 #include "naokick/model/rotation.hpp"
 
@@ -20,7 +21,8 @@ void StanceBalance::observe(const lola::SensorFrame& sensors) {
   }
 }
 
-double StanceBalance::apply(JointAngles& q, Support support, const lola::SensorFrame& sensors) {
+double StanceBalance::apply(JointAngles& q, Support support, const lola::SensorFrame& sensors,
+                            const std::optional<Eigen::Vector2d>& zmpInSoleM) {
   if (!config_.enabled || !imuLive_ || support == Support::Both) return 0.0;
   const kin::Side side = support == Support::Left ? kin::Side::Left : kin::Side::Right;
   // The torso's orientation if the support sole lies flat: the inverse of the sole's in the
@@ -32,12 +34,25 @@ double StanceBalance::apply(JointAngles& q, Support support, const lola::SensorF
   const double pitchError = static_cast<double>(sensors.angles[1]) - planned.y();
   const double limit = config_.maxCorrectionRad;
   // A roll (pitch) of the leg's ankle or hip in the positive sense turns the body above it
-  // the negative way, so the correction has the error's sign.
-  const double roll = std::clamp(
-      config_.rollGain * rollError + config_.rollRateGainS * sensors.gyroscope[0], -limit, limit);
-  const double pitch =
-      std::clamp(config_.pitchGain * pitchError + config_.pitchRateGainS * sensors.gyroscope[1],
+  // the negative way, so the IMU's correction has the error's sign. The CoP's goes the other
+  // way: a CoP ahead of the plan's is the toes pressing too hard, and the ankle gives way
+  // (toes up) so that the sole stays flat instead of levering the heel up.
+  const Eigen::Vector2d cop = copError(side, sensors, zmpInSoleM);
+  const double roll =
+      std::clamp(config_.rollGain * rollError + config_.rollRateGainS * sensors.gyroscope[0] +
+                     config_.copRollGainRadPerM * cop.y(),
                  -limit, limit);
+  const double pitch =
+      std::clamp(config_.pitchGain * pitchError + config_.pitchRateGainS * sensors.gyroscope[1] -
+                     config_.copPitchGainRadPerM * cop.x(),
+                 -limit, limit);
+  distribute(q, side, roll, pitch);
+  const double size = std::max(std::abs(roll), std::abs(pitch));
+  maxApplied_ = std::max(maxApplied_, size);
+  return size;
+}
+
+void StanceBalance::distribute(JointAngles& q, kin::Side side, double roll, double pitch) const {
   const bool left = side == kin::Side::Left;
   // At the hip, a roll correction moves the upper body back over the sole and its reaction
   // presses the sole's far edge down; at the ankle it presses the near edge, the one the foot
@@ -48,9 +63,29 @@ double StanceBalance::apply(JointAngles& q, Support support, const lola::SensorF
   q[left ? Joint::LHipRoll : Joint::RHipRoll] += rollHip * roll;
   q[left ? Joint::LAnklePitch : Joint::RAnklePitch] += (1.0 - pitchHip) * pitch;
   q[left ? Joint::LHipPitch : Joint::RHipPitch] += pitchHip * pitch;
-  const double size = std::max(std::abs(roll), std::abs(pitch));
-  maxApplied_ = std::max(maxApplied_, size);
-  return size;
+}
+
+Eigen::Vector2d StanceBalance::copError(kin::Side side, const lola::SensorFrame& sensors,
+                                        const std::optional<Eigen::Vector2d>& zmpInSoleM) {
+  if (!zmpInSoleM) return Eigen::Vector2d::Zero();  // the plan says nothing of its ZMP
+  const std::optional<Eigen::Vector2d> cop = kin::centreOfPressure(
+      model_.fsr, side, kin::footFsrKg(sensors.fsr, side), config_.copMinLoadKg);
+  if (!cop) return Eigen::Vector2d::Zero();  // the FSRs carry nothing: dead, or the foot is up
+  // While the swing foot still bears weight the support foot's CoP is not the body's.
+  const kin::Side swing = side == kin::Side::Left ? kin::Side::Right : kin::Side::Left;
+  if (kin::centreOfPressure(model_.fsr, swing, kin::footFsrKg(sensors.fsr, swing),
+                            config_.copMinLoadKg)) {
+    return Eigen::Vector2d::Zero();
+  }
+  // The sensors place a CoP only inside their rectangle: compare with the plan's ZMP moved in.
+  const Eigen::Vector2d error = *cop - kin::clampToFsrRectangle(model_.fsr, side, *zmpInSoleM);
+  const double band = config_.copDeadBandM;
+  const auto outside = [band](double e) {
+    return e > band ? e - band : (e < -band ? e + band : 0.0);
+  };
+  const Eigen::Vector2d past(outside(error.x()), outside(error.y()));
+  maxCopError_ = std::max(maxCopError_, past.cwiseAbs().maxCoeff());
+  return past;
 }
 
 }  // namespace naokick::motion

@@ -51,6 +51,12 @@ struct BalanceConfig {
   double rollHipShare = 0.0;   // of the roll correction at the hip (the rest at the ankle)
   double pitchHipShare = 0.0;  // of the pitch correction at the hip
   double maxCorrectionRad = 0.0;
+  /// The support foot's centre of pressure (FSRs) this far from the plan's ZMP or farther adds a
+  /// correction (foot damping, StanceBalance).
+  double copDeadBandM = 0.0;
+  double copPitchGainRadPerM = 0.0;  // rad of ankle give per m of CoP error past the band, along x
+  double copRollGainRadPerM = 0.0;   // the same along y
+  double copMinLoadKg = 0.0;         // the support foot's FSRs carry less: no CoP, no correction
 };
 
 /// The support leg's sag learnt from its joint errors (motion.yaml `sag`, SagCompensation).

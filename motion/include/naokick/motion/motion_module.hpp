@@ -149,6 +149,9 @@ class MotionModule {
   void checkDeadline();
   void holdMeasured(const lola::SensorFrame& sensors);
   void advance();
+  /// The plan's ZMP for the pose the sensors answer now (sag.latency_frames back); none when
+  /// nothing is playing or the plan has none there.
+  std::optional<Eigen::Vector2d> plannedZmpAnswered() const;
   void finalise();
   /// The stiffness that last passed the filter is 0 on every joint.
   bool released() const;

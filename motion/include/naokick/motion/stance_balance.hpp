@@ -9,6 +9,9 @@
 // It acts only while the IMU is alive: a kinematic stand-in (fakelola --echo) reports exactly
 // zero gyro and angles, and feeding that back would bend the kick. Real-time safe.
 
+#include <Eigen/Core>
+#include <optional>
+
 #include "naokick/lola/frames.hpp"
 #include "naokick/model/joint_trajectory.hpp"
 #include "naokick/model/robot_model.hpp"
@@ -23,17 +26,28 @@ class StanceBalance {
   /// Watches the IMU; call every tick with the sensor frame.
   void observe(const lola::SensorFrame& sensors);
   /// Adds the correction to the support leg of `q` (the planned pose) when `support` is a
-  /// single support and the balance is on and the IMU alive. Returns the correction's size.
-  double apply(JointAngles& q, Support support, const lola::SensorFrame& sensors);
+  /// single support and the balance is on and the IMU alive; `zmpInSoleM` is the plan's ZMP for
+  /// the pose the sensors answer (none: no CoP term). Returns the correction's size.
+  double apply(JointAngles& q, Support support, const lola::SensorFrame& sensors,
+               const std::optional<Eigen::Vector2d>& zmpInSoleM = std::nullopt);
 
   bool imuLive() const { return imuLive_; }
   double maxCorrectionRad() const { return maxApplied_; }
+  /// The largest distance the support foot's CoP came from the plan's ZMP, past the dead band.
+  double maxCopErrorM() const { return maxCopError_; }
 
  private:
+  /// The support foot's measured CoP less the plan's ZMP, past the dead band; zero without a
+  /// plan's ZMP, with unloaded FSRs or while the swing foot still bears weight.
+  Eigen::Vector2d copError(model::Side side, const lola::SensorFrame& sensors,
+                           const std::optional<Eigen::Vector2d>& zmpInSoleM);
+  void distribute(JointAngles& q, model::Side side, double roll, double pitch) const;
+
   BalanceConfig config_;
   const model::RobotModel& model_;
   bool imuLive_ = false;
   double maxApplied_ = 0.0;
+  double maxCopError_ = 0.0;
 };
 
 }  // namespace naokick::motion
