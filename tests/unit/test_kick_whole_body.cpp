@@ -53,6 +53,32 @@ TEST(WholeBodyKick, TableIIIsExecutedWithItsRequirementsMet) {
   EXPECT_GE(r.kick.geometry.contactSpeedMps, flat.kick.geometry.contactSpeedMps - 0.0051);
 }
 
+TEST(WholeBodyKick, TableIITrajectoryCarriesItsZmpInTheSupportSoleWhereTheBodyStandsOnOneFoot) {
+  // The balance compares the support foot's measured CoP with it (StanceBalance).
+  const KickPlanResult& r = tableII();
+  ASSERT_TRUE(r.ok()) << r.message;
+  const model::JointTrajectory& t = *r.kick.trajectory;
+  std::size_t single = 0, withZmp = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const std::optional<Eigen::Vector2d> zmp = t.zmpInSupportSole(i);
+    if (t.support(i) == model::Support::Both) {
+      EXPECT_FALSE(zmp) << "tick " << i << " stands on both feet";
+      continue;
+    }
+    ++single;
+    if (!zmp) continue;
+    ++withZmp;
+    // Inside the support sole by the plan's ZMP margin (less a rounding to float).
+    EXPECT_GE(model::soleEdgeMarginM(body().robot.model.sole, Side::Left, *zmp),
+              kickConfig().zmpMarginM - 1e-6)
+        << "tick " << i;
+  }
+  EXPECT_GT(single, 50U);
+  // Every single-support tick but the last (its ZMP needs the tick after it).
+  EXPECT_GE(withZmp + 1, single);
+  EXPECT_FALSE(t.zmpInSupportSole(t.size()));
+}
+
 TEST(WholeBodyKick, TableIITrajectoryStartsAndEndsOnTheStandAndStaysInsideLimitsAndSpeeds) {
   const KickPlanResult& r = tableII();
   ASSERT_TRUE(r.ok()) << r.message;
