@@ -53,6 +53,14 @@ double BallTrack::speedAt(std::size_t i, std::size_t earliest) const {
   return (samples_[i].p - samples_[j].p).norm() / (samples_[i].t - samples_[j].t);
 }
 
+std::optional<std::size_t> BallTrack::firstStoppedFrom(std::size_t from,
+                                                       std::size_t contact) const {
+  for (std::size_t i = from; i < samples_.size(); ++i) {
+    if (speedAt(i, contact) < options_.stopSpeedMps) return i;
+  }
+  return std::nullopt;
+}
+
 double BallTrack::pathLength() const {
   double length = 0.0;
   Eigen::Vector2d anchor = samples_.front().p;
@@ -174,23 +182,16 @@ BallOutcome BallTrack::outcome() const {
   o.contactTimeS = tContact;
   o.rolling = speedAt(n - 1, contact) >= options_.stopSpeedMps;
 
-  // The roll: from the skip until the ball stops or the window ends.
+  // The roll: from the skip until the ball stops (the stopped sample is still in) or the window
+  // ends, whichever comes first. The stop, however long the roll, is also the stop time.
   std::size_t first = contact;
   while (first < n && samples_[first].t < tContact + options_.skipS) ++first;
-  std::size_t end = first;
-  while (end < n && samples_[end].t <= tContact + options_.windowS) {
-    if (speedAt(end++, contact) < options_.stopSpeedMps) break;  // the stopped sample is still in
-  }
-  fitDirection(first, end, o);
+  std::size_t windowEnd = first;
+  while (windowEnd < n && samples_[windowEnd].t <= tContact + options_.windowS) ++windowEnd;
+  const std::optional<std::size_t> stop = firstStoppedFrom(first, contact);
+  fitDirection(first, stop && *stop < windowEnd ? *stop + 1 : windowEnd, o);
   fitSpeed(first, contact, o);
-  if (!o.rolling) {  // the roll, however long: the first stopped sample after the push
-    for (std::size_t i = first; i < n; ++i) {
-      if (speedAt(i, contact) < options_.stopSpeedMps) {
-        o.stopTimeS = samples_[i].t;
-        break;
-      }
-    }
-  }
+  if (!o.rolling && stop) o.stopTimeS = samples_[*stop].t;
   return o;
 }
 

@@ -271,6 +271,36 @@ TEST(BallTrack, ALongRollIsTrackedUntilItStops) {
   EXPECT_NEAR(cut.distanceM, roll.rolled(2.0), 0.02);
 }
 
+// One stop serves both: the fit's last point is the first stopped sample, and so is the stop
+// time, unless the ball rolls again by the last sample (rolling: no stop time).
+TEST(BallTrack, TheFitEndsAtTheStopSampleAndTheStopTimeIsThatSample) {
+  Roll roll;
+  roll.v0 = 0.6;
+  roll.decel = 0.5;  // stops 1.2 s after contact: inside the 1.5 s window
+  const auto frameOf = [](double t) { return static_cast<int>(std::round(t / kFrameS)); };
+  const BallOutcome o = sampled(roll, 3.0).outcome();
+  ASSERT_TRUE(std::isfinite(o.stopTimeS));
+  EXPECT_NEAR(o.stopTimeS, roll.startS + 1.2, 0.2);
+  // From 0.05 s after contact (5 frames at 12 ms) through the stopped sample.
+  EXPECT_EQ(o.fitPoints, frameOf(o.stopTimeS) - (frameOf(o.contactTimeS) + 5) + 1);
+
+  // Pushed again 0.5 s after it stopped: the fit still ends at the first stop.
+  const auto pushedAgain = [&roll](double t) -> Eigen::Vector2d {
+    const double againS = roll.startS + 1.7;
+    return roll(t) + unit(kThetaDeg) * 0.3 * std::max(0.0, t - againS);
+  };
+  const BallOutcome again = sampled(pushedAgain, 3.0).outcome();
+  EXPECT_TRUE(again.rolling);
+  EXPECT_FALSE(std::isfinite(again.stopTimeS));
+  EXPECT_EQ(again.fitPoints, o.fitPoints);
+
+  // Stopped after the window: the fit is the whole window, the stop time later still.
+  Roll longRoll;  // stops 4 s after contact
+  const BallOutcome far = sampled(longRoll, longRoll.startS + 6.0).outcome();
+  EXPECT_NEAR(far.fitPoints, (1.5 - 0.05) / kFrameS, 1.0);
+  EXPECT_GT(far.stopTimeS, far.contactTimeS + 1.5);
+}
+
 TEST(BallTrack, ShortTrackFallsBackToEndpoints) {
   const Roll roll;
   const BallOutcome o = sampled(roll, roll.startS + 0.07).outcome();

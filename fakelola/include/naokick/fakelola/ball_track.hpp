@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -82,6 +83,9 @@ class BallTrack {
   /// Speed at sample i over the stop baseline, looking back no further than sample `earliest`
   /// (the contact: the rest before it would slow the average) but at least one frame.
   double speedAt(std::size_t i, std::size_t earliest) const;
+  /// The first sample from `from` on that is slower than stopSpeedMps (speedAt back to
+  /// `contact`); none while the ball rolls to the last sample without a stop.
+  std::optional<std::size_t> firstStoppedFrom(std::size_t from, std::size_t contact) const;
   double pathLength() const;
   /// The contact sample, walked back from `kick`, the first sample past the kicked threshold.
   std::size_t contactIndex(std::size_t kick) const;
