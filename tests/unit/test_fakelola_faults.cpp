@@ -55,6 +55,26 @@ std::vector<char> applied(const std::string& spec, std::uint64_t n, std::span<co
   return {out.bytes.begin(), out.bytes.end()};
 }
 
+/// The standing-still frame with one fault applied to frame `n`: the bytes sent, what the
+/// decoder makes of them and, for a frame sent whole, both frames as msgpack objects by key.
+struct FaultyFrame {
+  FaultyFrame(const std::string& spec, std::uint64_t n, FrameFate expected = FrameFate::Send)
+      : bytes(applied(spec, n, original, expected)),
+        decoded(lola::FrameDecoder().decodeSensor(bytes, frame)) {
+    if (expected != FrameFate::Send) return;  // half a frame does not unpack
+    was = unpacked(original, wasZone);
+    is = unpacked(bytes, isZone);
+  }
+  const std::vector<char> original = fixtureFrame();
+  std::vector<char> bytes;
+  lola::SensorFrame frame;
+  lola::DecodeResult decoded;
+  msgpack::object_handle wasZone;
+  msgpack::object_handle isZone;
+  std::map<std::string, msgpack::object> was;  // the original
+  std::map<std::string, msgpack::object> is;   // with the fault
+};
+
 TEST(FaultSpec, ParsesEachKind) {
   const Fault nan = parseFault("nan@300:Position[LHipPitch]");
   EXPECT_EQ(nan.kind, FaultKind::Nan);
@@ -127,59 +147,42 @@ TEST(FaultSpec, AFileHoldsOneALineAndABadLineIsNamed) {
 }
 
 TEST(FaultEdit, NanPutsANaNInTheNamedFieldAndNowhereElse) {
-  const auto original = fixtureFrame();
-  const auto faulty = applied("nan@5:Position[LHipPitch]", 5, original);
-  ASSERT_EQ(faulty.size(), original.size());
-  lola::FrameDecoder decoder;
-  lola::SensorFrame f;
-  const auto res = decoder.decodeSensor(faulty, f);
-  EXPECT_EQ(res.fault, lola::DecodeFault::NonFinite);
-  EXPECT_EQ(std::string(res.key.view()), "Position");
-  EXPECT_EQ(res.element, kLHipPitch);
-  msgpack::object_handle a;
-  msgpack::object_handle b;
-  auto was = unpacked(original, a);
-  auto is = unpacked(faulty, b);
-  EXPECT_TRUE(std::isnan(is["Position"].via.array.ptr[kLHipPitch].via.f64));
-  is["Position"].via.array.ptr[kLHipPitch] = was["Position"].via.array.ptr[kLHipPitch];
-  EXPECT_EQ(was, is) << "only Position[LHipPitch] differs";
-  EXPECT_EQ(applied("nan@5:Position[LHipPitch]", 6, original), original) << "one frame only";
+  FaultyFrame f("nan@5:Position[LHipPitch]", 5);
+  ASSERT_EQ(f.bytes.size(), f.original.size());
+  EXPECT_EQ(f.decoded.fault, lola::DecodeFault::NonFinite);
+  EXPECT_EQ(std::string(f.decoded.key.view()), "Position");
+  EXPECT_EQ(f.decoded.element, kLHipPitch);
+  msgpack::object& hip = f.is["Position"].via.array.ptr[kLHipPitch];
+  EXPECT_TRUE(std::isnan(hip.via.f64));
+  hip = f.was["Position"].via.array.ptr[kLHipPitch];
+  EXPECT_EQ(f.was, f.is) << "only Position[LHipPitch] differs";
+  EXPECT_EQ(applied("nan@5:Position[LHipPitch]", 6, f.original), f.original) << "one frame only";
 }
 
 TEST(FaultEdit, ImplausibleDecodesAsTheValueGivenWithEverythingElseAsItWas) {
-  const auto original = fixtureFrame();
   for (const auto& [spec, key] : {std::pair{"implausible@0:Position[LHipPitch]=1e6", "Position"},
                                   std::pair{"implausible@0:Accelerometer[2]=1e4", "Accel"}}) {
-    const auto faulty = applied(spec, 0, original);
-    lola::FrameDecoder decoder;
-    lola::SensorFrame f;
-    ASSERT_TRUE(decoder.decodeSensor(faulty, f).ok()) << "finite: it decodes";
-    lola::SensorFrame restored = f;
+    const FaultyFrame f(spec, 0);
+    ASSERT_TRUE(f.decoded.ok()) << "finite: it decodes";
+    lola::SensorFrame restored = f.frame;
     if (std::string(key) == "Position") {
-      EXPECT_EQ(f.position[kLHipPitch], 1e6F);
+      EXPECT_EQ(f.frame.position[kLHipPitch], 1e6F);
       restored.position[kLHipPitch] = standingStillTemplate().position[kLHipPitch];
     } else {
-      EXPECT_EQ(f.accelerometer[2], 1e4F);
+      EXPECT_EQ(f.frame.accelerometer[2], 1e4F);
       restored.accelerometer[2] = standingStillTemplate().accelerometer[2];
     }
-    EXPECT_EQ(encoded(restored), original) << spec;
+    EXPECT_EQ(encoded(restored), f.original) << spec;
   }
 }
 
 TEST(FaultEdit, Float64WidensEveryFloatAndKeepsItsValue) {
-  const auto original = fixtureFrame();
-  const auto faulty = applied("float64@3:2", 4, original);
-  lola::FrameDecoder decoder;
-  lola::SensorFrame f;
-  EXPECT_EQ(decoder.decodeSensor(faulty, f).fault, lola::DecodeFault::WrongType);
-  msgpack::object_handle a;
-  msgpack::object_handle b;
-  const auto was = unpacked(original, a);
-  const auto is = unpacked(faulty, b);
-  ASSERT_EQ(was.size(), is.size());
+  const FaultyFrame f("float64@3:2", 4);
+  EXPECT_EQ(f.decoded.fault, lola::DecodeFault::WrongType);
+  ASSERT_EQ(f.was.size(), f.is.size());
   std::size_t floats = 0;
-  for (const auto& [key, value] : was) {
-    const msgpack::object& now = is.at(key);
+  for (const auto& [key, value] : f.was) {
+    const msgpack::object& now = f.is.at(key);
     if (value.type != msgpack::type::ARRAY) {
       EXPECT_EQ(value, now) << key;
       continue;
@@ -197,25 +200,17 @@ TEST(FaultEdit, Float64WidensEveryFloatAndKeepsItsValue) {
     }
   }
   EXPECT_EQ(floats, 136U);  // 3+2+4+25+8+3+25+2+25+25+14
-  EXPECT_EQ(faulty.size(), original.size() + 4 * floats);
-  EXPECT_EQ(applied("float64@3:2", 5, original), original) << "two frames only";
+  EXPECT_EQ(f.bytes.size(), f.original.size() + 4 * floats);
+  EXPECT_EQ(applied("float64@3:2", 5, f.original), f.original) << "two frames only";
 }
 
 TEST(FaultEdit, MissingKeyTakesOutThatKeyOnly) {
-  const auto original = fixtureFrame();
-  const auto faulty = applied("missing_key@0:Position", 0, original);
-  lola::FrameDecoder decoder;
-  lola::SensorFrame f;
-  const auto res = decoder.decodeSensor(faulty, f);
-  EXPECT_EQ(res.fault, lola::DecodeFault::MissingKey);
-  EXPECT_EQ(std::string(res.key.view()), "Position");
-  msgpack::object_handle a;
-  msgpack::object_handle b;
-  auto was = unpacked(original, a);
-  const auto is = unpacked(faulty, b);
-  EXPECT_EQ(is.count("Position"), 0U);
-  was.erase("Position");
-  EXPECT_EQ(was, is);
+  FaultyFrame f("missing_key@0:Position", 0);
+  EXPECT_EQ(f.decoded.fault, lola::DecodeFault::MissingKey);
+  EXPECT_EQ(std::string(f.decoded.key.view()), "Position");
+  EXPECT_EQ(f.is.count("Position"), 0U);
+  f.was.erase("Position");
+  EXPECT_EQ(f.was, f.is);
 }
 
 TEST(FaultPlan, DropSendsNothingForItsFramesOnly) {
@@ -264,13 +259,10 @@ TEST(FaultPlan, BurstHoldsItsFramesAndSendsThemBackToBack) {
 }
 
 TEST(FaultPlan, HalfFrameSendsTheFirstHalfThenCloses) {
-  const auto original = fixtureFrame();
-  const auto half = applied("half_frame@2", 2, original, FrameFate::SendHalfThenClose);
-  ASSERT_EQ(half.size(), original.size() / 2);
-  EXPECT_TRUE(std::equal(half.begin(), half.end(), original.begin()));
-  lola::FrameDecoder decoder;
-  lola::SensorFrame f;
-  EXPECT_EQ(decoder.decodeSensor(half, f).fault, lola::DecodeFault::Incomplete);
+  const FaultyFrame half("half_frame@2", 2, FrameFate::SendHalfThenClose);
+  ASSERT_EQ(half.bytes.size(), half.original.size() / 2);
+  EXPECT_TRUE(std::equal(half.bytes.begin(), half.bytes.end(), half.original.begin()));
+  EXPECT_EQ(half.decoded.fault, lola::DecodeFault::Incomplete);
 }
 
 TEST(FaultPlan, StallAndStopReadingStartOnceAtTheirFrame) {
@@ -306,6 +298,12 @@ struct FaultyServer {
     thread = std::thread([this] { report = server->run(); });
   }
   ~FaultyServer() { finish(); }
+  /// A client connected to the server's socket.
+  stream_protocol::socket client(asio::io_context& io) const {
+    stream_protocol::socket s(io);
+    s.connect(stream_protocol::endpoint(options.socketPath));
+    return s;
+  }
   /// The report, once the server has stopped.
   const Report& finish() {
     if (thread.joinable()) thread.join();
@@ -339,8 +337,7 @@ std::vector<SteadyClock::time_point> readFrames(stream_protocol::socket& s, std:
 TEST(FaultServer, AStallKeepsTheConnectionAndSendsNothingForItsTime) {
   FaultyServer fs("stall", "stall@5:600ms", 10);
   asio::io_context io;
-  stream_protocol::socket s(io);
-  s.connect(stream_protocol::endpoint(fs.options.socketPath));
+  stream_protocol::socket s = fs.client(io);
   const auto at = readFrames(s, 100);
   ASSERT_EQ(at.size(), 10U) << "all frames come, on the same connection";
   EXPECT_GE(at[5] - at[4], 550ms) << "frame 5 after the stall";
@@ -351,8 +348,7 @@ TEST(FaultServer, AStallKeepsTheConnectionAndSendsNothingForItsTime) {
 TEST(FaultServer, StopReadingSendsOnButReadsNoReply) {
   FaultyServer fs("stop-reading", "stop_reading@3", 40);
   asio::io_context io;
-  stream_protocol::socket s(io);
-  s.connect(stream_protocol::endpoint(fs.options.socketPath));
+  stream_protocol::socket s = fs.client(io);
   lola::ActuatorFrame cmd;
   for (std::size_t i = 0; i < lola::kJointCount; ++i)
     cmd.position[i] = static_cast<float>((fs.limits[i].minRad + fs.limits[i].maxRad) / 2);
@@ -378,13 +374,11 @@ TEST(FaultServer, HalfFrameEndsTheConnectionMidFrameAndTheNextClientGetsFrames) 
   asio::io_context io;
   bool midFrame = false;
   {
-    stream_protocol::socket s(io);
-    s.connect(stream_protocol::endpoint(fs.options.socketPath));
+    stream_protocol::socket s = fs.client(io);
     EXPECT_EQ(readFrames(s, 100, &midFrame).size(), 4U);
   }
   EXPECT_TRUE(midFrame) << "the connection ended inside frame 4";
-  stream_protocol::socket again(io);
-  again.connect(stream_protocol::endpoint(fs.options.socketPath));
+  stream_protocol::socket again = fs.client(io);
   EXPECT_GE(readFrames(again, 100).size(), 6U);
   EXPECT_EQ(fs.finish().clientsConnected, 2U);
   EXPECT_EQ(fs.report.stopReason, "frames");
