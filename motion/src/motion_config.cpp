@@ -11,6 +11,7 @@
 #include "naokick/config/yaml_reader.hpp"
 #include "naokick/model/stand_posture.hpp"
 #include "naokick/motion/sit_down_path.hpp"
+#include "number_fields.hpp"
 #include "safety_config.hpp"
 
 namespace naokick::motion {
@@ -68,23 +69,27 @@ SitConfig loadSit(const model::Robot& robot, const JointAngles& standRad, const 
 }
 
 SafetyConfig loadSafety(const YamlNode& safety) {
-  SafetyConfig c;
-  c.speedFraction = safety.number("speed_fraction", 0.05, 1.0);
-  c.stiffnessRatePerS = safety.number("stiffness_rate_per_s", 0.1, 100.0);
+  using C = SafetyConfig;
+  C c;
+  readNumbers(safety, c,
+              {{"speed_fraction", &C::speedFraction, 0.05, 1.0},
+               {"stiffness_rate_per_s", &C::stiffnessRatePerS, 0.1, 100.0}});
   c.lostFramesLimp = safety.integer("lost_frames_limp", 1, 10000);
   return c;
 }
 
 BalanceConfig loadBalance(const YamlNode& bal) {
-  BalanceConfig c;
+  using C = BalanceConfig;
+  C c;
   c.enabled = bal.boolean("enabled");
-  c.rollGain = bal.number("roll_gain", 0.0, 10.0);
-  c.rollRateGainS = bal.number("roll_rate_gain_s", 0.0, 1.0);
-  c.pitchGain = bal.number("pitch_gain", 0.0, 10.0);
-  c.pitchRateGainS = bal.number("pitch_rate_gain_s", 0.0, 1.0);
-  c.rollHipShare = bal.number("roll_hip_share", 0.0, 1.0);
-  c.pitchHipShare = bal.number("pitch_hip_share", 0.0, 1.0);
-  c.maxCorrectionRad = bal.number("max_correction_rad", 0.0, 0.3);
+  readNumbers(bal, c,
+              {{"roll_gain", &C::rollGain, 0.0, 10.0},
+               {"roll_rate_gain_s", &C::rollRateGainS, 0.0, 1.0},
+               {"pitch_gain", &C::pitchGain, 0.0, 10.0},
+               {"pitch_rate_gain_s", &C::pitchRateGainS, 0.0, 1.0},
+               {"roll_hip_share", &C::rollHipShare, 0.0, 1.0},
+               {"pitch_hip_share", &C::pitchHipShare, 0.0, 1.0},
+               {"max_correction_rad", &C::maxCorrectionRad, 0.0, 0.3}});
   return c;
 }
 

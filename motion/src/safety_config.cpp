@@ -2,27 +2,32 @@
 
 #include <cmath>
 
+#include "number_fields.hpp"
+
 namespace naokick::motion {
 
 using config::YamlNode;
 using lola::Joint;
 
 PlausibilityConfig loadPlausibility(const YamlNode& p) {
-  PlausibilityConfig c;
-  c.jointRangeMarginRad = p.number("joint_range_margin_rad", 0.0, 1.0);
-  c.jointSpeedMargin = p.number("joint_speed_margin", 1.0, 100.0);
-  c.maxAccelerationMPerS2 = p.number("max_acceleration_m_s2", 10.0, 1000.0);
-  c.maxGyroRadPerS = p.number("max_gyro_rad_s", 1.0, 1000.0);
-  c.fsrMassMargin = p.number("fsr_mass_margin", 1.0, 100.0);
-  c.minTemperatureC = p.number("min_temperature_c", -100.0, 20.0);
-  c.maxTemperatureC = p.number("max_temperature_c", 80.0, 500.0);
+  using C = PlausibilityConfig;
+  C c;
+  readNumbers(p, c,
+              {{"joint_range_margin_rad", &C::jointRangeMarginRad, 0.0, 1.0},
+               {"joint_speed_margin", &C::jointSpeedMargin, 1.0, 100.0},
+               {"max_acceleration_m_s2", &C::maxAccelerationMPerS2, 10.0, 1000.0},
+               {"max_gyro_rad_s", &C::maxGyroRadPerS, 1.0, 1000.0},
+               {"fsr_mass_margin", &C::fsrMassMargin, 1.0, 100.0},
+               {"min_temperature_c", &C::minTemperatureC, -100.0, 20.0},
+               {"max_temperature_c", &C::maxTemperatureC, 80.0, 500.0}});
   return c;
 }
 
 DeadlineConfig loadDeadline(const YamlNode& d) {
-  DeadlineConfig c;
-  c.marginS = d.number("margin_s", 0.1, 10.0);
-  c.maxPathS = d.number("max_path_s", 1.0, 60.0);
+  using C = DeadlineConfig;
+  C c;
+  readNumbers(d, c,
+              {{"margin_s", &C::marginS, 0.1, 10.0}, {"max_path_s", &C::maxPathS, 1.0, 60.0}});
   return c;
 }
 

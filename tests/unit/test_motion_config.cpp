@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <utility>
 
 #include "motion_fixture.hpp"
 #include "naokick/config/config_error.hpp"
@@ -107,6 +109,68 @@ TEST_F(BrokenConfig, FractionalCountsAndJointKeysThatAreNotNamesAreRefused) {
   dir.replace("joints.yaml", "  HeadYaw:", "  [HeadYaw]:");
   EXPECT_NE(error().find("joints.yaml: joints: line 5: a key that is not a name"),
             std::string::npos)
+      << error();
+}
+
+// The sections read as tables of numbers (safety, balance, plausibility, deadline): each key
+// lands in its own member, and a bad one is named by file and key. Every value is made distinct
+// from the others, so that two rows with their members swapped would show.
+TEST_F(BrokenConfig, EachTabledNumberLandsInItsOwnMember) {
+  for (const auto& [from, to] : std::initializer_list<std::pair<const char*, const char*>>{
+           {"speed_fraction: 0.9", "speed_fraction: 0.85"},
+           {"stiffness_rate_per_s: 2.0", "stiffness_rate_per_s: 2.1"},
+           {"roll_gain: 0.7", "roll_gain: 0.71"},
+           {"roll_rate_gain_s: 0.02", "roll_rate_gain_s: 0.021"},
+           {"pitch_gain: 0.7", "pitch_gain: 0.72"},
+           {"pitch_rate_gain_s: 0.02", "pitch_rate_gain_s: 0.022"},
+           {"roll_hip_share: 1.0", "roll_hip_share: 0.9"},
+           {"pitch_hip_share: 0.0", "pitch_hip_share: 0.1"},
+           {"max_correction_rad: 0.15", "max_correction_rad: 0.16"},
+           {"joint_range_margin_rad: 0.15", "joint_range_margin_rad: 0.11"},
+           {"joint_speed_margin: 4.0", "joint_speed_margin: 4.2"},
+           {"max_acceleration_m_s2: 160.0", "max_acceleration_m_s2: 161.0"},
+           {"max_gyro_rad_s: 35.0", "max_gyro_rad_s: 36.0"},
+           {"fsr_mass_margin: 4.0", "fsr_mass_margin: 4.3"},
+           {"min_temperature_c: -20.0", "min_temperature_c: -21.0"},
+           {"max_temperature_c: 150.0", "max_temperature_c: 151.0"},
+           {"margin_s: 1.0", "margin_s: 1.1"},
+           {"max_path_s: 10.0", "max_path_s: 11.0"}}) {
+    dir.replace("motion.yaml", from, to);
+  }
+  const MotionConfig c = loadMotionConfig(test::realRobot(), dir.path());
+  EXPECT_DOUBLE_EQ(c.safety.speedFraction, 0.85);
+  EXPECT_DOUBLE_EQ(c.safety.stiffnessRatePerS, 2.1);
+  EXPECT_DOUBLE_EQ(c.balance.rollGain, 0.71);
+  EXPECT_DOUBLE_EQ(c.balance.rollRateGainS, 0.021);
+  EXPECT_DOUBLE_EQ(c.balance.pitchGain, 0.72);
+  EXPECT_DOUBLE_EQ(c.balance.pitchRateGainS, 0.022);
+  EXPECT_DOUBLE_EQ(c.balance.rollHipShare, 0.9);
+  EXPECT_DOUBLE_EQ(c.balance.pitchHipShare, 0.1);
+  EXPECT_DOUBLE_EQ(c.balance.maxCorrectionRad, 0.16);
+  EXPECT_DOUBLE_EQ(c.plausibility.jointRangeMarginRad, 0.11);
+  EXPECT_DOUBLE_EQ(c.plausibility.jointSpeedMargin, 4.2);
+  EXPECT_DOUBLE_EQ(c.plausibility.maxAccelerationMPerS2, 161.0);
+  EXPECT_DOUBLE_EQ(c.plausibility.maxGyroRadPerS, 36.0);
+  EXPECT_DOUBLE_EQ(c.plausibility.fsrMassMargin, 4.3);
+  EXPECT_DOUBLE_EQ(c.plausibility.minTemperatureC, -21.0);
+  EXPECT_DOUBLE_EQ(c.plausibility.maxTemperatureC, 151.0);
+  EXPECT_DOUBLE_EQ(c.deadline.marginS, 1.1);
+  EXPECT_DOUBLE_EQ(c.deadline.maxPathS, 11.0);
+}
+
+TEST_F(BrokenConfig, ATabledNumberOutOfRangeOrMissingIsNamed) {
+  dir.replace("motion.yaml", "max_gyro_rad_s: 35.0", "max_gyro_rad_s: 2000");
+  EXPECT_NE(error().find("motion.yaml: plausibility.max_gyro_rad_s: 2000 is outside [1, 1000]"),
+            std::string::npos)
+      << error();
+  dir.restore("motion.yaml");
+  dir.replace("motion.yaml", "roll_hip_share: 1.0", "roll_hip_share: 1.5");
+  EXPECT_NE(error().find("motion.yaml: balance.roll_hip_share: 1.5 is outside [0, 1]"),
+            std::string::npos)
+      << error();
+  dir.restore("motion.yaml");
+  dir.replace("motion.yaml", "max_path_s: 10.0", "max_path: 10.0");
+  EXPECT_NE(error().find("motion.yaml: deadline.max_path_s: missing"), std::string::npos)
       << error();
 }
 
