@@ -52,7 +52,7 @@ FallConfig loadFall(const YamlNode& f, const model::JointLimits& limits) {
   FallConfig c;
   c.enabled = f.boolean("enabled");
   c.tiltRad = f.number("tilt_rad", 0.2, 1.5);
-  c.confirmFrames = static_cast<int>(f.number("confirm_frames", 1, 100));
+  c.confirmFrames = f.integer("confirm_frames", 1, 100);
   c.legStiffness = f.number("leg_stiffness", 0.0, 1.0);
   c.upperStiffness = f.number("upper_stiffness", 0.0, 1.0);
   c.holdS = f.number("hold_s", 0.0, 10.0);

@@ -52,6 +52,12 @@ TEST(SafetyConfig, ABadValueIsNamedWithItsKey) {
               "head_pitch_falling_backward_rad: 0.9");
   EXPECT_NE(loadError(dir).find("fall.head_pitch_falling_backward_rad"), std::string::npos)
       << loadError(dir);
+  // A count of frames is whole: 2.5 is refused by name, not cut to 2.
+  dir.restore("motion.yaml");
+  dir.replace("motion.yaml", "confirm_frames: 3", "confirm_frames: 2.5");
+  EXPECT_NE(loadError(dir).find("fall.confirm_frames: 2.5 is not a whole number"),
+            std::string::npos)
+      << loadError(dir);
 }
 
 }  // namespace
