@@ -379,9 +379,7 @@ struct Builder {
   /// when the trajectory is full.
   bool keepPose(const Pose& p, bool singleSupport) {
     const model::Support support =
-        !singleSupport
-            ? model::Support::Both
-            : (f.support == kin::Side::Left ? model::Support::Left : model::Support::Right);
+        singleSupport ? model::supportOn(f.support) : model::Support::Both;
     if (!out.kick.trajectory->push(p.q, support)) {
       refuse(KickRefusal::TooLong,
              fmt::format("the kick needs more than {} ticks", model::JointTrajectory::kCapacity),

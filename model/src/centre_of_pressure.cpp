@@ -13,7 +13,7 @@ std::optional<Eigen::Vector2d> centreOfPressure(const FsrLayout& layout, Side si
     sum += w * layout.positionInSoleM(side, i);
     total += w;
   }
-  if (!(total >= minKg) || total <= 0.0) return std::nullopt;
+  if (total <= 0.0 || total < minKg) return std::nullopt;  // total is never NaN: w ≥ 0
   return Eigen::Vector2d(sum / total);
 }
 

@@ -72,7 +72,7 @@ Eigen::Vector2d StanceBalance::copError(kin::Side side, const lola::SensorFrame&
       model_.fsr, side, kin::footFsrKg(sensors.fsr, side), config_.copMinLoadKg);
   if (!cop) return Eigen::Vector2d::Zero();  // the FSRs carry nothing: dead, or the foot is up
   // While the swing foot still bears weight the support foot's CoP is not the body's.
-  const kin::Side swing = side == kin::Side::Left ? kin::Side::Right : kin::Side::Left;
+  const kin::Side swing = kin::otherSide(side);
   if (kin::centreOfPressure(model_.fsr, swing, kin::footFsrKg(sensors.fsr, swing),
                             config_.copMinLoadKg)) {
     return Eigen::Vector2d::Zero();
