@@ -103,6 +103,23 @@ sole:
 fsr:
   left_foot_xy_m: [[0.07025, 0.0299], [0.07025, -0.0231], [-0.03025, 0.0299], [-0.02965, -0.0191]]
 
+
+# The joint motors (naokick::model::Motors): per motor class, the stall torque at the joint (the
+# motor's stall torque × the gear ratio, gear efficiency not counted) and the rotor's inertia
+# reflected through the gear. With joints.yaml's no-load speeds they give the torque–speed line
+# stall × (1 − |ω|/ω₀) the kick planner checks the swing against; the physics body's servos use
+# the same figures. Motors and ratios: Aldebaran documentation, "H25 motors V3.2/V3.3" (RE-Max 24:
+# 8000 rpm, stall 59.5 mN·m; RE-Max 17: 11 900 rpm, 15.1 mN·m; legs type A 201.3, type B 130.85;
+# arms and head 150.27 / 173.22). 8000 rpm / 201.3 = 4.16 rad/s and / 130.85 = 6.40 rad/s are
+# exactly the V6 no-load speeds of joints.yaml. The reflected inertias are ESTIMATES (a rotor of
+# ≈ 1e-7 kg·m² × ratio²).
+motors:
+  leg_a:  {stall_torque_nm: 11.98, reflected_inertia_kgm2: 0.0041}  # HipYawPitch, HipRoll, AnkleRoll
+  leg_b:  {stall_torque_nm: 7.79,  reflected_inertia_kgm2: 0.0017}  # HipPitch, KneePitch, AnklePitch
+  arm_a:  {stall_torque_nm: 2.27,  reflected_inertia_kgm2: 0.0005}  # HeadYaw, ShoulderPitch, ElbowYaw
+  arm_b:  {stall_torque_nm: 2.61,  reflected_inertia_kgm2: 0.0006}  # HeadPitch, ShoulderRoll, ElbowRoll
+  wrist:  {stall_torque_nm: 0.40,  reflected_inertia_kgm2: 0.0001}  # WristYaw, Hand (not used by a kick)
+
 # The stand, in readable numbers; standPosture() turns them into leg joint angles by IK.
 stand:
   hip_height_m: 0.220        # hip-joint centres above the ground

@@ -11,25 +11,15 @@ simulation:
   release_stiffness: 0.5
   fall_tilt_deg: 45.0        # torso z axis this far from vertical: the robot fell
 
-# Joint servos. Per motor class: the stall torque at the joint (motor stall torque × gear
-# ratio, gear efficiency not counted) and the reflected rotor inertia (armature). The torque
+# Joint servos. The motors' stall torques and reflected rotor inertias are robot facts, in
+# nao_v6.yaml `motors` (the kick planner checks its swing against the same figures). The torque
 # falls linearly from stall at rest to 0 at the joint's no-load speed (joints.yaml), so no joint
 # outruns its motor. The position loop's gain scales with the commanded stiffness, as LoLA's
 # Stiffness scales the motor board's current limit.
-# Motors and ratios: Aldebaran documentation, "H25 motors V3.2/V3.3" (RE-Max 24: 8000 rpm,
-# stall 59.5 mN·m; RE-Max 17: 11 900 rpm, 15.1 mN·m; legs type A 201.3, type B 130.85; arms and
-# head 150.27 / 173.22). 8000 rpm / 201.3 = 4.16 rad/s and / 130.85 = 6.40 rad/s are exactly the
-# V6 no-load speeds of joints.yaml. Armatures are estimates (rotor ≈ 1e-7 kg·m² × ratio²).
 servo:
   position_gain_per_stall: 20.0   # kp = stall torque × this (N·m/rad): stall at 0.05 rad error
   damping_s: 0.012                # kd = kp × this
   joint_damping_nms: 0.05         # passive viscous friction of the gear train
-motors:
-  leg_a:  {stall_torque_nm: 11.98, armature_kgm2: 0.0041}  # HipYawPitch, HipRoll, AnkleRoll
-  leg_b:  {stall_torque_nm: 7.79,  armature_kgm2: 0.0017}  # HipPitch, KneePitch, AnklePitch
-  arm_a:  {stall_torque_nm: 2.27,  armature_kgm2: 0.0005}  # HeadYaw, ShoulderPitch, ElbowYaw
-  arm_b:  {stall_torque_nm: 2.61,  armature_kgm2: 0.0006}  # HeadPitch, ShoulderRoll, ElbowRoll
-  wrist:  {stall_torque_nm: 0.40,  armature_kgm2: 0.0001}  # WristYaw, Hand (not used by a kick)
 
 # The field and the ball.
 ground:

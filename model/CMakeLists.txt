@@ -11,6 +11,7 @@ add_library(naokick_model
   src/center_of_mass.cpp
   src/support_polygon.cpp
   src/centre_of_pressure.cpp
+  src/motors.cpp
   src/stand_posture.cpp
   src/foot_contour.cpp
   src/minimum_jerk.cpp

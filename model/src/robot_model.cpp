@@ -229,6 +229,7 @@ RobotModel readRobotModel(const YamlNode& root) {
   loadMasses(root.child("masses"), m);
   loadSoleAndStand(root.child("sole"), root.child("stand"), m);
   m.fsr = loadFsrLayout(root.child("fsr"));
+  m.motors = readMotors(root.child("motors"));
   m.footFront = loadFootFront(root.child("foot_front"));
   return m;
 }

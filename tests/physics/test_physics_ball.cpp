@@ -20,7 +20,7 @@ namespace {
 /// The ball set rolling at `speedMps` along x, 1 m in front of the standing robot: its mean
 /// deceleration between 0.1 s and 0.8 s (the roll settled, still rolling), m/s².
 double measuredDeceleration(const SimScene& scene, double speedMps) {
-  SimBody body(scene.mjcf, scene.physics, scene.limits);
+  SimBody body(scene.mjcf, scene.physics, scene.limits, scene.robot.motors);
   body.reset(scene.stand, {1.0, 0.0});
   lola::JointArray<float> q{}, stiff{};
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -79,7 +79,7 @@ TEST(PhysicsBall, AStatedRestitutionIsTheContactsDampingRatio) {
 /// The ball rolled at 1 m/s into the standing robot's right foot front: its speed away from
 /// the foot one frame after the contact, over its speed towards it.
 double reboundRatio(const SimScene& scene) {
-  SimBody body(scene.mjcf, scene.physics, scene.limits);
+  SimBody body(scene.mjcf, scene.physics, scene.limits, scene.robot.motors);
   body.reset(scene.stand, {0.30, -0.05});
   lola::JointArray<float> q{}, stiff{};
   for (std::size_t i = 0; i < q.size(); ++i) {

@@ -45,7 +45,7 @@ TEST(PhysicsConfig, TheSceneMeetsTheBallOnlyThroughTheFootPairs) {
 // it out at 2.3 m/s. fakelola refuses it, naming the part.
 TEST(PhysicsScene, ABallInsideTheFootIsRefusedByName) {
   const SimScene scene = loadSimScene(NAOKICK_CONFIG_DIR);
-  SimBody body(scene.mjcf, scene.physics, scene.limits);
+  SimBody body(scene.mjcf, scene.physics, scene.limits, scene.robot.motors);
   try {
     body.reset(scene.stand, {0.12, -0.05});
     ADD_FAILURE() << "no error for a ball inside the right foot";

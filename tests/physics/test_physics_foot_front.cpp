@@ -33,7 +33,7 @@ double headingDeg(const Eigen::Vector3d& v) {
 /// the sole's yaw, which is subtracted).
 double largestNormalErrorDeg(Side side) {
   const SimScene& s = scene();
-  SimBody body(s.mjcf, s.physics, s.limits);
+  SimBody body(s.mjcf, s.physics, s.limits, s.robot.motors);
   body.reset(s.stand, {1.0, 0.0});
   const Eigen::Isometry3d ankle = body.footInWorld(side == Side::Left);
   const double r = s.physics.ballRadiusM;

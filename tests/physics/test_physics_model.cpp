@@ -23,7 +23,7 @@ const SimScene& scene() {
 }
 
 TEST(PhysicsModel, TotalMassIsTheKinematicModels) {
-  SimBody body(scene().mjcf, scene().physics, scene().limits);
+  SimBody body(scene().mjcf, scene().physics, scene().limits, scene().robot.motors);
   const double expected = kin::totalMassKg(scene().robot);
   EXPECT_NEAR(body.totalMassKg(), expected, 0.01 * expected);
   EXPECT_NEAR(body.totalMassKg(), expected, 1e-6) << "the MJCF carries every link's mass";
@@ -31,7 +31,7 @@ TEST(PhysicsModel, TotalMassIsTheKinematicModels) {
 }
 
 TEST(PhysicsModel, StandIsOnTheGroundAroundTheOrigin) {
-  SimBody body(scene().mjcf, scene().physics, scene().limits);
+  SimBody body(scene().mjcf, scene().physics, scene().limits, scene().robot.motors);
   body.reset(scene().stand, {0.5, 0.0});
   // The soles at z = 0: the torso is at the stand's hip height + hip offset.
   const double torsoZ = body.torsoInWorld().translation().z();
@@ -41,7 +41,7 @@ TEST(PhysicsModel, StandIsOnTheGroundAroundTheOrigin) {
 
 /// CoM and soles of MuJoCo against the kinematics at the stand and at random poses.
 TEST(PhysicsModel, ComAndSolesMatchTheKinematicsAtRandomPoses) {
-  SimBody body(scene().mjcf, scene().physics, scene().limits);
+  SimBody body(scene().mjcf, scene().physics, scene().limits, scene().robot.motors);
   std::mt19937 rng(7);
   const auto& limits = scene().limits;
   for (int trial = 0; trial < 20; ++trial) {
@@ -111,7 +111,8 @@ TEST(PhysicsModel, LinksCarryTheUrdfInertiasTheRightSideMirrored) {
        at = xml.find("diaginertia", at + 1))
     ++boxes;
   EXPECT_EQ(boxes, 2U) << "the head's box and the ball";
-  SimBody body(scene().mjcf, scene().physics, scene().limits);  // MuJoCo accepts every tensor
+  SimBody body(scene().mjcf, scene().physics, scene().limits,
+               scene().robot.motors);  // MuJoCo accepts every tensor
 }
 
 }  // namespace

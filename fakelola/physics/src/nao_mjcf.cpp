@@ -79,7 +79,7 @@ class Writer {
         depth,
         fmt::format(
             R"(<joint name="{}" axis="{}" range="{:.6g} {:.6g}" armature="{:.6g}" damping="{:.6g}"/>)",
-            name, vec(axis), l.minRad, l.maxRad, in_.physics.motor(j).armatureKgM2,
+            name, vec(axis), l.minRad, l.maxRad, in_.robot.motors.of(j).reflectedInertiaKgM2,
             in_.physics.jointDampingNms));
   }
 
@@ -298,7 +298,7 @@ class Writer {
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
       const auto j = static_cast<Joint>(i);
       if (j == Joint::LHand || j == Joint::RHand) continue;  // no hand joints in the model
-      const double t = in_.physics.motor(j).stallTorqueNm;
+      const double t = in_.robot.motors.of(j).stallTorqueNm;
       out_ += fmt::format(R"(    <motor name="{0}" joint="{0}" ctrlrange="{1:.6g} {2:.6g}"/>
 )",
                           lola::name(j), -t, t);

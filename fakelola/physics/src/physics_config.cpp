@@ -13,38 +13,6 @@ namespace naokick::physics {
 
 using lola::Joint;
 
-Motor motorOf(Joint j) {
-  switch (j) {
-    case Joint::LHipYawPitch:
-    case Joint::LHipRoll:
-    case Joint::RHipRoll:
-    case Joint::LAnkleRoll:
-    case Joint::RAnkleRoll:
-      return Motor::LegA;
-    case Joint::LHipPitch:
-    case Joint::RHipPitch:
-    case Joint::LKneePitch:
-    case Joint::RKneePitch:
-    case Joint::LAnklePitch:
-    case Joint::RAnklePitch:
-      return Motor::LegB;
-    case Joint::HeadYaw:
-    case Joint::LShoulderPitch:
-    case Joint::RShoulderPitch:
-    case Joint::LElbowYaw:
-    case Joint::RElbowYaw:
-      return Motor::ArmA;
-    case Joint::HeadPitch:
-    case Joint::LShoulderRoll:
-    case Joint::RShoulderRoll:
-    case Joint::LElbowRoll:
-    case Joint::RElbowRoll:
-      return Motor::ArmB;
-    default:
-      return Motor::Wrist;  // WristYaw, Hand
-  }
-}
-
 int PhysicsConfig::stepsPerFrame() const {
   return static_cast<int>(std::lround(lola::kCycleS / timestepS));
 }
@@ -90,14 +58,6 @@ PhysicsConfig loadPhysicsConfig(const std::filesystem::path& file) {
   c.positionGainPerStall = servo.number("position_gain_per_stall", 0.1, 1000.0);
   c.dampingS = servo.number("damping_s", 0.0, 1.0);
   c.jointDampingNms = servo.number("joint_damping_nms", 0.0, 10.0);
-
-  const config::YamlNode motors = root.child("motors");
-  const std::array<const char*, kMotorCount> names{"leg_a", "leg_b", "arm_a", "arm_b", "wrist"};
-  for (std::size_t i = 0; i < kMotorCount; ++i) {
-    const config::YamlNode m = motors.child(names[i]);
-    c.motors[i].stallTorqueNm = m.number("stall_torque_nm", 0.01, 100.0);
-    c.motors[i].armatureKgM2 = m.number("armature_kgm2", 0.0, 1.0);
-  }
 
   // A contact's time constant: MuJoCo needs at least two physics steps to resolve it.
   const auto timeConstant = [&c](const config::YamlNode& node, const char* key) {

@@ -31,7 +31,7 @@ bool isHand(Joint j) { return j == Joint::LHand || j == Joint::RHand; }
 }  // namespace
 
 SimBody::SimBody(const std::string& mjcf, const PhysicsConfig& physics,
-                 const model::JointLimits& limits)
+                 const model::JointLimits& limits, const model::Motors& motors)
     : physics_(physics), limits_(limits) {
   // Compile from memory: MuJoCo's virtual file system (large: keep it off the stack).
   auto vfs = std::make_unique<mjVFS>();
@@ -58,7 +58,7 @@ SimBody::SimBody(const std::string& mjcf, const PhysicsConfig& physics,
     qposAdr_[i] = model_->jnt_qposadr[jointId_[i]];
     dofAdr_[i] = model_->jnt_dofadr[jointId_[i]];
     actuator_[i] = idOf(model_, mjOBJ_ACTUATOR, name.c_str());
-    const double stall = physics_.motor(j).stallTorqueNm;
+    const double stall = motors.of(j).stallTorqueNm;
     const double kp = stall * physics_.positionGainPerStall;
     servo_[i] = {kp, kp * physics_.dampingS, stall, limits_[i].speedRadPerS};
   }

@@ -123,7 +123,7 @@ std::string toText(const SimOutcome& o) {
 
 SimSource::SimSource(const SimScene& scene, const Eigen::Vector2d& ballXyM,
                      fakelola::ChestPresses presses)
-    : body_(scene.mjcf, scene.physics, scene.limits),
+    : body_(scene.mjcf, scene.physics, scene.limits, scene.robot.motors),
       physics_(scene.physics),
       presses_(std::move(presses)),
       delay_(static_cast<std::size_t>(scene.physics.commandDelayFrames),

@@ -52,21 +52,41 @@ axes:
 # Each link's mass (kg) and centre of mass (m) in its joint's frame at zero pose. Arms and legs
 # are given for the LEFT side; the right side is the mirror image (y negated). facts §3 lists
 # g and mm: 1049.6 g → 1.0496 kg, −4.13 mm → −0.00413 m.
+# inertia_kgm2: the link's inertia tensor about its CoM in the same frame, [ixx, ixy, ixz, iyy,
+# iyz, izz] (kg·m²), from the NAO V5 URDF of ros-naoqi/nao_robot (BSD):
+# nao_description/urdf/naoV50_generated_urdf/nao.urdf, the left links (LPelvis … l_ankle,
+# LShoulder … l_wrist, torso, Neck), whose masses and CoMs are these. The right side is
+# mirrored (xy, yz negated); the URDF's own right links differ a little from a mirror (RBicep's
+# ixy most). The head has none: the V5 URDF's head (605 g) is not the V6's (659 g), so the
+# physics body estimates a box for it (docs/physics.md).
 masses:
-  torso:    {mass_kg: 1.0496,  com_m: [-0.00413, 0.0, 0.04342]}   # in the torso frame
-  neck:     {mass_kg: 0.07842, com_m: [-0.00001, 0.0, -0.02742]}  # HeadYaw
+  torso:    {mass_kg: 1.0496,  com_m: [-0.00413, 0.0, 0.04342],   # in the torso frame
+             inertia_kgm2: [3.08361e-03, 1.43116e-05, -3.30211e-05, 2.88350e-03, -2.70793e-05, 1.59240e-03]}
+  neck:     {mass_kg: 0.07842, com_m: [-0.00001, 0.0, -0.02742],  # HeadYaw
+             inertia_kgm2: [1.60324e-05, 1.57e-09, 3.16276e-09, 1.70394e-05, -5.295e-08, 5.53372e-06]}
   head:     {mass_kg: 0.65937, com_m: [0.00109, 0.00146, 0.05719]} # HeadPitch
-  shoulder: {mass_kg: 0.09304, com_m: [-0.00165, -0.02663, 0.00014]}  # ShoulderPitch
-  biceps:   {mass_kg: 0.15777, com_m: [0.02455, 0.00563, 0.0033]}     # ShoulderRoll
-  elbow:    {mass_kg: 0.06483, com_m: [-0.02744, 0.0, -0.00014]}      # ElbowYaw
-  forearm:  {mass_kg: 0.07761, com_m: [0.02556, 0.00281, 0.00076]}    # ElbowRoll
-  hand:     {mass_kg: 0.18533, com_m: [0.03434, -0.00088, 0.00308]}   # WristYaw (wrist + hand)
-  pelvis:   {mass_kg: 0.06981, com_m: [-0.00781, -0.01114, 0.02661]}  # HipYawPitch
-  hip:      {mass_kg: 0.14053, com_m: [-0.01549, 0.00029, -0.00515]}  # HipRoll
-  thigh:    {mass_kg: 0.38968, com_m: [0.00138, 0.00221, -0.05373]}   # HipPitch
-  tibia:    {mass_kg: 0.30142, com_m: [0.00453, 0.00225, -0.04936]}   # KneePitch
-  ankle:    {mass_kg: 0.13416, com_m: [0.00045, 0.00029, 0.00685]}    # AnklePitch
-  foot:     {mass_kg: 0.17184, com_m: [0.02542, 0.0033, -0.03239]}    # AnkleRoll
+  shoulder: {mass_kg: 0.09304, com_m: [-0.00165, -0.02663, 0.00014],  # ShoulderPitch
+             inertia_kgm2: [1.83025e-05, 2.06011e-06, 1.88776e-09, 1.39005e-05, -3.66592e-07, 2.01862e-05]}
+  biceps:   {mass_kg: 0.15777, com_m: [0.02455, 0.00563, 0.0033],     # ShoulderRoll
+             inertia_kgm2: [8.71810e-05, -2.53381e-05, -1.42130e-05, 2.74712e-04, 4.71439e-07, 2.41812e-04]}
+  elbow:    {mass_kg: 0.06483, com_m: [-0.02744, 0.0, -0.00014],      # ElbowYaw
+             inertia_kgm2: [5.59588e-06, 4.21e-09, 2.92241e-07, 2.66179e-05, -1.84e-09, 2.76294e-05]}
+  forearm:  {mass_kg: 0.07761, com_m: [0.02556, 0.00281, 0.00076],    # ElbowRoll
+             inertia_kgm2: [2.46746e-05, 3.23152e-06, 1.58221e-06, 3.83837e-05, 1.39194e-07, 3.59708e-05]}
+  hand:     {mass_kg: 0.18533, com_m: [0.03434, -0.00088, 0.00308],   # WristYaw (wrist + hand)
+             inertia_kgm2: [6.86477e-05, 1.15465e-07, -2.87254e-06, 1.35756e-04, 2.67539e-06, 1.33228e-04]}
+  pelvis:   {mass_kg: 0.06981, com_m: [-0.00781, -0.01114, 0.02661],  # HipYawPitch
+             inertia_kgm2: [2.34070e-05, 1.07922e-06, -1.76003e-06, 4.76355e-05, 2.76058e-06, 4.97021e-05]}
+  hip:      {mass_kg: 0.14053, com_m: [-0.01549, 0.00029, -0.00515],  # HipRoll
+             inertia_kgm2: [2.38445e-05, -6.53605e-07, 7.12893e-06, 6.08246e-05, -2.14072e-07, 5.43691e-05]}
+  thigh:    {mass_kg: 0.38968, com_m: [0.00138, 0.00221, -0.05373],   # HipPitch
+             inertia_kgm2: [5.09844e-04, 2.11296e-06, 5.64129e-05, 4.65358e-04, -7.91029e-06, 3.01098e-04]}
+  tibia:    {mass_kg: 0.30142, com_m: [0.00453, 0.00225, -0.04936],   # KneePitch
+             inertia_kgm2: [4.46171e-04, 3.70584e-06, -3.09008e-05, 3.88084e-04, 6.01953e-06, 1.85516e-04]}
+  ankle:    {mass_kg: 0.13416, com_m: [0.00045, 0.00029, 0.00685],    # AnklePitch
+             inertia_kgm2: [3.22034e-05, -8.83212e-09, 4.27549e-06, 6.79430e-05, 2.84849e-07, 5.48269e-05]}
+  foot:     {mass_kg: 0.17184, com_m: [0.02542, 0.0033, -0.03239],    # AnkleRoll
+             inertia_kgm2: [8.72911e-05, 8.71925e-06, -2.10563e-06, 3.53024e-04, 3.73459e-07, 4.12846e-04]}
 
 # The sole as a rectangle in the sole frame (origin on the sole, below the ankle-roll axis;
 # x forward, y left). B-Human robotDimensions.cfg via facts §2: front 114, back 48, inner 38,
@@ -76,6 +96,29 @@ sole:
   back_m: 0.048
   inner_m: 0.038   # towards the other foot
   outer_m: 0.048
+
+# The feet's force sensors (LoLA `FSR`, kg each), the LEFT foot's in its sole frame, in LoLA's
+# order FrontLeft, FrontRight, RearLeft, RearRight; the right foot is the mirror image (y → −y).
+# B-Human and NaoTH via facts §2. The balance reads the centre of pressure from them.
+fsr:
+  left_foot_xy_m: [[0.07025, 0.0299], [0.07025, -0.0231], [-0.03025, 0.0299], [-0.02965, -0.0191]]
+
+
+# The joint motors (naokick::model::Motors): per motor class, the stall torque at the joint (the
+# motor's stall torque × the gear ratio, gear efficiency not counted) and the rotor's inertia
+# reflected through the gear. With joints.yaml's no-load speeds they give the torque–speed line
+# stall × (1 − |ω|/ω₀) the kick planner checks the swing against; the physics body's servos use
+# the same figures. Motors and ratios: Aldebaran documentation, "H25 motors V3.2/V3.3" (RE-Max 24:
+# 8000 rpm, stall 59.5 mN·m; RE-Max 17: 11 900 rpm, 15.1 mN·m; legs type A 201.3, type B 130.85;
+# arms and head 150.27 / 173.22). 8000 rpm / 201.3 = 4.16 rad/s and / 130.85 = 6.40 rad/s are
+# exactly the V6 no-load speeds of joints.yaml. The reflected inertias are ESTIMATES (a rotor of
+# ≈ 1e-7 kg·m² × ratio²).
+motors:
+  leg_a:  {stall_torque_nm: 11.98, reflected_inertia_kgm2: 0.0041}  # HipYawPitch, HipRoll, AnkleRoll
+  leg_b:  {stall_torque_nm: 7.79,  reflected_inertia_kgm2: 0.0017}  # HipPitch, KneePitch, AnklePitch
+  arm_a:  {stall_torque_nm: 2.27,  reflected_inertia_kgm2: 0.0005}  # HeadYaw, ShoulderPitch, ElbowYaw
+  arm_b:  {stall_torque_nm: 2.61,  reflected_inertia_kgm2: 0.0006}  # HeadPitch, ShoulderRoll, ElbowRoll
+  wrist:  {stall_torque_nm: 0.40,  reflected_inertia_kgm2: 0.0001}  # WristYaw, Hand (not used by a kick)
 
 # The stand, in readable numbers; standPosture() turns them into leg joint angles by IK.
 stand:

@@ -11,6 +11,7 @@
 
 #include "naokick/config/yaml_reader.hpp"
 #include "naokick/model/foot_contour.hpp"
+#include "naokick/model/motors.hpp"
 #include "naokick/model/side.hpp"
 
 namespace naokick::model {
@@ -104,6 +105,7 @@ struct RobotModel {
 
   SoleOutline sole;
   FsrLayout fsr;
+  Motors motors;
   StandNumbers stand;
   FootFront footFront;
 

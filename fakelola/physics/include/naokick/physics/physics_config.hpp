@@ -1,6 +1,6 @@
 #pragma once
-// The simulated body's settings (config/physics.yaml): clock, servos, motors, field, ball, IMU.
-// The NAO's geometry and masses come from nao_v6.yaml and its limits from joints.yaml.
+// The simulated body's settings (config/physics.yaml): clock, servos, field, ball, IMU.
+// The NAO's geometry, masses and motors come from nao_v6.yaml and its limits from joints.yaml.
 
 #include <Eigen/Core>
 #include <array>
@@ -12,17 +12,6 @@ namespace naokick::physics {
 
 inline constexpr double kGravityMps2 = 9.81;  // the scene's gravity
 
-struct MotorClass {
-  double stallTorqueNm = 0.0;  // at the joint
-  double armatureKgM2 = 0.0;   // reflected rotor inertia
-};
-
-enum class Motor : std::uint8_t { LegA, LegB, ArmA, ArmB, Wrist };
-inline constexpr std::size_t kMotorCount = 5;
-
-/// Which motor and gear drive each LoLA joint (Aldebaran's motor table).
-Motor motorOf(lola::Joint j);
-
 struct PhysicsConfig {
   double timestepS = 0.001;
   int commandDelayFrames = 3;
@@ -31,7 +20,6 @@ struct PhysicsConfig {
   double positionGainPerStall = 20.0;
   double dampingS = 0.012;
   double jointDampingNms = 0.05;
-  std::array<MotorClass, kMotorCount> motors{};
   double groundFriction = 1.0;
   double contactTimeConstS = 0.004;           // MuJoCo solref of the soles on the floor
   double frictionImpedanceRatio = 10.0;       // MuJoCo impratio: how much harder friction is
@@ -45,9 +33,6 @@ struct PhysicsConfig {
   Eigen::Vector3d accelerometerInTorsoM = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyrometerInTorsoM = Eigen::Vector3d::Zero();
 
-  const MotorClass& motor(lola::Joint j) const {
-    return motors[static_cast<std::size_t>(motorOf(j))];
-  }
   /// Physics steps per 12 ms LoLA frame.
   int stepsPerFrame() const;
   /// The ball's moment of inertia over m r²: a thin-walled ball, 2/3.

@@ -47,8 +47,10 @@ struct BallImpact {
 
 class SimBody {
  public:
-  /// Loads `mjcf`; throws std::runtime_error with MuJoCo's message if it does not compile.
-  SimBody(const std::string& mjcf, const PhysicsConfig& physics, const model::JointLimits& limits);
+  /// Loads `mjcf`; throws std::runtime_error with MuJoCo's message if it does not compile. The
+  /// servos' stall torques are the motors' (nao_v6.yaml), the mjcf's armatures theirs too.
+  SimBody(const std::string& mjcf, const PhysicsConfig& physics, const model::JointLimits& limits,
+          const model::Motors& motors);
   ~SimBody();
   SimBody(const SimBody&) = delete;
   SimBody& operator=(const SimBody&) = delete;
