@@ -148,3 +148,13 @@ sag:
   max_correction_rad: 0.05  # per joint
   release_per_frame: 0.1
   joints: [HipRoll]
+
+servo_lead:
+  # The kick is commanded this far ahead of its plan: each joint's command is its planned angle
+  # plus lead_s × its planned speed, inside its limits and speed (kick/servo_lead.hpp). The
+  # servos follow a moving command late, and the kick's swing lost its speed to that lag. A
+  # CALIBRATION of the module to its body, measured in the physics body on Table II, 20 kicks
+  # (docs/kick.md, "The servo lead"): 0 → the ball at 1.00 m/s, 19.77°; 0.024 → 1.25 m/s,
+  # 19.12° (θ 19.36°); longer leads kick faster and lower. On a robot, calibrate on yours.
+  # 0 turns it off.
+  lead_s: 0.024

@@ -10,6 +10,8 @@ add_library(naokick_kick
   src/sole_clearance.cpp
   src/ball_clearance.cpp
   src/zmp.cpp
+  src/swing_torque.cpp
+  src/servo_lead.cpp
   src/kick_judge.cpp
   src/whole_body_kick.cpp
   src/kick_search.cpp

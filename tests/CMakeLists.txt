@@ -182,6 +182,7 @@ endif()
 # The KMGS planning geometry: θ, p_Bc, foot contour fit and contact, the cubic segments, kick.yaml.
 add_executable(kick_unit_tests
   unit/test_kick_geometry.cpp
+  unit/test_servo_lead.cpp
   unit/test_kick_contact.cpp
   unit/test_kick_segments.cpp
   unit/test_kick_config.cpp
@@ -198,6 +199,7 @@ gtest_discover_tests(kick_unit_tests)
 add_executable(kick_plan_tests
   unit/test_kick_whole_body.cpp
   unit/test_kick_pass.cpp
+  unit/test_swing_torque.cpp
   unit/test_kick_experiments.cpp
   unit/test_kick_search_stability.cpp
   unit/test_kick_golden.cpp

@@ -11,6 +11,11 @@
 namespace naokick::kick::judge {
 namespace {
 
+/// A swing-leg joint may need at most all of what its motor gives at its speed (the torque–speed
+/// line, swing_torque.hpp): past it the servo cannot follow, whatever its gains. A requirement,
+/// not a searched margin: the kicks it would refuse are the passes faster than the fastest kick
+/// (the Table II kick needs 43 %).
+constexpr double kMaxMotorLoad = 1.0;
 /// Requirements the issue sets on an executed kick.
 constexpr double kContactToleranceM = 0.002;
 constexpr double kNormalToleranceRad = 0.5 * std::numbers::pi / 180.0;
@@ -91,6 +96,7 @@ KickRefusal refusalFor(const Margins& m, const KickDiagnostics& d, bool unreacha
   if (m.soleGapM < 0.0) return KickRefusal::FootCollision;
   if (m.groundM < 0.0) return KickRefusal::GroundContact;
   if (d.maxSpeedRatio > 1.0) return KickRefusal::JointSpeed;
+  if (d.maxMotorLoad > kMaxMotorLoad) return KickRefusal::MotorTorque;
   if (m.contactM < 0.0) return KickRefusal::ContactMiss;
   return KickRefusal::None;
 }
@@ -127,6 +133,12 @@ std::string refusalMessage(KickRefusal r, const KickDiagnostics& d, const KickCo
     case KickRefusal::JointSpeed:
       return fmt::format("{} would move at {:.0f} % of its allowed speed",
                          lola::name(d.fastestJoint), d.maxSpeedRatio * 100.0);
+    case KickRefusal::MotorTorque:
+      return fmt::format(
+          "{} would need {:.2f} N·m at {:.2f} rad/s (t = {:.3f} s), {:.0f} % of what its motor "
+          "gives at that speed",
+          lola::name(d.motorLoadJoint), std::abs(d.motorLoadTorqueNm),
+          std::abs(d.motorLoadSpeedRadPerS), d.motorLoadTimeS, d.maxMotorLoad * 100.0);
     case KickRefusal::ContactMiss:
       return fmt::format(
           "the foot meets the ball {:.2f} mm from p_Bc with its normal {:.2f}° off K",

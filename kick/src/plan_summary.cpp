@@ -39,7 +39,13 @@ nlohmann::json marginsJson(const KickDiagnostics& d) {
           {"contact_normal_error_deg", d.contactNormalErrorRad * kDegPerRad},
           {"min_zmp_margin_m", d.minZmpMarginM},
           {"zmp_worst_time_s", d.zmpWorstTimeS},
-          {"max_support_yaw_moment_nm", d.maxYawMomentNm}};
+          {"max_support_yaw_moment_nm", d.maxYawMomentNm},
+          {"swing_motor",
+           {{"max_load", d.maxMotorLoad},
+            {"joint", lola::name(d.motorLoadJoint)},
+            {"time_s", d.motorLoadTimeS},
+            {"torque_nm", d.motorLoadTorqueNm},
+            {"speed_rad_per_s", d.motorLoadSpeedRadPerS}}}};
 }
 
 /// A pass's distance: one number, 0.05 … 20 m.
@@ -116,6 +122,7 @@ nlohmann::json planSummary(const KickRequest& request, const KickPlanResult& pla
       {"duration_s", static_cast<double>(d.ticks) * lola::kCycleS},
       {"phase_durations_s", phaseDurationsJson(d)},
       {"contact_tick", d.contactTick},
+      {"servo_lead", {{"lead_s", d.servoLeadS}, {"speed_cut_ticks", d.leadSpeedCutTicks}}},
       {"score", d.score},
       {"shape", shapeJson(plan.kick.shape)},
   };

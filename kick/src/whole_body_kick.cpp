@@ -13,7 +13,9 @@
 
 #include "kick_judge.hpp"
 #include "naokick/kick/ball_clearance.hpp"
+#include "naokick/kick/servo_lead.hpp"
 #include "naokick/kick/sole_clearance.hpp"
+#include "naokick/kick/swing_torque.hpp"
 #include "naokick/kick/zmp.hpp"
 #include "naokick/model/center_of_mass.hpp"
 #include "naokick/model/leg_ik.hpp"
@@ -68,6 +70,8 @@ std::string_view refusalName(KickRefusal r) {
       return "support-yaw";
     case KickRefusal::PassTooLong:
       return "pass-too-long";
+    case KickRefusal::MotorTorque:
+      return "motor-torque";
     case KickRefusal::TooLong:
       return "too-long";
     case KickRefusal::BallInFoot:
@@ -329,6 +333,7 @@ struct Builder {
         noteZmpMargin(polygonMarginM(f.bothSoles, z.zmpM), recentT[1]);
       }
     }
+    judgeSwingMotors(p, t);
     recent[0] = recent[1];
     recentT[0] = recentT[1];
     recentSingle[0] = recentSingle[1];
@@ -336,6 +341,34 @@ struct Builder {
     recentT[1] = t;
     recentSingle[1] = singleSupport;
     recentCount = std::min<std::size_t>(recentCount + 1, 2);
+  }
+
+  /// The swing leg's last two states: its motors' load is judged at the middle one of three
+  /// while the foot is in the air (on the ground the floor carries it).
+  std::array<LegState, 2> recentSwing{};
+
+  void judgeSwingMotors(const Pose& p, double t) {
+    const LegState now = legStateOf(f.body.robot.model, f.swing, p.torso, p.q);
+    if (recentCount == 2 && recentSingle[1]) {
+      const LegTorques lt =
+          legTorquesAt(f.body.robot.model, f.body.robot.limits, f.swing, recentSwing[0], recentT[0],
+                       recentSwing[1], recentT[1], now, t);
+      noteMotorLoad(lt, recentT[1]);
+    }
+    recentSwing[0] = recentSwing[1];
+    recentSwing[1] = now;
+  }
+
+  void noteMotorLoad(const LegTorques& lt, double t) {
+    KickDiagnostics& d = out.kick.diagnostics;
+    for (std::size_t i = 1; i < model::kLegJointCount; ++i) {
+      if (lt.load[i] <= d.maxMotorLoad) continue;
+      d.maxMotorLoad = lt.load[i];
+      d.motorLoadJoint = model::lolaJoint(f.swing, static_cast<model::LegJoint>(i));
+      d.motorLoadTorqueNm = lt.torqueNm[i];
+      d.motorLoadSpeedRadPerS = lt.speedRadPerS[i];
+      d.motorLoadTimeS = t;
+    }
   }
 
   /// The ZMP's margin to what supports the body at time t: the support sole, or both.
@@ -813,6 +846,18 @@ void buildWithContactPasses(const KickFrame& f, KickPlanResult& out, std::size_t
   }
 }
 
+/// The trajectory's poses become the commands, led for the servos; the plan is kept beside them.
+void leadTheCommands(const KickBody& body, WholeBodyKick& kick) {
+  model::JointTrajectory& t = *kick.trajectory;
+  kick.plannedPoses.clear();
+  for (std::size_t i = 0; i < t.size(); ++i) kick.plannedPoses.push_back(t[i]);
+  const LedPoses led =
+      leadForServos(kick.plannedPoses, body.robot.limits, body.speedFraction, body.servoLeadS);
+  for (std::size_t i = 0; i < t.size(); ++i) t.setPose(i, led.commands[i]);
+  kick.diagnostics.servoLeadS = body.servoLeadS;
+  kick.diagnostics.leadSpeedCutTicks = led.speedCutTicks;
+}
+
 }  // namespace
 
 KickPlanResult evaluateKick(const KickBody& body, const KickConfig& config,
@@ -841,6 +886,7 @@ KickPlanResult evaluateKick(const KickBody& body, const KickConfig& config,
   if (keep) out.kick.trajectory = std::make_unique<model::JointTrajectory>();
   buildWithContactPasses(f, out, stride, keep, swingRotation);
   if (!out.ok()) out.kick.trajectory.reset();
+  if (keep && out.ok()) leadTheCommands(body, out.kick);
   return out;
 }
 

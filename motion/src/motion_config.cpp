@@ -152,6 +152,7 @@ MotionConfig loadMotionConfig(const model::Robot& robot, const config::ConfigDir
   c.deadline = loadDeadline(root.child("deadline"));
   c.robotLimits = loadRobotLimits(root.child("robot_limits"));
   c.fall = loadFall(root.child("fall"), robot.limits);
+  c.servoLeadS = root.child("servo_lead").number("lead_s", 0.0, 0.1);
   // The stiffness ramps must be possible within the safety filter's stiffness rate.
   const double maxStiffness = *std::max_element(c.stand.stiffness.begin(), c.stand.stiffness.end());
   if (maxStiffness / c.stand.stiffnessRampS > c.safety.stiffnessRatePerS + 1e-9) {

@@ -34,7 +34,8 @@ const kick::KickConfig& kickConfig() {
   return c;
 }
 kick::KickBody body() {
-  return {robot(), motionConfig().stand.postureRad, motionConfig().safety.speedFraction};
+  return {robot(), motionConfig().stand.postureRad, motionConfig().safety.speedFraction,
+          motionConfig().servoLeadS};
 }
 kick::KickRequest tableII() {
   const double r = kickConfig().ballRadiusM;

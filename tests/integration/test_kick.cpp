@@ -22,12 +22,6 @@ using namespace std::chrono_literals;
 namespace kin = model;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-model::JointAngles toDouble(const lola::JointArray<float>& f) {
-  model::JointAngles q;
-  for (std::size_t i = 0; i < lola::kJointCount; ++i) q[i] = f[i];
-  return q;
-}
-
 double maxDifference(const lola::JointArray<float>& a, const model::JointAngles& b) {
   double d = 0.0;
   for (std::size_t i = 0; i < lola::kJointCount; ++i) d = std::max(d, std::abs(a[i] - b[i]));
@@ -43,7 +37,8 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   request.ballInRobotM = Eigen::Vector3d(0.15, -0.05, kickCfg.ballRadiusM);
   request.targetInRobotM = Eigen::Vector3d(2.0, 0.6, kickCfg.ballRadiusM);
   const kick::KickPlanResult plan =
-      kick::planKick({*robot, cfg->stand.postureRad, cfg->safety.speedFraction}, kickCfg, request);
+      kick::planKick({*robot, cfg->stand.postureRad, cfg->safety.speedFraction, cfg->servoLeadS},
+                     kickCfg, request);
   ASSERT_TRUE(plan.ok()) << plan.message;
   const model::JointTrajectory& traj = *plan.kick.trajectory;
   const kick::KickDiagnostics& diag = plan.kick.diagnostics;
@@ -77,7 +72,7 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   EXPECT_EQ(nrep["safety"]["clamped"].get<int>(), 0);
 
   const Recording rec = readRecording(dir / "fake.framelog");
-  // Find the kick in the command stream: the one command that is the plan's contact pose.
+  // Find the kick in the command stream: the one command that is the trajectory's contact pose.
   std::size_t contact = rec.commands.size();
   for (std::size_t k = 0; k < rec.commands.size(); ++k) {
     if (maxDifference(rec.commands[k].position, traj[diag.contactTick]) < 1e-5) {
@@ -107,9 +102,16 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
            kin::soleInTorso(m, support, kin::legAngles(q, support)).inverse(Eigen::Isometry);
   };
 
-  // At t_k, FK of the commanded joints puts the contour's contact point on p_Bc, facing K.
+  // The commands lead the plan for the servos (servo_lead.hpp): at t_k the swing hip is
+  // commanded ahead of where the plan has it (it pitches forward, negative).
+  const std::vector<model::JointAngles>& planned = plan.kick.plannedPoses;
+  ASSERT_EQ(planned.size(), traj.size());
+  ASSERT_GT(cfg->servoLeadS, 0.0);
+  EXPECT_LT(traj[diag.contactTick][lola::Joint::RHipPitch],
+            planned[diag.contactTick][lola::Joint::RHipPitch] - 0.01);
+  // At t_k, FK of the planned joints puts the contour's contact point on p_Bc, facing K.
   {
-    const model::JointAngles q = toDouble(rec.commands[contact].position);
+    const model::JointAngles& q = planned[diag.contactTick];
     const Eigen::Isometry3d swingSole =
         torsoInWorld(q) * kin::soleInTorso(m, swing, kin::legAngles(q, swing));
     const kick::FootContact fc = kick::solveFootContact(
@@ -123,7 +125,7 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
     EXPECT_LT(errorM, 0.002);
     EXPECT_LT(fc.normalToKickRad, 0.5 * kDeg);
   }
-  // Single support (traction to the end of wrap-up): CoM ≥ 10 mm inside the support sole,
+  // Single support (traction to the end of wrap-up), planned: CoM ≥ 10 mm inside the support sole,
   // the soles ≥ 10 mm apart.
   const std::size_t ssBegin =
       start + diag.phaseStart[static_cast<std::size_t>(kick::Phase::Traction)];
@@ -131,7 +133,7 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   double minCom = 1.0;
   double minGap = 1.0;
   for (std::size_t k = ssBegin; k < ssEnd; ++k) {
-    const model::JointAngles q = toDouble(rec.commands[k].position);
+    const model::JointAngles& q = planned[k - start];
     const Eigen::Vector3d com = kin::comInSole(m, q, support);
     minCom = std::min(minCom, kin::soleEdgeMarginM(m.sole, support, com.head<2>()));
     const Eigen::Isometry3d swingSole =

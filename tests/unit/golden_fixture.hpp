@@ -42,11 +42,12 @@ inline GoldenKick plannedGolden(const Eigen::Vector2d& ballXYM, const Eigen::Vec
       s.swingPitchRad, s.startOffsetAlongKUpM.x(), s.startOffsetAlongKUpM.y(),
       s.endOffsetAlongKUpM.x(), s.endOffsetAlongKUpM.y());
   if (!plan.kick.trajectory) return out;
+  // The plan's own poses: the golden file pins the planner, not the servo lead's commands.
   const auto& t = *plan.kick.trajectory;
   for (std::size_t i = 0; i < t.size(); ++i) {
     GoldenRow row;
     row.support = static_cast<int>(t.support(i));
-    for (std::size_t j = 0; j < lola::kJointCount; ++j) row.q[j] = t[i][j];
+    for (std::size_t j = 0; j < lola::kJointCount; ++j) row.q[j] = plan.kick.plannedPoses[i][j];
     out.rows.push_back(row);
   }
   return out;

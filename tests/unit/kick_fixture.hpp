@@ -26,7 +26,8 @@ inline const model::FootContour& footFront() {
 
 /// What the kick planner needs of the real robot: the body, the stand, the speed fraction.
 inline kick::KickBody realKickBody() {
-  return {realRobot(), realConfig().stand.postureRad, realConfig().safety.speedFraction};
+  return {realRobot(), realConfig().stand.postureRad, realConfig().safety.speedFraction,
+          realConfig().servoLeadS};
 }
 
 }  // namespace naokick::test

@@ -51,7 +51,8 @@ const model::Robot& symmetricRobot() {
   return robot;
 }
 KickBody symmetricConfig() {
-  return {symmetricRobot(), symmetricRobot().standRad, test::realConfig().safety.speedFraction};
+  return {symmetricRobot(), symmetricRobot().standRad, test::realConfig().safety.speedFraction,
+          test::realConfig().servoLeadS};
 }
 const KickConfig& kickConfig() {
   static const KickConfig c =

@@ -114,7 +114,8 @@ TEST(WholeBodyKick, TableIITrajectoryStartsAndEndsOnTheStandAndStaysInsideLimits
 TEST(WholeBodyKick, TableIIMeetsItsRequirementsByForwardKinematicsOfTheJoints) {
   const KickPlanResult& r = tableII();
   ASSERT_TRUE(r.ok()) << r.message;
-  const model::JointTrajectory& t = *r.kick.trajectory;
+  const std::vector<model::JointAngles>& t = r.kick.plannedPoses;  // the plan, not its commands
+  ASSERT_EQ(t.size(), r.kick.trajectory->size());
   const kin::RobotModel& m = test::realRobot().model;
   const Side support = r.kick.supportLeg;
   const Side swing = kin::otherSide(support);
@@ -155,9 +156,9 @@ TEST(WholeBodyKick, TableIIMeetsItsRequirementsByForwardKinematicsOfTheJoints) {
   EXPECT_LE((r.kick.contactPointPathInRobot.at(k) - contact).norm(), 1e-9);
 }
 
-/// The kicking sole's yaw against the support sole's, by FK of the commanded joints.
+/// The kicking sole's yaw against the support sole's, by FK of the planned joints.
 double swingYawInSupport(const WholeBodyKick& kick, std::size_t tick) {
-  const model::JointAngles& q = (*kick.trajectory)[tick];
+  const model::JointAngles& q = kick.plannedPoses.at(tick);
   const kin::RobotModel& m = test::realRobot().model;
   const Side swing = kin::otherSide(kick.supportLeg);
   const Isometry3d support =

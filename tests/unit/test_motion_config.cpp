@@ -53,6 +53,34 @@ TEST(MotionConfig, TheShippedConfigLoadsAndTheStandLegsComeFromTheIK) {
   }
 }
 
+TEST(MotionConfig, TheMotorsAreTheRobotsAndEachJointHasItsClass) {
+  const model::Motors& m = test::realRobot().model.motors;
+  EXPECT_DOUBLE_EQ(m.of(lola::Joint::RHipPitch).stallTorqueNm, 7.79);  // leg type B
+  EXPECT_DOUBLE_EQ(m.of(lola::Joint::LAnklePitch).stallTorqueNm, 7.79);
+  EXPECT_DOUBLE_EQ(m.of(lola::Joint::RHipRoll).stallTorqueNm, 11.98);  // leg type A
+  EXPECT_DOUBLE_EQ(m.of(lola::Joint::LHipYawPitch).stallTorqueNm, 11.98);
+  EXPECT_DOUBLE_EQ(m.of(lola::Joint::HeadPitch).stallTorqueNm, 2.61);
+  EXPECT_DOUBLE_EQ(m.of(lola::Joint::RHand).stallTorqueNm, 0.40);
+  EXPECT_DOUBLE_EQ(m.of(lola::Joint::RKneePitch).reflectedInertiaKgM2, 0.0017);
+}
+
+TEST_F(BrokenConfig, AMissingOrImpossibleMotorFigureIsNamed) {
+  dir.replace("nao_v6.yaml", "leg_b:  {stall_torque_nm: 7.79,", "leg_b:  {stall_torque: 7.79,");
+  EXPECT_NE(error().find("motors.leg_b.stall_torque_nm"), std::string::npos) << error();
+  dir.restore("nao_v6.yaml");
+  dir.replace("nao_v6.yaml", "reflected_inertia_kgm2: 0.0041", "reflected_inertia_kgm2: -0.0041");
+  EXPECT_NE(error().find("motors.leg_a.reflected_inertia_kgm2"), std::string::npos) << error();
+}
+
+TEST_F(BrokenConfig, AServoLeadOutOfRangeIsNamed) {
+  EXPECT_DOUBLE_EQ(test::realConfig().servoLeadS, 0.024);
+  dir.replace("motion.yaml", "  lead_s: 0.024", "  lead_s: 0.5");
+  EXPECT_NE(error().find("servo_lead.lead_s"), std::string::npos) << error();
+  dir.restore("motion.yaml");
+  dir.replace("motion.yaml", "  lead_s: 0.024", "  lead: 0.024");
+  EXPECT_NE(error().find("servo_lead.lead_s"), std::string::npos) << error();
+}
+
 TEST_F(BrokenConfig, MissingJointIsNamed) {
   dir.replace("joints.yaml", "  RKneePitch:", "  RKneePitchX:");
   EXPECT_NE(error().find("unknown joint 'RKneePitchX'"), std::string::npos) << error();

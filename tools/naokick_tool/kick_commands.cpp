@@ -49,7 +49,8 @@ int runPlanKick(const KickOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  const kick::KickBody body{robot, motion->stand.postureRad, motion->safety.speedFraction};
+  const kick::KickBody body{robot, motion->stand.postureRad, motion->safety.speedFraction,
+                            motion->servoLeadS};
   const kick::KickPlanResult r = kick::planKick(body, config, request);
   const kick::KickGeometryPlan& g = r.kick.geometry;
   const kick::KickDiagnostics& d = r.kick.diagnostics;

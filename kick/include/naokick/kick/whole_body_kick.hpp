@@ -67,6 +67,7 @@ enum class KickRefusal : std::uint8_t {
   ZmpMargin,      // the whole-body ZMP comes closer than balance.zmp_margin_m to the sole's edge
   SupportYaw,     // the swing's yaw moment would need more friction than the support sole has
   PassTooLong,    // a pass (KickRequest::passDistanceM) needs a faster swing than the fastest kick
+  MotorTorque,    // a swing-leg joint needs more torque than its motor gives at that speed
 };
 std::string_view refusalName(KickRefusal r);
 
@@ -84,6 +85,13 @@ struct KickDiagnostics {
   double zmpWorstTimeS = 0.0;
   double maxYawMomentNm = 0.0;
   double maxYawArmM = 0.0;
+  /// The swing leg's motors in the air (swing_torque.hpp): the largest share of its motor's
+  /// torque at its speed that a joint needs, which joint, when, and its torque and speed there.
+  double maxMotorLoad = 0.0;
+  lola::Joint motorLoadJoint = lola::Joint::RHipPitch;
+  double motorLoadTimeS = 0.0;
+  double motorLoadTorqueNm = 0.0;
+  double motorLoadSpeedRadPerS = 0.0;
   double minJointSlackRad = 0.0;  // leg joints to their limits
   lola::Joint tightestJoint = lola::Joint::LHipYawPitch;
   double maxSpeedRatio = 0.0;  // |Δq| / (speed_fraction · speed · 12 ms), ≤ 1 to pass
@@ -93,6 +101,10 @@ struct KickDiagnostics {
   double swingYawErrorRad = 0.0;       // the shared HipYawPitch's cost at contact
   double swingYawDriftRad = 0.0;       // how far it turns from the kick phase's start to contact
   double contactSpeedMps = 0.0;
+  /// The commands' lead over the plan (KickBody::servoLeadS) and the ticks where a joint's
+  /// speed limit cut it.
+  double servoLeadS = 0.0;
+  std::size_t leadSpeedCutTicks = 0;
   /// What the ball model (KickConfig::ball) expects of this contact speed.
   double expectedBallSpeedMps = 0.0;
   double expectedDistanceM = 0.0;
@@ -114,7 +126,11 @@ struct WholeBodyKick {
   KickShape shape;
   KickDiagnostics diagnostics;
   Side supportLeg = Side::Left;
-  std::unique_ptr<model::JointTrajectory> trajectory;  // null when refused
+  /// What the tick commands: the plan led for the servos (servo_lead.hpp); null when refused.
+  std::unique_ptr<model::JointTrajectory> trajectory;
+  /// The planned poses themselves, one per tick: where the body should be (every figure in the
+  /// diagnostics is of these).
+  std::vector<model::JointAngles> plannedPoses;
   /// Per tick, the swing foot's contact point by FK of the commanded joints ({R}), for plots.
   std::vector<Eigen::Vector3d> contactPointPathInRobot;
 };

@@ -34,6 +34,10 @@ class JointTrajectory {
   void setZmpInSupportSole(std::size_t i, const Eigen::Vector2d& zmpM) {
     if (i < size_) zmp_[i] = zmpM.cast<float>();
   }
+  /// Replaces cycle i's pose (the kick's commands replace its planned poses); not for the tick.
+  void setPose(std::size_t i, const JointAngles& q) {
+    if (i < size_) poses_[i] = q;
+  }
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
   const JointAngles& operator[](std::size_t i) const { return poses_[i]; }

@@ -14,7 +14,7 @@
 namespace naokick::model {
 
 struct MotorClass {
-  double stallTorqueNm = 0.0;        // at the joint: the motor's stall torque × the gear ratio
+  double stallTorqueNm = 0.0;         // at the joint: the motor's stall torque × the gear ratio
   double reflectedInertiaKgM2 = 0.0;  // the rotor's inertia × the gear ratio²
 };
 

@@ -131,6 +131,8 @@ struct MotionConfig {
   DeadlineConfig deadline;
   RobotLimitsConfig robotLimits;
   FallConfig fall;
+  /// A played trajectory is commanded this far ahead of its plan (servo_lead.hpp), s.
+  double servoLeadS = 0.0;
 };
 
 /// Loads motion.yaml from `configDir` and computes the stand posture's and the sit-down's legs

@@ -29,7 +29,7 @@ struct NaokickConfig {
 
   /// What the kick planner needs of the robot: the body, the stand it starts from, the speed.
   kick::KickBody kickBody() const {
-    return {robot, motion.stand.postureRad, motion.safety.speedFraction};
+    return {robot, motion.stand.postureRad, motion.safety.speedFraction, motion.servoLeadS};
   }
 };
 
