@@ -9,10 +9,11 @@ ball:
   # The ball model a pass (--kick-distance) is planned with: the ball leaves the foot at
   # launch_speed_per_contact_speed × the planned contact speed and stops after v² / (2 a).
   # The deceleration is B-Human's for the SPL ball on carpet (see physics.yaml, which uses the
-  # same figure); the launch ratio is a calibration, measured in the physics body (docs/kick.md
-  # #kick-strength): on a robot, measure both on the team's carpet.
+  # same figure); the launch ratio is a calibration, measured in the physics body with the
+  # servo lead (docs/kick.md #kick-strength): a 1.0 m pass stopped at 1.33 m mean at 1.05, 0.91 m
+  # at 1.15, 0.81 m at 1.28. On a robot, measure both on the team's carpet.
   rolling_deceleration_mps2: 0.30
-  launch_speed_per_contact_speed: 1.0
+  launch_speed_per_contact_speed: 1.15
 
 contact:
   # Height above the sole at which the contour meets the ball. The ball is met at its equator

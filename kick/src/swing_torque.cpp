@@ -19,8 +19,8 @@ Vector3d axisInRobot(const model::RobotModel& m, model::Side side, const LegStat
                      std::size_t i) {
   const Matrix3d& r = s.linkInRobot[i].linear();
   if (i == 0) return s.linkInRobot[0].linear() * m.hipYawPitchAxisOf(side);
-  const bool roll = i == model::index(model::LegJoint::HipRoll) ||
-                    i == model::index(model::LegJoint::AnkleRoll);
+  const bool roll =
+      i == model::index(model::LegJoint::HipRoll) || i == model::index(model::LegJoint::AnkleRoll);
   return roll ? r.col(0) : r.col(1);
 }
 
@@ -47,10 +47,10 @@ Wrench linkWrench(const model::LinkMass& link, const Isometry3d& f0, double h1,
   w.forceN = link.massKg * (accel + Vector3d(0.0, 0.0, kGravityMps2));
   w.momentNm = c1.cross(w.forceN);
   if (link.inertiaKgM2) {
-    const Vector3d alpha =
-        2.0 * (angularVelocity(f1.linear(), f2.linear(), h2) -
-               angularVelocity(f0.linear(), f1.linear(), h1)) /
-        (h1 + h2);
+    const Vector3d alpha = 2.0 *
+                           (angularVelocity(f1.linear(), f2.linear(), h2) -
+                            angularVelocity(f0.linear(), f1.linear(), h1)) /
+                           (h1 + h2);
     const Matrix3d inertia = f1.linear() * *link.inertiaKgM2 * f1.linear().transpose();
     w.momentNm += inertia * alpha;
   }
@@ -86,8 +86,8 @@ LegTorques legTorquesAt(const model::RobotModel& m, const model::JointLimits& li
   Wrench below;
   LegTorques out;
   for (std::size_t i = kLegJointCount; i-- > 0;) {
-    const Wrench w = linkWrench(m.leg[s][i], s0.linkInRobot[i], h1, s1.linkInRobot[i], h2,
-                                s2.linkInRobot[i]);
+    const Wrench w =
+        linkWrench(m.leg[s][i], s0.linkInRobot[i], h1, s1.linkInRobot[i], h2, s2.linkInRobot[i]);
     below.forceN += w.forceN;
     below.momentNm += w.momentNm;
     const Vector3d p = s1.linkInRobot[i].translation();

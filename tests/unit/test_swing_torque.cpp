@@ -44,9 +44,8 @@ TEST(SwingTorque, TheMotorGivesItsStallTorqueAtRestAndNothingAtItsNoLoadSpeed) {
 TEST(SwingTorque, ALegHeldForwardCarriesTheMomentOfItsLinksWeightAboutTheHip) {
   const model::JointAngles q = legForward(-0.6);
   const LegState s = rightLeg(q);
-  const LegTorques t =
-      legTorquesAt(robotModel(), test::realRobot().limits, Side::Right, s, 0.0, s, kTick, s,
-                   2.0 * kTick);
+  const LegTorques t = legTorquesAt(robotModel(), test::realRobot().limits, Side::Right, s, 0.0, s,
+                                    kTick, s, 2.0 * kTick);
   // The weight's moment about the hip-pitch axis (y of its frame): each link below the hip at its
   // CoM, lever = horizontal distance along x of {R} (the hip axis stays along y here).
   const std::size_t hip = model::index(LegJoint::HipPitch);
@@ -60,8 +59,10 @@ TEST(SwingTorque, ALegHeldForwardCarriesTheMomentOfItsLinksWeightAboutTheHip) {
   EXPECT_LT(t.torqueNm[hip], -0.3);
   EXPECT_NEAR(t.torqueNm[hip], expected, 0.02 * std::abs(expected));
   EXPECT_DOUBLE_EQ(t.speedRadPerS[hip], 0.0);
-  EXPECT_NEAR(t.load[hip], std::abs(t.torqueNm[hip]) / robotModel().motors.of(lola::Joint::RHipPitch).stallTorqueNm,
-              1e-12);
+  EXPECT_NEAR(
+      t.load[hip],
+      std::abs(t.torqueNm[hip]) / robotModel().motors.of(lola::Joint::RHipPitch).stallTorqueNm,
+      1e-12);
 }
 
 TEST(SwingTorque, AnAcceleratedHipCarriesTheLegsInertiaAndItsRotor) {
@@ -106,14 +107,16 @@ TEST(SwingTorque, TheTableIIKickReportsItsSwingMotorsAndStaysUnderTheirLine) {
 }
 
 TEST(SwingTorque, ASwingFasterThanItsMotorsIsRefusedNamingTheJoint) {
-  // A 2.4 m pass on Table II's ball (1.20 m/s at contact), searched from cold (planKick refuses
-  // it before searching, as longer than the fastest kick): every joint is under its no-load
-  // speed, but RHipPitch, at 5.7 of its 6.4 rad/s, has too little torque left to swing the leg.
-  const double r = test::kickConfig().ballRadiusM;
+  // A pass on Table II's ball at 1.20 m/s at contact (2.4 m by the ball model before the servo
+  // lead's calibration), searched from cold (planKick refuses it before searching, as longer
+  // than the fastest kick): every joint is under its no-load speed, but RHipPitch, at 5.7 of
+  // its 6.4 rad/s, has too little torque left to swing the leg.
+  const KickConfig& c = test::kickConfig();
+  const double r = c.ballRadiusM;
   KickRequest q{Eigen::Vector3d(0.15, -0.05, r), Eigen::Vector3d(2.0, 0.6, r)};
-  q.passDistanceM = 2.4;
+  q.passDistanceM = c.ball.distanceM(1.20);
   KickSearchStats stats;
-  const KickPlanResult plan = planKickColdStart(test::realKickBody(), test::kickConfig(), q, stats);
+  const KickPlanResult plan = planKickColdStart(test::realKickBody(), c, q, stats);
   const KickDiagnostics& d = plan.kick.diagnostics;
   EXPECT_LE(d.maxSpeedRatio, 1.0);
   EXPECT_GT(d.maxMotorLoad, 1.0);

@@ -3,7 +3,8 @@
 // traction (swing foot to p_Rc,0), kick (the two cubics through p_Bc), wrap-up (swing foot back
 // down beside the support foot), return (CoM back to the middle) — every pose from the model,
 // none recorded. The result is a joint trajectory, one pose per 12 ms, planned once per kick
-// (not in the tick) and played by the motion module's tick.
+// (not in the tick) and played by the motion module's tick: the plan's poses commanded ahead
+// for the servos' lag (servo_lead.hpp), the poses themselves kept beside it.
 //
 // World frame: {R} of the standing robot, which stays put while the support sole stands still.
 // During single support the torso is placed, every tick, so that the whole-body CoM sits on a
