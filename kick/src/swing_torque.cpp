@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "second_difference.hpp"
+
 namespace naokick::kick {
 
 namespace {
@@ -17,8 +19,8 @@ constexpr double kGravityMps2 = 9.81;
 /// Joint i's axis in {R}: HipYawPitch's own axis, the rolls x, the pitches y of its frame.
 Vector3d axisInRobot(const model::RobotModel& m, model::Side side, const LegState& s,
                      std::size_t i) {
-  const Matrix3d& r = s.linkInRobot[i].linear();
-  if (i == 0) return s.linkInRobot[0].linear() * m.hipYawPitchAxisOf(side);
+  const Matrix3d r = s.linkInRobot[i].linear();
+  if (i == 0) return r * m.hipYawPitchAxisOf(side);
   const bool roll =
       i == model::index(model::LegJoint::HipRoll) || i == model::index(model::LegJoint::AnkleRoll);
   return roll ? r.col(0) : r.col(1);
@@ -42,11 +44,12 @@ Wrench linkWrench(const model::LinkMass& link, const Isometry3d& f0, double h1,
   const Vector3d c0 = f0 * link.comM;
   const Vector3d c1 = f1 * link.comM;
   const Vector3d c2 = f2 * link.comM;
-  const Vector3d accel = 2.0 * ((c2 - c1) / h2 - (c1 - c0) / h1) / (h1 + h2);
+  const Vector3d accel = secondDifference(c0, c1, c2, h1, h2);
   Wrench w;
   w.forceN = link.massKg * (accel + Vector3d(0.0, 0.0, kGravityMps2));
   w.momentNm = c1.cross(w.forceN);
   if (link.inertiaKgM2) {
+    // Of the orientation, through the two steps' angular velocities.
     const Vector3d alpha = 2.0 *
                            (angularVelocity(f1.linear(), f2.linear(), h2) -
                             angularVelocity(f0.linear(), f1.linear(), h1)) /
@@ -70,10 +73,10 @@ LegState legStateOf(const model::RobotModel& m, model::Side side, const Isometry
 
 double motorLoad(double torqueNm, double speedRadPerS, double stallTorqueNm,
                  double noLoadSpeedRadPerS) {
-  const bool driving = torqueNm * speedRadPerS > 0.0;
-  const double share = driving ? 1.0 - std::abs(speedRadPerS) / noLoadSpeedRadPerS : 1.0;
-  if (share <= 0.0) return std::numeric_limits<double>::infinity();
-  return std::abs(torqueNm) / (stallTorqueNm * share);
+  const double limitNm =
+      model::motorTorqueLimitNm(stallTorqueNm, noLoadSpeedRadPerS, torqueNm, speedRadPerS);
+  if (limitNm <= 0.0) return std::numeric_limits<double>::infinity();
+  return std::abs(torqueNm) / limitNm;
 }
 
 LegTorques legTorquesAt(const model::RobotModel& m, const model::JointLimits& limits,
@@ -93,7 +96,7 @@ LegTorques legTorquesAt(const model::RobotModel& m, const model::JointLimits& li
     const Vector3d p = s1.linkInRobot[i].translation();
     const Vector3d aboutJoint = below.momentNm - p.cross(below.forceN);
     const double speed = (s2.q[i] - s0.q[i]) / (h1 + h2);
-    const double accel = 2.0 * ((s2.q[i] - s1.q[i]) / h2 - (s1.q[i] - s0.q[i]) / h1) / (h1 + h2);
+    const double accel = secondDifference(s0.q[i], s1.q[i], s2.q[i], h1, h2);
     const lola::Joint joint = model::lolaJoint(side, static_cast<model::LegJoint>(i));
     const model::MotorClass& motor = m.motors.of(joint);
     out.torqueNm[i] =

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "second_difference.hpp"
+
 namespace naokick::kick {
 
 namespace {
@@ -52,7 +54,7 @@ ZmpSample zmpAt(const MassPoints& p0, double t0, const MassPoints& p1, double t1
   std::array<Eigen::Vector3d, MassPoints::kCount> accel{};
   for (std::size_t i = 0; i < MassPoints::kCount; ++i) {
     const Eigen::Vector3d& x = p1.positionM[i];
-    accel[i] = 2.0 * ((p2.positionM[i] - x) / h2 - (x - p0.positionM[i]) / h1) / (h1 + h2);
+    accel[i] = secondDifference(p0.positionM[i], x, p2.positionM[i], h1, h2);
     const double m = p1.massKg[i];
     const double vertical = m * (accel[i].z() + kGravityMps2);
     numerator += vertical * x.head<2>() - m * x.z() * accel[i].head<2>();

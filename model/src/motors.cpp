@@ -1,5 +1,8 @@
 #include "naokick/model/motors.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace naokick::model {
 
 using lola::Joint;
@@ -34,6 +37,14 @@ Motor motorOf(Joint j) {
     default:
       return Motor::Wrist;  // WristYaw, Hand
   }
+}
+
+double motorTorqueLimitNm(double stallTorqueNm, double noLoadSpeedRadPerS, double torqueNm,
+                          double speedRadPerS) {
+  const bool driving = torqueNm * speedRadPerS > 0.0;
+  const double share =
+      driving ? std::max(0.0, 1.0 - std::abs(speedRadPerS) / noLoadSpeedRadPerS) : 1.0;
+  return stallTorqueNm * share;
 }
 
 Motors readMotors(const config::YamlNode& motors) {

@@ -11,8 +11,6 @@
 
 namespace naokick::physics {
 
-using lola::Joint;
-
 int PhysicsConfig::stepsPerFrame() const {
   return static_cast<int>(std::lround(lola::kCycleS / timestepS));
 }

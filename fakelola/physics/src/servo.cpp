@@ -1,7 +1,8 @@
 #include "naokick/physics/servo.hpp"
 
 #include <algorithm>
-#include <cmath>
+
+#include "naokick/model/motors.hpp"
 
 namespace naokick::physics {
 
@@ -10,12 +11,8 @@ double servoTorque(const ServoParams& p, double stiffness, double targetRad, dou
   const double s = std::clamp(stiffness, 0.0, 1.0);
   if (s <= 0.0) return 0.0;
   const double wanted = s * (p.kpNmPerRad * (targetRad - qRad) - p.kdNmsPerRad * qDotRadPerS);
-  // Driving along the motion, back-EMF leaves less torque the faster the joint turns; against
-  // the motion (braking) the whole stall torque is there.
-  const bool driving = wanted * qDotRadPerS > 0.0;
-  const double speedShare =
-      driving ? std::max(0.0, 1.0 - std::abs(qDotRadPerS) / p.noLoadSpeedRadPerS) : 1.0;
-  const double limit = s * p.stallTorqueNm * speedShare;
+  const double limit =
+      s * model::motorTorqueLimitNm(p.stallTorqueNm, p.noLoadSpeedRadPerS, wanted, qDotRadPerS);
   return std::clamp(wanted, -limit, limit);
 }
 

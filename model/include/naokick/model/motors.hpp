@@ -31,6 +31,12 @@ struct Motors {
   }
 };
 
+/// The torque–speed line: what a motor of this stall torque and no-load speed gives toward
+/// `torqueNm` while the joint turns at `speedRadPerS`. Driving along the motion, back-EMF
+/// leaves stall × max(0, 1 − |ω|/ω₀); against it (braking) the whole stall torque is there.
+double motorTorqueLimitNm(double stallTorqueNm, double noLoadSpeedRadPerS, double torqueNm,
+                          double speedRadPerS);
+
 /// Reads nao_v6.yaml's `motors` section. Throws config::ConfigError naming the key at fault.
 Motors readMotors(const config::YamlNode& motors);
 
