@@ -53,9 +53,16 @@ SimKickRun kickInSim(const std::string& name, const std::string& ball, const std
   return run;
 }
 
+/// The ball's speeds a kick must reach: as it left the foot (the impact's, the figure),
+/// and rolling (fitted 0.05–0.15 s after the contact, once it no longer slides).
+struct MinBallSpeeds {
+  double afterContactMps;
+  double rollingMps;
+};
+
 /// The checks every kick must pass: planned, played once, standing, the ball rolled within
-/// `toleranceDeg` of θ at least `minSpeedMps`. Returns θ.
-double expectKickAlongTheta(const SimKickRun& run, double toleranceDeg, double minSpeedMps) {
+/// `toleranceDeg` of θ at least as fast as `min`. Returns θ.
+double expectKickAlongTheta(const SimKickRun& run, double toleranceDeg, MinBallSpeeds min) {
   const auto& out = run.outcome;
   const auto& kick = run.report["kick"];
   EXPECT_TRUE(kick["accepted"].get<bool>()) << kick.dump();
@@ -65,7 +72,7 @@ double expectKickAlongTheta(const SimKickRun& run, double toleranceDeg, double m
   EXPECT_FALSE(out["fell"].get<bool>()) << "max tilt " << out["max_tilt_deg"];
   EXPECT_TRUE(out["ball"]["kicked"].get<bool>());
   EXPECT_NEAR(out["ball"]["direction_deg"].get<double>(), theta, toleranceDeg);
-  EXPECT_GT(out["ball"]["speed_mps"].get<double>(), minSpeedMps);
+  EXPECT_GT(out["ball"]["speed_mps"].get<double>(), min.rollingMps);
   // The foot's impulse on the ball is what sets it rolling: it must point the way the ball
   // went (the roll after it turns the ball by a few tenths at most), and carry the ball's
   // momentum (0.055 kg; friction with the floor takes a little of it before the fit).
@@ -75,26 +82,32 @@ double expectKickAlongTheta(const SimKickRun& run, double toleranceDeg, double m
     EXPECT_NEAR(impact["impulse_deg"].get<double>(), out["ball"]["direction_deg"].get<double>(),
                 1.5);
     EXPECT_GT(impact["impulse_ns"].get<double>(), 0.055 * out["ball"]["speed_mps"].get<double>());
+    EXPECT_GT(impact["ball_speed_after_contact_mps"].get<double>(), min.afterContactMps);
   }
   EXPECT_EQ(run.server["missed_cycles"].get<int>(), 0) << "lockstep waits for every reply";
   return theta;
 }
 
-// The speeds guarded are the rolling ball's (fitted after the contact): about 0.78 m/s for
-// Table II with the 7-tick swing (20 kicks, docs/experiments.md), 0.43 m/s with the 13-tick one
-// before it; the guards sit below the fast kick's least and above the slow one's.
+// The speeds guarded: these kicks (the ball placed exactly, lockstep) leave the foot at 0.97,
+// 0.88 and 0.88 m/s and roll at 0.78, 0.66 and 0.71 m/s (b1f7e79, the 7-tick swing with the
+// servo lead, docs/kick.md). The guards sit about 10 % below. They catch a slower swing (the
+// 13-tick one rolled the ball at 0.43 m/s), not the lead's gain: at one exact placement that is
+// inside a kick's spread (without the lead these leave the foot at 0.92, 0.91 and 0.95 m/s).
+// Not the 1.2 m/s: no kick reaches it with the ball placed exactly (docs/kick.md).
 TEST(SimKick, TableTwoStaysUpAndRollsTheBallAlongTheta) {
   const SimKickRun run = kickInSim("sim-kick", "0.15,-0.05", "2,0.6");
-  EXPECT_NEAR(expectKickAlongTheta(run, 3.0, 0.55), 19.36, 0.01);
+  EXPECT_NEAR(expectKickAlongTheta(run, 3.0, {.afterContactMps = 0.85, .rollingMps = 0.70}), 19.36,
+              0.01);
 }
 
 // Straight ahead (θ = 0): the ball is met by the tip of the foot, where the contour is
 // flattest. With MuJoCo's default soft contact the foot pushed the ball along for 70 ms and it
-// rolled off at 8° and 0.27 m/s (with the 0.10 s kick phase that is now 0.15 s); the impact is
-// hard now (physics.yaml ball.foot_contact_*) and the ball rolls at about 0.65 m/s.
+// rolled off at 8° (with the 0.10 s kick phase that is now 0.15 s); the impact is hard now
+// (physics.yaml ball.foot_contact_*).
 TEST(SimKick, StraightAheadIsMetByTheTipAndRollsStraight) {
   const SimKickRun run = kickInSim("sim-kick-straight", "0.15,-0.05", "2,-0.05");
-  EXPECT_NEAR(expectKickAlongTheta(run, 3.0, 0.5), 0.0, 0.01);
+  EXPECT_NEAR(expectKickAlongTheta(run, 3.0, {.afterContactMps = 0.78, .rollingMps = 0.58}), 0.0,
+              0.01);
 }
 
 // The paper's p_Ty = +0.35 (θ 14.47°). With the balance's gains at 1.0 and 0.05 s its loop (the
@@ -102,7 +115,8 @@ TEST(SimKick, StraightAheadIsMetByTheTipAndRollsStraight) {
 // foot 5–11 mm sideways before the contact: the ball rolled at 8.1°. Smooth at 0.7 and 0.02 s.
 TEST(SimKick, ToTheLeftThroughTheBalanceRollsAlongTheta) {
   const SimKickRun run = kickInSim("sim-kick-left", "0.15,-0.05", "1.7,0.35");
-  EXPECT_NEAR(expectKickAlongTheta(run, 3.0, 0.5), 14.47, 0.01);
+  EXPECT_NEAR(expectKickAlongTheta(run, 3.0, {.afterContactMps = 0.78, .rollingMps = 0.62}), 14.47,
+              0.01);
 }
 
 // The whole life of the module without a kick: stand on the chest press, then (--once) sit down
