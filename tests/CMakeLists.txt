@@ -179,6 +179,12 @@ if(NAOKICK_BUILD_BENCHMARKS)
   target_compile_definitions(bench_leg_ik PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 endif()
 
+# The walk: footsteps, the ZMP preview and the planned walk, checked by FK (walk/).
+add_executable(walk_unit_tests unit/test_walk.cpp)
+target_link_libraries(walk_unit_tests PRIVATE naokick::walk naokick::motion GTest::gtest_main)
+target_compile_definitions(walk_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
+gtest_discover_tests(walk_unit_tests)
+
 # The KMGS planning geometry: θ, p_Bc, foot contour fit and contact, the cubic segments, kick.yaml.
 add_executable(kick_unit_tests
   unit/test_kick_geometry.cpp

@@ -53,11 +53,12 @@ add_executable(naokick-tool
   naokick_tool/main.cpp
   naokick_tool/kinematics_commands.cpp
   naokick_tool/kick_commands.cpp
+  naokick_tool/walk_commands.cpp
   naokick_tool/path_plot.cpp
   naokick_tool/dms_commands.cpp
   naokick_tool/dms_plots.cpp
   naokick_tool/render_command.cpp
 )
 target_link_libraries(naokick-tool PRIVATE naokick::jitter naokick::experiment naokick::motion
-  naokick::kick naokick::vision naokick::vision_offline naokick::tool_common CLI11::CLI11
+  naokick::kick naokick::walk naokick::vision naokick::vision_offline naokick::tool_common CLI11::CLI11
   nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)

@@ -15,7 +15,7 @@ add_library(naokick_app
 add_library(naokick::app ALIAS naokick_app)
 target_include_directories(naokick_app PUBLIC include)
 target_link_libraries(naokick_app
-  PUBLIC naokick::motion naokick::kick naokick::vision nlohmann_json::nlohmann_json
+  PUBLIC naokick::motion naokick::kick naokick::walk naokick::vision nlohmann_json::nlohmann_json
          Boost::headers Threads::Threads
   PRIVATE CLI11::CLI11 spdlog::spdlog fmt::fmt)
 

@@ -14,13 +14,15 @@
 #include "naokick/jitter/jitter_command.hpp"
 #include "naokick/tool/number_list.hpp"
 #include "render_command.hpp"
+#include "walk_commands.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"naokick-tool: the NAO v6 model (fk, ik, com), kick planning and the DMS"};
+  CLI::App app{"naokick-tool: the NAO v6 model (fk, ik, com), kick and walk planning and the DMS"};
   app.require_subcommand(1);
   std::function<int()> run;
   naokick::tool::addKinematicsCommands(app, run);
   naokick::tool::addKickCommands(app, run);
+  naokick::tool::addWalkCommands(app, run);
   naokick::tool::addDmsCommands(app, run);
   naokick::tool::addRenderCommand(app, run);
   naokick::tool::addJitterCommand(app, run);

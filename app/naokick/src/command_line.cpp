@@ -89,6 +89,14 @@ KickOptions addKickOptions(CLI::App& cli, CommandLine& o) {
   cli.add_option("--top-images", a.topImages, "--auto: top camera images (the goal)");
   k.camera->excludes(k.images);
   k.ball->excludes(k.autoFlag);
+  auto* walk = cli.add_option("--walk", o.walk,
+                              "walk at vx,vy,ω (m/s forward, m/s left, rad/s left) once standing, "
+                              "then stand again (walk.yaml's limits)")
+                   ->check(numberList(3, "vx,vy,ω in m/s and rad/s"));
+  cli.add_option("--for", o.walkForS, "with --walk: seconds at that velocity, ramps included")
+      ->needs(walk)
+      ->check(CLI::Range(0.1, 60.0));
+  walk->excludes(k.ball)->excludes(k.autoFlag);
   return k;
 }
 

@@ -15,6 +15,7 @@ std::unique_ptr<NaokickConfig> loadNaokickConfig(const config::ConfigDir& dir) {
       vision::readCameraConfig(camera),
       vision::readCaptureSettings(camera),
       vision::readDmsConfig(dir.load("dms.yaml"), dir),
+      walk::readWalkConfig(dir.load("walk.yaml")),
   });
   camera.refuseUnread();  // both readers of camera.yaml have run
   return config;

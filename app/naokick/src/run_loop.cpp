@@ -78,8 +78,8 @@ struct Loop {
   /// --kicks: once a play is over, the next one is asked for (a new pointer: see LoopOptions).
   void queueNextKick() {
     const std::uint64_t done = module.playsCompleted();
-    if (options.kick == nullptr || options.kickAgain == nullptr || done >= options.kicks) return;
-    requests.play = done % 2 == 0 ? options.kick : options.kickAgain;
+    if (options.play == nullptr || options.kickAgain == nullptr || done >= options.kicks) return;
+    requests.play = done % 2 == 0 ? options.play : options.kickAgain;
   }
 
   /// --once: the job is done when the kick has been played (or there is none) and the robot
@@ -91,7 +91,7 @@ struct Loop {
       return o == AutoOutcome::Refused || o == AutoOutcome::GaveUp ||
              (o == AutoOutcome::Planned && module.playsCompleted() > 0);
     }
-    return options.kick == nullptr || module.playsCompleted() >= options.kicks;
+    return options.play == nullptr || module.playsCompleted() >= options.kicks;
   }
 
   bool stopAsked() const {
@@ -145,7 +145,7 @@ struct Loop {
 
   void run(lola::SensorFrame& sensors) {
     requests.stand = options.standAtStart;
-    requests.play = options.kick;
+    requests.play = options.play;
     bool pending = false;
     if (options.firstFrame != nullptr) {
       events.post({EventKind::Connected, frame, module.state(), module.state(), 0});

@@ -3,8 +3,11 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "naokick/config/number_list.hpp"
 
 namespace naokick::app {
 namespace {
@@ -65,6 +68,23 @@ PlannedKick plannedKick(const CommandLine& cl, const NaokickConfig& c) {
   return k;
 }
 
+/// Plans the walk asked for on the command line before anything moves: a refused plan is
+/// reported and the robot just stands.
+walk::WalkPlan plannedWalk(const CommandLine& cl, const NaokickConfig& c) {
+  if (!cl.walkRequested()) return {};
+  const std::vector<double> v = config::parseNumberList(cl.walk, 3, "--walk (vx,vy,ω)");
+  walk::WalkPlan w = walk::planWalk(c.walkBody(), c.walk, {v[0], v[1], v[2], cl.walkForS});
+  if (w.accepted) {
+    const walk::GroundPose o = w.odometry();
+    spdlog::info("walk: {} steps in {:.2f} s, planned odometry ({:.3f} m, {:.3f} m, {:.1f} deg)",
+                 w.footsteps.steps.size(), w.diagnostics.durationS, o.x, o.y,
+                 o.yaw * 180.0 / std::numbers::pi);
+  } else {
+    spdlog::error("{}; standing instead", w.message);
+  }
+  return w;
+}
+
 }  // namespace
 
 Session::Session(const CommandLine& cl, const config::ConfigDir& dir)
@@ -72,12 +92,17 @@ Session::Session(const CommandLine& cl, const config::ConfigDir& dir)
   applyCommandLine(cl, *config_);
   if (cl.autoKick) vision_ = std::make_unique<AutoKick>(cl.autoOptions, *config_);
   kick_ = plannedKick(cl, *config_);
+  walk_ = plannedWalk(cl, *config_);
   if (!cl.recordPath.empty()) recorder_ = std::make_unique<lola::FrameLogWriter>(cl.recordPath);
   module_ = std::make_unique<motion::MotionModule>(config_->robot, config_->motion);
   if (kick_.trajectory && !module_->joinsStand(*kick_.trajectory)) {
     spdlog::error(
         "kick: the planned trajectory does not start and end on the stand posture; not played");
     kick_.trajectory.reset();
+  }
+  if (walk_.trajectory && !module_->joinsStand(*walk_.trajectory)) {
+    spdlog::error("walk: the planned trajectory does not start and end on the stand; not played");
+    walk_.trajectory.reset();
   }
 }
 
@@ -96,7 +121,7 @@ void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool
   options.recorder = recorder_.get();
   options.stop = &stop;
   options.maxFrames = cl_.maxFrames;
-  options.kick = kick_.trajectory.get();
+  options.play = walk_.trajectory ? walk_.trajectory.get() : kick_.trajectory.get();
   options.kicks = cl_.kicks;
   if (kick_.trajectory && cl_.kicks > 1) {
     kickAgain_ = std::make_unique<model::JointTrajectory>(*kick_.trajectory);
@@ -178,6 +203,7 @@ nlohmann::json Session::report(const lola::ClientStats& cs) const {
                      {"dropped", recorded_->dropped}};
   }
   if (cl_.kickRequested()) j["kick"] = kick_.summary;
+  if (cl_.walkRequested()) j["walk"] = walk::walkSummary(walk_);
   if (vision_) j["auto"] = vision_->summary();
   return j;
 }

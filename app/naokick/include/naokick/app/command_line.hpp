@@ -22,6 +22,8 @@ struct CommandLine {
   kick::KickRequestText kick;  // --kick-ball with --kick-target or --kick-goal
   std::uint64_t kicks = 1;     // --kicks: play it this many times, standing between them
   bool autoKick = false;       // --auto: the paper's flow
+  std::string walk;            // --walk vx,vy,ω: walk at this velocity …
+  double walkForS = 3.0;       // … --for this long, then stand
   AutoKickOptions autoOptions;
   bool noRealtime = false;
   std::optional<int> realtimePriority;
@@ -29,6 +31,7 @@ struct CommandLine {
   std::optional<int> overrunBudgetUs;
 
   bool kickRequested() const { return !kick.ball.empty(); }
+  bool walkRequested() const { return !walk.empty(); }
 };
 
 /// Reads and checks argv. Returns the code to exit with (0 after --help, 2 for a bad command

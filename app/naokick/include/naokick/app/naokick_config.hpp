@@ -1,7 +1,8 @@
 #pragma once
 // Everything naokick reads from config/, loaded once and checked together before any stiffness
-// is set: the robot's body, the tick's settings, the real-time set-up, the kick, the cameras
-// and the DMS — each with this robot's overrides (config::ConfigDir) layered over the defaults.
+// is set: the robot's body, the tick's settings, the real-time set-up, the kick, the cameras,
+// the DMS and the walk — each with this robot's overrides (config::ConfigDir) layered over the
+// defaults.
 
 #include <memory>
 
@@ -14,6 +15,8 @@
 #include "naokick/vision/camera_model.hpp"
 #include "naokick/vision/capture_settings.hpp"
 #include "naokick/vision/dms_config.hpp"
+#include "naokick/walk/walk_config.hpp"
+#include "naokick/walk/walk_plan.hpp"
 
 namespace naokick::app {
 
@@ -26,10 +29,15 @@ struct NaokickConfig {
   vision::CameraConfig cameras;
   vision::CaptureSettings capture;
   vision::DmsConfig dms;
+  walk::WalkConfig walk;
 
   /// What the kick planner needs of the robot: the body, the stand it starts from, the speed.
   kick::KickBody kickBody() const {
     return {robot, motion.stand.postureRad, motion.safety.speedFraction, motion.servoLeadS};
+  }
+  /// … and the walk planner: the same body, stand and speed.
+  walk::WalkBody walkBody() const {
+    return {robot, motion.stand.postureRad, motion.safety.speedFraction};
   }
 };
 

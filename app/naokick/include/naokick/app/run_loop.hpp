@@ -16,12 +16,13 @@ namespace naokick::app {
 
 struct LoopOptions {
   bool standAtStart = false;
-  lola::FrameLogWriter* recorder = nullptr;      // optional
-  const std::atomic<bool>* stop = nullptr;       // set by SIGINT/SIGTERM
-  std::uint64_t maxFrames = 0;                   // 0: no limit; otherwise stop after this many
-  const model::JointTrajectory* kick = nullptr;  // played once the robot stands
-  /// --kicks: play `kick` this many times. The module plays a trajectory once per pointer, so
-  /// the plays alternate between `kick` and this copy of it.
+  lola::FrameLogWriter* recorder = nullptr;  // optional
+  const std::atomic<bool>* stop = nullptr;   // set by SIGINT/SIGTERM
+  std::uint64_t maxFrames = 0;               // 0: no limit; otherwise stop after this many
+  /// Played once the robot stands: the kick (--kick-ball) or the walk (--walk).
+  const model::JointTrajectory* play = nullptr;
+  /// --kicks: play `play` this many times. The module plays a trajectory once per pointer, so
+  /// the plays alternate between `play` and this copy of it.
   std::uint64_t kicks = 1;
   const model::JointTrajectory* kickAgain = nullptr;
   bool once = false;             // after the kick (or at once, if there is none) sit down and exit

@@ -57,6 +57,7 @@ class Session {
   const CommandLine& cl_;
   std::unique_ptr<NaokickConfig> config_;
   PlannedKick kick_;
+  walk::WalkPlan walk_;                                // --walk: planned before anything moves
   std::unique_ptr<model::JointTrajectory> kickAgain_;  // --kicks: the copy played every other time
   std::unique_ptr<AutoKick> vision_;
   std::unique_ptr<lola::FrameLogWriter> recorder_;

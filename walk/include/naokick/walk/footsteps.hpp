@@ -1,0 +1,63 @@
+#pragma once
+// Where the feet go: from a requested velocity (vx, vy, ω) held for a time, the footsteps of a
+// walk that starts from the stand, ramps up and down inside the acceleration limits, and stops
+// with the feet side by side again. The walk's frame W moves by (vx T, …) a step; each swing
+// sole lands where the stand puts that foot in the new W. Sideways and turning motion is taken
+// only by the foot on the side it goes (twice as much), so that the feet never cross; the other
+// foot closes up on its step.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "naokick/model/side.hpp"
+#include "naokick/walk/walk_config.hpp"
+
+namespace naokick::walk {
+
+/// A pose on the ground: x, y (m) and yaw (rad) in the walk's start frame ({R} at the stand).
+struct GroundPose {
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+  /// This pose followed by `d`, given in this pose's own frame.
+  [[nodiscard]] GroundPose then(const GroundPose& d) const;
+  /// `p`, given in this pose's frame, in the start frame.
+  [[nodiscard]] Eigen::Vector2d apply(const Eigen::Vector2d& p) const;
+  /// The same pose in 3D, on the ground (z = 0).
+  [[nodiscard]] Eigen::Isometry3d isometry() const;
+};
+
+/// The velocity asked for, in the robot's own frame (x forward, y left, ω counter-clockwise),
+/// held for `forS` seconds (the ramps up and down included).
+struct WalkRequest {
+  double vxMps = 0.0;
+  double vyMps = 0.0;
+  double omegaRadPerS = 0.0;
+  double forS = 0.0;
+};
+
+struct Footstep {
+  model::Side swing = model::Side::Left;
+  GroundPose from;     // the swing sole before the step
+  GroundPose to;       // … and where it lands
+  GroundPose support;  // the support sole, which stays
+};
+
+struct FootstepPlan {
+  std::vector<Footstep> steps;
+  GroundPose end;  // the walk's frame after the last step: where the stand is again
+  [[nodiscard]] bool empty() const { return steps.empty(); }
+};
+
+/// Why a request cannot be walked (speeds past walk.yaml's limits, together past their
+/// ellipse, a duration out of range, a number not finite), naming the key; "" when it can.
+[[nodiscard]] std::string requestRefusal(const WalkRequest& request, const WalkConfig& config);
+
+/// The footsteps of `request`, which must pass requestRefusal. `standSoles` are the soles at
+/// the stand (left, right) in the start frame. Not real-time safe (allocates).
+[[nodiscard]] FootstepPlan planFootsteps(const WalkRequest& request, const WalkConfig& config,
+                                         const std::array<GroundPose, 2>& standSoles);
+
+}  // namespace naokick::walk

@@ -1,0 +1,349 @@
+#include "naokick/walk/walk_plan.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "naokick/lola/cycle.hpp"
+#include "naokick/model/center_of_mass.hpp"
+#include "naokick/model/forward_kinematics.hpp"
+#include "naokick/model/leg_ik.hpp"
+#include "naokick/model/minimum_jerk.hpp"
+#include "naokick/model/rotation.hpp"
+#include "naokick/model/support_polygon.hpp"
+#include "naokick/walk/zmp_preview.hpp"
+
+namespace naokick::walk {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+using model::Side;
+
+constexpr double kDt = lola::kCycleS;
+constexpr std::size_t kLeft = 0;
+constexpr std::size_t kRight = 1;
+
+constexpr std::size_t index(Side s) { return s == Side::Left ? kLeft : kRight; }
+
+std::size_t ticksFor(double seconds) {
+  return static_cast<std::size_t>(std::max(1L, std::lround(seconds / kDt)));
+}
+
+/// The swing sole's lift over a step, 0 at both ends and 1 at mid-step (as the kick's).
+double bump(double s) { return 16.0 * s * s * (1.0 - s) * (1.0 - s); }
+
+Vector2d lerp(const Vector2d& a, const Vector2d& b, double s) { return a + s * (b - a); }
+
+GroundPose groundOf(const Isometry3d& t) {
+  return {t.translation().x(), t.translation().y(), std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
+}
+
+/// What the walk starts from: the torso and the soles at the stand, its CoM, in {R}.
+struct StandFrame {
+  Isometry3d torso;
+  std::array<GroundPose, 2> soles;
+  Vector3d com;
+};
+
+StandFrame standFrame(const WalkBody& body) {
+  const model::RobotModel& m = body.robot.model;
+  const Isometry3d torso = model::robotFrameInTorso(m, body.standRad).inverse(Eigen::Isometry);
+  StandFrame s{torso, {}, torso * model::comInTorso(m, body.standRad)};
+  for (Side side : {Side::Left, Side::Right}) {
+    s.soles[index(side)] =
+        groundOf(torso * model::soleInTorso(m, side, model::legAngles(body.standRad, side)));
+  }
+  return s;
+}
+
+/// One tick of the walk: the soles in the start frame, the ZMP's reference, who supports.
+struct TickPlan {
+  std::array<Isometry3d, 2> soles;
+  Vector2d zmpRef;
+  model::Support support = model::Support::Both;
+  Side ikSupport = Side::Left;  // the leg the IK meets exactly (the shared HipYawPitch)
+};
+
+/// Builds the ticks in order: the feet where they are, the ZMP moving between references.
+class Schedule {
+ public:
+  Schedule(const model::RobotModel& m, const std::array<GroundPose, 2>& feet)
+      : m_(m), feet_(feet) {}
+
+  /// Both feet down while the ZMP reference goes from `from` to `to` over `ticks`.
+  void shiftZmp(const Vector2d& from, const Vector2d& to, std::size_t ticks, Side ikSupport) {
+    for (std::size_t i = 1; i <= ticks; ++i) {
+      const double s = model::minimumJerk(static_cast<double>(i) / static_cast<double>(ticks));
+      ticks_.push_back({{feet_[kLeft].isometry(), feet_[kRight].isometry()},
+                        lerp(from, to, s),
+                        model::Support::Both,
+                        ikSupport});
+    }
+  }
+  /// The swing sole carried from its place to `step.to` over `ticks`, the ZMP on the support.
+  void swing(const Footstep& step, std::size_t ticks, double heightM) {
+    const std::size_t sw = index(step.swing);
+    const Side support = model::otherSide(step.swing);
+    for (std::size_t i = 1; i <= ticks; ++i) {
+      const double s = static_cast<double>(i) / static_cast<double>(ticks);
+      const double e = model::minimumJerk(s);
+      const GroundPose g{step.from.x + e * (step.to.x - step.from.x),
+                         step.from.y + e * (step.to.y - step.from.y),
+                         step.from.yaw + e * (step.to.yaw - step.from.yaw)};
+      TickPlan t{{feet_[kLeft].isometry(), feet_[kRight].isometry()},
+                 centreOf(support),
+                 model::supportOn(support),
+                 support};
+      t.soles[sw] = g.isometry();
+      t.soles[sw].translation().z() = heightM * bump(s);
+      ticks_.push_back(t);
+    }
+    feet_[sw] = step.to;
+  }
+  Vector2d centreOf(Side s) const {
+    return feet_[index(s)].apply(m_.sole.centreInSoleM(s));
+  }
+  std::vector<TickPlan> take() { return std::move(ticks_); }
+
+ private:
+  const model::RobotModel& m_;
+  std::array<GroundPose, 2> feet_;
+  std::vector<TickPlan> ticks_;
+};
+
+std::vector<TickPlan> scheduleOf(const WalkBody& body, const WalkConfig& c, const StandFrame& stand,
+                                 const FootstepPlan& plan) {
+  Schedule s(body.robot.model, stand.soles);
+  const Vector2d standCom = stand.com.head<2>();
+  const Side first = model::otherSide(plan.steps.front().swing);
+  s.shiftZmp(standCom, s.centreOf(first), ticksFor(c.startS), first);
+  Side last = first;
+  for (const Footstep& step : plan.steps) {
+    const Side support = model::otherSide(step.swing);
+    s.shiftZmp(s.centreOf(last), s.centreOf(support), ticksFor(c.doubleSupportS), support);
+    s.swing(step, ticksFor(c.stepS - c.doubleSupportS), c.stepHeightM);
+    last = support;
+  }
+  const Vector2d home = plan.end.apply(standCom);
+  s.shiftZmp(s.centreOf(last), home, ticksFor(c.endS), last);
+  s.shiftZmp(home, home, ticksFor(c.settleS) + 1, last);
+  return s.take();
+}
+
+/// The CoM the preview plans for the schedule's ZMP reference, both axes.
+struct ComPath {
+  PreviewGains gains;
+  std::vector<Vector3d> x, y;  // position, velocity, acceleration per tick
+};
+
+ComPath comPathOf(const WalkConfig& c, const StandFrame& stand, const std::vector<TickPlan>& ticks) {
+  ComPath p{previewGains(kDt, stand.com.z(), ticksFor(c.previewHorizonS),
+                         {c.trackingWeight, c.jerkWeight}),
+            {},
+            {}};
+  std::vector<double> rx, ry;
+  for (const TickPlan& t : ticks) {
+    rx.push_back(t.zmpRef.x());
+    ry.push_back(t.zmpRef.y());
+  }
+  p.x = comForZmp(p.gains, rx, stand.com.x());
+  p.y = comForZmp(p.gains, ry, stand.com.y());
+  return p;
+}
+
+/// The mean of the feet's yaws (the torso faces between them).
+double meanYaw(const TickPlan& t) {
+  const Vector2d a = t.soles[kLeft].linear().col(0).head<2>();
+  const Vector2d b = t.soles[kRight].linear().col(0).head<2>();
+  const Vector2d m = a.normalized() + b.normalized();
+  return std::atan2(m.y(), m.x());
+}
+
+struct Posed {
+  model::JointAngles q;
+  model::LegsIkResult legs;
+  double comErrorM = 0.0;
+};
+
+model::LegsIkResult legsFor(const WalkBody& body, const TickPlan& t, const Isometry3d& torso) {
+  const Isometry3d inv = torso.inverse(Eigen::Isometry);
+  return model::solveLegsIk(body.robot.model, body.robot.limits, inv * t.soles[kLeft],
+                            inv * t.soles[kRight], t.ikSupport);
+}
+
+/// The legs for tick `t` with the torso at `yaw`, shifted until the model's CoM is on `comXY`.
+Posed poseAtYaw(const WalkBody& body, const StandFrame& stand, const TickPlan& t,
+                const Vector2d& comXY, double yaw) {
+  const model::RobotModel& m = body.robot.model;
+  Isometry3d torso = stand.torso;
+  torso.linear() = model::rotZ(yaw) * stand.torso.linear();
+  const Vector2d standOffset = stand.torso.translation().head<2>() - stand.com.head<2>();
+  torso.translation().head<2>() = comXY + Eigen::Rotation2Dd(yaw) * standOffset;
+  Posed p{body.standRad, legsFor(body, t, torso), 0.0};
+  for (int it = 0; it < 8; ++it) {
+    p.legs.writeTo(p.q);
+    const Vector2d err = comXY - (torso * model::comInTorso(m, p.q)).head<2>();
+    p.comErrorM = err.norm();
+    if (p.comErrorM < 1e-7) break;
+    torso.translation().head<2>() += err;
+    p.legs = legsFor(body, t, torso);
+  }
+  p.legs.writeTo(p.q);
+  return p;
+}
+
+/// The same with the torso's yaw chosen (by the secant method, from between the feet) so that
+/// the leg on the shared HipYawPitch meets its sole's yaw as well as the support leg does.
+Posed poseFor(const WalkBody& body, const StandFrame& stand, const TickPlan& t,
+              const Vector2d& comXY) {
+  double y0 = meanYaw(t);
+  Posed p0 = poseAtYaw(body, stand, t, comXY, y0);
+  double e0 = p0.legs.otherLeg.soleYawErrorRad;
+  if (std::abs(e0) < 1e-9) return p0;
+  double y1 = y0 + 0.5 * e0;
+  for (int it = 0; it < 4; ++it) {
+    Posed p1 = poseAtYaw(body, stand, t, comXY, y1);
+    const double e1 = p1.legs.otherLeg.soleYawErrorRad;
+    if (std::abs(e1) >= std::abs(e0) && it > 0) return p0;
+    if (std::abs(e1) < 1e-9 || e1 == e0) return p1;
+    const double next = y1 - e1 * (y1 - y0) / (e1 - e0);
+    y0 = y1;
+    e0 = e1;
+    p0 = std::move(p1);
+    y1 = next;
+  }
+  return p0;
+}
+
+void refuse(WalkPlan& plan, std::string why) {
+  plan.accepted = false;
+  plan.message = std::move(why);
+  plan.trajectory.reset();
+}
+
+std::string unreachable(const model::LegsIkResult& legs, double t) {
+  const Side side = legs.supportLeg.reachable() ? model::otherSide(legs.support) : legs.support;
+  return fmt::format("walk: at t = {:.3f} s the {} leg cannot reach its sole: {}", t,
+                     side == Side::Left ? "left" : "right",
+                     model::describe(legs.leg(side), side));
+}
+
+/// The joints' step from `last` to `q` against what one tick allows; false past it.
+bool judgeSpeed(const WalkBody& body, const model::JointAngles& last, const model::JointAngles& q,
+                WalkDiagnostics& d) {
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    const double ratio =
+        std::abs(q[i] - last[i]) / body.robot.limits[i].maxStepRad(body.speedFraction);
+    if (ratio > d.maxSpeedRatio) {
+      d.maxSpeedRatio = ratio;
+      d.fastestJoint = static_cast<lola::Joint>(i);
+    }
+  }
+  return d.maxSpeedRatio <= 1.0;
+}
+
+/// The planned ZMP's margin inside the support sole on one foot (the cart-table's ZMP).
+void judgeZmp(const WalkBody& body, const ComPath& com, const TickPlan& t, std::size_t k,
+              WalkDiagnostics& d) {
+  const Vector2d zmp(zmpOf(com.gains, com.x[k]), zmpOf(com.gains, com.y[k]));
+  d.maxZmpErrorM = std::max(d.maxZmpErrorM, (zmp - t.zmpRef).norm());
+  if (t.support == model::Support::Both) return;
+  const Side side = t.ikSupport;
+  const Vector3d inSole = t.soles[index(side)].inverse(Eigen::Isometry) * Vector3d(zmp.x(), zmp.y(), 0);
+  d.minZmpMarginM = std::min(
+      d.minZmpMarginM, model::soleEdgeMarginM(body.robot.model.sole, side, inSole.head<2>()));
+}
+
+/// Every tick's pose into the trajectory, judged; false (and refused) at the first that fails.
+bool buildTrajectory(const WalkBody& body, const StandFrame& stand,
+                     const std::vector<TickPlan>& ticks, const ComPath& com, WalkPlan& plan) {
+  WalkDiagnostics& d = plan.diagnostics;
+  plan.trajectory = std::make_unique<model::JointTrajectory>();
+  model::JointAngles last = body.standRad;
+  plan.trajectory->push(body.standRad);
+  for (std::size_t k = 1; k < ticks.size(); ++k) {
+    const double t = static_cast<double>(k) * kDt;
+    const bool final = k + 1 == ticks.size();
+    Posed p = poseFor(body, stand, ticks[k], {com.x[k].x(), com.y[k].x()});
+    if (!p.legs.reachable()) return refuse(plan, unreachable(p.legs, t)), false;
+    if (final) p.q = body.standRad;  // where the settle has brought it, exactly
+    d.maxComErrorM = std::max(d.maxComErrorM, p.comErrorM);
+    d.maxSoleYawErrorRad = std::max(d.maxSoleYawErrorRad, std::abs(p.legs.otherLeg.soleYawErrorRad));
+    judgeZmp(body, com, ticks[k], k, d);
+    if (!judgeSpeed(body, last, p.q, d)) {
+      return refuse(plan, fmt::format("walk: at t = {:.3f} s {} would move {:.2f}× as fast as "
+                                      "allowed (motion.yaml safety.speed_fraction)",
+                                      t, lola::name(d.fastestJoint), d.maxSpeedRatio)),
+             false;
+    }
+    if (!plan.trajectory->push(p.q, ticks[k].support)) {
+      return refuse(plan, fmt::format("walk: {} ticks do not fit in a trajectory ({})",
+                                      ticks.size(), model::JointTrajectory::kCapacity)),
+             false;
+    }
+    last = p.q;
+  }
+  return true;
+}
+
+}  // namespace
+
+WalkPlan planWalk(const WalkBody& body, const WalkConfig& config, const WalkRequest& request) {
+  WalkPlan plan;
+  plan.request = request;
+  if (std::string why = requestRefusal(request, config); !why.empty()) {
+    refuse(plan, std::move(why));
+    return plan;
+  }
+  const StandFrame stand = standFrame(body);
+  plan.footsteps = planFootsteps(request, config, stand.soles);
+  const std::vector<TickPlan> ticks = scheduleOf(body, config, stand, plan.footsteps);
+  if (ticks.size() > model::JointTrajectory::kCapacity) {
+    refuse(plan, fmt::format("walk: {} ticks do not fit in a trajectory ({}); ask for less than "
+                             "{} s",
+                             ticks.size(), model::JointTrajectory::kCapacity, request.forS));
+    return plan;
+  }
+  const ComPath com = comPathOf(config, stand, ticks);
+  plan.diagnostics.ticks = ticks.size();
+  plan.diagnostics.durationS = static_cast<double>(ticks.size()) * kDt;
+  if (!buildTrajectory(body, stand, ticks, com, plan)) return plan;
+  if (plan.diagnostics.minZmpMarginM < 0.0) {
+    refuse(plan, fmt::format("walk: the planned ZMP leaves the support sole by {:.1f} mm",
+                             -1e3 * plan.diagnostics.minZmpMarginM));
+    return plan;
+  }
+  plan.accepted = true;
+  return plan;
+}
+
+nlohmann::json walkSummary(const WalkPlan& plan) {
+  const WalkDiagnostics& d = plan.diagnostics;
+  const GroundPose o = plan.odometry();
+  const WalkRequest& r = plan.request;
+  nlohmann::json j{
+      {"accepted", plan.accepted},
+      {"message", plan.message},
+      {"request", {{"vx_mps", r.vxMps}, {"vy_mps", r.vyMps}, {"omega_rad_per_s", r.omegaRadPerS},
+                   {"for_s", r.forS}}},
+      {"steps", plan.footsteps.steps.size()},
+      {"ticks", d.ticks},
+      {"duration_s", d.durationS},
+      {"odometry", {o.x, o.y, o.yaw * 180.0 / std::numbers::pi}},
+      {"max_speed_ratio", d.maxSpeedRatio},
+      {"fastest_joint", lola::name(d.fastestJoint)},
+      {"max_zmp_error_m", d.maxZmpErrorM},
+      {"min_zmp_margin_m", std::isfinite(d.minZmpMarginM) ? nlohmann::json(d.minZmpMarginM)
+                                                          : nlohmann::json(nullptr)},
+      {"max_com_error_m", d.maxComErrorM},
+      {"max_sole_yaw_error_rad", d.maxSoleYawErrorRad},
+  };
+  return j;
+}
+
+}  // namespace naokick::walk
