@@ -32,7 +32,7 @@ gtest_discover_tests(motion_unit_tests)
 
 # Its own executable: it replaces the global operator new to count allocations.
 add_executable(no_allocation_tests unit/test_no_allocation.cpp unit/allocation_counter.cpp)
-target_link_libraries(no_allocation_tests PRIVATE naokick::motion naokick::lola GTest::gtest_main)
+target_link_libraries(no_allocation_tests PRIVATE naokick::motion naokick::walk naokick::lola GTest::gtest_main)
 target_compile_definitions(no_allocation_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 if(NOT NAOKICK_SANITIZE)  # ASan brings its own operator new
   gtest_discover_tests(no_allocation_tests)
@@ -54,9 +54,9 @@ target_link_libraries(realtime_setup_tests PRIVATE naokick::app GTest::gtest_mai
 gtest_discover_tests(realtime_setup_tests)
 
 # The real executables against each other over a real socket. Timing-sensitive: run serially.
-foreach(name stand_sit reconnect kick auto)
+foreach(name stand_sit reconnect kick walk auto)
   add_executable(integration_${name} integration/test_${name}.cpp)
-  target_link_libraries(integration_${name} PRIVATE naokick::motion naokick::kick naokick::vision naokick::vision_offline opencv_imgcodecs GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(integration_${name} PRIVATE naokick::motion naokick::kick naokick::walk naokick::vision naokick::vision_offline opencv_imgcodecs GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(integration_${name} PRIVATE
     NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
     NAOKICK_BINARY="$<TARGET_FILE:naokick>"
@@ -287,6 +287,7 @@ add_executable(physics_tests
   physics/test_physics_model.cpp
   physics/test_physics_servo.cpp
   physics/test_physics_stand.cpp
+  physics/test_physics_torso_track.cpp
 )
 target_link_libraries(physics_tests PRIVATE naokick::physics naokick::motion GTest::gtest_main)
 target_compile_definitions(physics_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
@@ -310,6 +311,18 @@ add_test(NAME sim.after_client_option COMMAND integration_sim_kick
          --gtest_filter=SimSitDown.AfterTheClient*)
 set_tests_properties(sim.table2_kick sim.straight_kick sim.left_kick sim.stand_sit sim.kicks
                      sim.after_client_option PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
+
+# A short walk in the physics body, lockstep (docs/walk.md).
+add_executable(integration_sim_walk integration/test_sim_walk.cpp)
+target_link_libraries(integration_sim_walk PRIVATE naokick::lola GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(integration_sim_walk PRIVATE
+  NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
+  NAOKICK_BINARY="$<TARGET_FILE:naokick>"
+  NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
+add_dependencies(integration_sim_walk naokick fakelola)
+add_test(NAME sim.walk_forward COMMAND integration_sim_walk --gtest_filter=SimWalk.Forward*)
+add_test(NAME sim.walk_turn COMMAND integration_sim_walk --gtest_filter=SimWalk.Turning*)
+set_tests_properties(sim.walk_forward sim.walk_turn PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
 # A push topples the physics body: naokick falls safe and finishes (docs/safety.md).
 add_executable(integration_sim_fall integration/test_sim_fall.cpp)

@@ -15,6 +15,7 @@
 #include "naokick/lola/frame_log.hpp"
 #include "naokick/lola/frame_reader.hpp"
 #include "naokick/motion/motion_module.hpp"
+#include "naokick/walk/walk_plan.hpp"
 #include "temp_dir.hpp"
 
 namespace naokick {
@@ -43,7 +44,7 @@ struct TickRun {
 /// Stand (chest press at frame 10), play a knee dip, sit (press at frame 1200) — or, from
 /// `faultAtFrame` on, the fault's hold and sit-down — decode → tick → encode every frame, with
 /// the allocations counted.
-TickRun standPlaySit(int faultAtFrame) {
+TickRun standPlaySit(int faultAtFrame, const model::JointTrajectory* play = nullptr) {
   TickRun run;
   const auto& cfg = test::realConfig();
   motion::MotionModule module(test::realRobot(), cfg);
@@ -65,7 +66,8 @@ TickRun standPlaySit(int faultAtFrame) {
     dip->push(q, k >= 50 && k < 250 ? model::Support::Left : model::Support::Both);
   }
   body.gyroscope = {1e-3F, 0.0F, 0.0F};
-  const motion::Requests requests{.stand = false, .stop = false, .play = dip.get()};
+  const motion::Requests requests{
+      .stand = false, .stop = false, .play = play != nullptr ? play : dip.get()};
 
   std::optional<test::CountAllocations> counting;  // stops counting on any early return
   counting.emplace();
@@ -111,6 +113,22 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWholeStandAndSit) {
   EXPECT_EQ(run.allocations, 0U);
   EXPECT_TRUE(run.imuLive);
   EXPECT_GT(run.maxSagCorrectionRad, 0.0) << "the sag compensation ran in the ticks";
+}
+
+/// A walk (walk/, planned before the count) is played through the same tick: its supports
+/// alternate, so the balance and the sag compensation switch legs every step.
+TEST(NoAllocation, DecodeTickEncodeThroughAWalk) {
+  const auto& cfg = test::realConfig();
+  const walk::WalkConfig walkCfg =
+      walk::loadWalkConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "walk.yaml");
+  const walk::WalkPlan plan =
+      walk::planWalk({test::realRobot(), cfg.stand.postureRad, cfg.safety.speedFraction}, walkCfg,
+                     {0.1, 0.0, 0.2, 2.0});
+  ASSERT_TRUE(plan.accepted) << plan.message;
+  const TickRun run = standPlaySit(-1, plan.trajectory.get());
+  EXPECT_TRUE(run.finished) << "stood up and sat down within " << run.frames << " frames";
+  EXPECT_EQ(run.playsCompleted, 1U) << "the walk was played in between";
+  EXPECT_EQ(run.allocations, 0U);
 }
 
 /// A fault in the middle of the play: the hold, the sit-down and the release allocate nothing.

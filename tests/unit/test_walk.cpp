@@ -79,9 +79,8 @@ TEST(Footsteps, SidewaysAndTurningAreLedByTheFootOnThatSideAndTheFeetNeverCross)
        {WalkRequest{0.0, 0.08, 0.0, 3.0}, WalkRequest{0.0, -0.08, 0.0, 3.0},
         WalkRequest{0.0, 0.0, 0.4, 3.0}, WalkRequest{0.05, 0.05, -0.2, 3.0}}) {
     const FootstepPlan p = planFootsteps(r, c, standSoles());
-    EXPECT_EQ(p.steps.front().swing, r.vyMps > 0 || (r.vyMps == 0 && r.omegaRadPerS > 0)
-                                         ? Side::Left
-                                         : Side::Right);
+    EXPECT_EQ(p.steps.front().swing,
+              r.vyMps > 0 || (r.vyMps == 0 && r.omegaRadPerS > 0) ? Side::Left : Side::Right);
     for (const Footstep& s : p.steps) {
       EXPECT_GT(soleGapM(s.support, s.to, s.swing), 0.01) << r.vyMps << " " << r.omegaRadPerS;
     }

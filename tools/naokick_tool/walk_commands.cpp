@@ -42,7 +42,8 @@ int runPlanWalk(const WalkOptions& o) {
       std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(robot, o.configDir));
   const walk::WalkConfig config =
       walk::loadWalkConfig(std::filesystem::path(o.configDir) / "walk.yaml");
-  const std::vector<double> v = parseNumberList(o.velocity, 3, "--velocity (vx,vy,ω in m/s, rad/s)");
+  const std::vector<double> v =
+      parseNumberList(o.velocity, 3, "--velocity (vx,vy,ω in m/s, rad/s)");
   const walk::WalkBody body{robot, motion->stand.postureRad, motion->safety.speedFraction};
   const walk::WalkPlan plan = walk::planWalk(body, config, {v[0], v[1], v[2], o.forS});
   if (!o.steps.empty() && plan.accepted) writeSteps(plan, o.steps);

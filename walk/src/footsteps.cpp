@@ -77,7 +77,8 @@ std::string requestRefusal(const WalkRequest& r, const WalkConfig& c) {
   const double w = share(r.omegaRadPerS, c.turnRadPerS);
   const char* vxKey = r.vxMps >= 0.0 ? "forward_mps" : "backward_mps";
   if (vx > 1.0) return fmt::format("walk: vx {} m/s is past walk.yaml limits.{}", r.vxMps, vxKey);
-  if (vy > 1.0) return fmt::format("walk: vy {} m/s is past walk.yaml limits.sideways_mps", r.vyMps);
+  if (vy > 1.0)
+    return fmt::format("walk: vy {} m/s is past walk.yaml limits.sideways_mps", r.vyMps);
   if (w > 1.0) {
     return fmt::format("walk: ω {} rad/s is past walk.yaml limits.turn_rad_per_s", r.omegaRadPerS);
   }

@@ -105,9 +105,7 @@ class Schedule {
     }
     feet_[sw] = step.to;
   }
-  Vector2d centreOf(Side s) const {
-    return feet_[index(s)].apply(m_.sole.centreInSoleM(s));
-  }
+  Vector2d centreOf(Side s) const { return feet_[index(s)].apply(m_.sole.centreInSoleM(s)); }
   std::vector<TickPlan> take() { return std::move(ticks_); }
 
  private:
@@ -141,7 +139,8 @@ struct ComPath {
   std::vector<Vector3d> x, y;  // position, velocity, acceleration per tick
 };
 
-ComPath comPathOf(const WalkConfig& c, const StandFrame& stand, const std::vector<TickPlan>& ticks) {
+ComPath comPathOf(const WalkConfig& c, const StandFrame& stand,
+                  const std::vector<TickPlan>& ticks) {
   ComPath p{previewGains(kDt, stand.com.z(), ticksFor(c.previewHorizonS),
                          {c.trackingWeight, c.jerkWeight}),
             {},
@@ -229,8 +228,7 @@ void refuse(WalkPlan& plan, std::string why) {
 std::string unreachable(const model::LegsIkResult& legs, double t) {
   const Side side = legs.supportLeg.reachable() ? model::otherSide(legs.support) : legs.support;
   return fmt::format("walk: at t = {:.3f} s the {} leg cannot reach its sole: {}", t,
-                     side == Side::Left ? "left" : "right",
-                     model::describe(legs.leg(side), side));
+                     side == Side::Left ? "left" : "right", model::describe(legs.leg(side), side));
 }
 
 /// The joints' step from `last` to `q` against what one tick allows; false past it.
@@ -254,9 +252,10 @@ void judgeZmp(const WalkBody& body, const ComPath& com, const TickPlan& t, std::
   d.maxZmpErrorM = std::max(d.maxZmpErrorM, (zmp - t.zmpRef).norm());
   if (t.support == model::Support::Both) return;
   const Side side = t.ikSupport;
-  const Vector3d inSole = t.soles[index(side)].inverse(Eigen::Isometry) * Vector3d(zmp.x(), zmp.y(), 0);
-  d.minZmpMarginM = std::min(
-      d.minZmpMarginM, model::soleEdgeMarginM(body.robot.model.sole, side, inSole.head<2>()));
+  const Vector3d inSole =
+      t.soles[index(side)].inverse(Eigen::Isometry) * Vector3d(zmp.x(), zmp.y(), 0);
+  d.minZmpMarginM = std::min(d.minZmpMarginM,
+                             model::soleEdgeMarginM(body.robot.model.sole, side, inSole.head<2>()));
 }
 
 /// Every tick's pose into the trajectory, judged; false (and refused) at the first that fails.
@@ -273,7 +272,8 @@ bool buildTrajectory(const WalkBody& body, const StandFrame& stand,
     if (!p.legs.reachable()) return refuse(plan, unreachable(p.legs, t)), false;
     if (final) p.q = body.standRad;  // where the settle has brought it, exactly
     d.maxComErrorM = std::max(d.maxComErrorM, p.comErrorM);
-    d.maxSoleYawErrorRad = std::max(d.maxSoleYawErrorRad, std::abs(p.legs.otherLeg.soleYawErrorRad));
+    d.maxSoleYawErrorRad =
+        std::max(d.maxSoleYawErrorRad, std::abs(p.legs.otherLeg.soleYawErrorRad));
     judgeZmp(body, com, ticks[k], k, d);
     if (!judgeSpeed(body, last, p.q, d)) {
       return refuse(plan, fmt::format("walk: at t = {:.3f} s {} would move {:.2f}× as fast as "
@@ -329,8 +329,11 @@ nlohmann::json walkSummary(const WalkPlan& plan) {
   nlohmann::json j{
       {"accepted", plan.accepted},
       {"message", plan.message},
-      {"request", {{"vx_mps", r.vxMps}, {"vy_mps", r.vyMps}, {"omega_rad_per_s", r.omegaRadPerS},
-                   {"for_s", r.forS}}},
+      {"request",
+       {{"vx_mps", r.vxMps},
+        {"vy_mps", r.vyMps},
+        {"omega_rad_per_s", r.omegaRadPerS},
+        {"for_s", r.forS}}},
       {"steps", plan.footsteps.steps.size()},
       {"ticks", d.ticks},
       {"duration_s", d.durationS},
@@ -338,8 +341,8 @@ nlohmann::json walkSummary(const WalkPlan& plan) {
       {"max_speed_ratio", d.maxSpeedRatio},
       {"fastest_joint", lola::name(d.fastestJoint)},
       {"max_zmp_error_m", d.maxZmpErrorM},
-      {"min_zmp_margin_m", std::isfinite(d.minZmpMarginM) ? nlohmann::json(d.minZmpMarginM)
-                                                          : nlohmann::json(nullptr)},
+      {"min_zmp_margin_m",
+       std::isfinite(d.minZmpMarginM) ? nlohmann::json(d.minZmpMarginM) : nlohmann::json(nullptr)},
       {"max_com_error_m", d.maxComErrorM},
       {"max_sole_yaw_error_rad", d.maxSoleYawErrorRad},
   };

@@ -27,9 +27,8 @@ Eigen::Matrix3d riccati(const CartTable& m, const Eigen::Matrix3d& q, double r) 
   Eigen::Matrix3d p = q;
   for (int it = 0; it < 20000; ++it) {
     const double s = r + m.b.dot(p * m.b);
-    const Eigen::Matrix3d next =
-        q + m.a.transpose() * p * m.a -
-        (m.a.transpose() * p * m.b) * (m.b.transpose() * p * m.a) / s;
+    const Eigen::Matrix3d next = q + m.a.transpose() * p * m.a -
+                                 (m.a.transpose() * p * m.b) * (m.b.transpose() * p * m.a) / s;
     const double change = (next - p).cwiseAbs().maxCoeff();
     p = next;
     if (change < 1e-12 * std::max(1.0, p.cwiseAbs().maxCoeff())) break;

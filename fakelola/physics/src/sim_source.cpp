@@ -60,6 +60,14 @@ nlohmann::json targetJson(const SimOutcome& o) {
           {"stop_to_target_m", (*o.targetM - o.ball.finalXyM).norm()}};
 }
 
+/// The torso's record (a walk's): [x, y, yaw_deg] at the release and at the client's last
+/// frame in the world frame, and the path between; null before a release.
+nlohmann::json walkJson(const TorsoTrack& t) {
+  if (t.empty()) return nullptr;
+  auto pose = [](const GroundPose3& p) { return nlohmann::json{p[0], p[1], p[2] * kDeg}; };
+  return {{"torso_start", pose(t.start())}, {"torso_end", pose(t.end())}, {"path_m", t.pathM()}};
+}
+
 }  // namespace
 
 nlohmann::json toJson(const SimOutcome& o) {
@@ -75,6 +83,7 @@ nlohmann::json toJson(const SimOutcome& o) {
       {"target", targetJson(o)},
       {"support_foot",
        {{"turn_deg", numberOrNull(o.supportTurnDeg)}, {"slide_m", numberOrNull(o.supportSlideM)}}},
+      {"walk", walkJson(o.torso)},
       {"without_client", o.withoutClientS > 0.0
                              ? nlohmann::json{{"simulated_s", o.withoutClientS},
                                               {"fell", o.fellWithoutClient},
@@ -161,6 +170,7 @@ std::span<const char> SimSource::nextFrame(std::uint64_t frame) {
     bool& fell = withoutClient_ ? fellWithoutClient_ : fell_;
     double& fellAt = withoutClient_ ? fellWithoutClientAtS_ : fellAtS_;
     maxTilt = std::max(maxTilt, tilt);
+    if (!withoutClient_) torso_.add(body_.torsoInWorld());
     if (!fell && tilt * kDeg > physics_.fallTiltDeg) {
       fell = true;
       fellAt = frameTimeS;
@@ -315,6 +325,7 @@ SimOutcome SimSource::outcome() const {
   o.fellWithoutClient = fellWithoutClient_;
   o.fellWithoutClientAtS = fellWithoutClientAtS_;
   o.maxTiltWithoutClientDeg = maxTiltWithoutClientRad_ * kDeg;
+  o.torso = torso_;
   return o;
 }
 

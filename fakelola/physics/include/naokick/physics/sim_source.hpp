@@ -21,6 +21,7 @@
 #include "naokick/model/robot_model.hpp"
 #include "naokick/physics/sim_body.hpp"
 #include "naokick/physics/sim_scene.hpp"
+#include "naokick/physics/torso_track.hpp"
 
 namespace naokick::physics {
 
@@ -47,6 +48,8 @@ struct SimOutcome {
   bool fellWithoutClient = false;
   double fellWithoutClientAtS = -1.0;
   double maxTiltWithoutClientDeg = 0.0;
+  // The torso from the release to the client's last frame (a walk's record).
+  TorsoTrack torso;
 };
 
 nlohmann::json toJson(const SimOutcome& o);
@@ -103,6 +106,7 @@ class SimSource final : public fakelola::SensorSource {
   bool fell_ = false;
   double fellAtS_ = -1.0;
   double maxTiltRad_ = 0.0;
+  TorsoTrack torso_;             // while the client runs
   std::uint64_t nextFrame_ = 0;  // the frame after the last one made
   bool withoutClient_ = false;   // runWithoutClient() has begun
   std::uint64_t pushFrame_ = 0;

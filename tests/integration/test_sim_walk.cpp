@@ -1,0 +1,87 @@
+// A short walk in the physics body, lockstep: naokick plans `--walk`, stands on the chest press
+// and plays it against fakelola --sim. The robot must not fall, and the torso must go where the
+// planned odometry says, roughly: the walk is open loop and its feet slip a little on the
+// simulated carpet (docs/walk.md), so the guards are wide; they catch a walk that stumbles,
+// goes nowhere or the wrong way.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+
+#include "loop_run.hpp"
+
+namespace naokick::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct SimWalkRun {
+  nlohmann::json outcome;  // fakelola's
+  nlohmann::json report;   // naokick's
+};
+
+/// Walks `velocity` for `forS` in the physics body: the stand (≈ 300 frames), the walk, 150 more.
+SimWalkRun walkInSim(const std::string& name, const std::string& velocity, const std::string& forS,
+                     int frames) {
+  const fs::path dir = scratchDir(name);
+  const fs::path sock = dir / "lola.sock";
+  ChildProcess fake({NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball",
+                     "3,1.5", "--press-chest-at", "50", "--frames", std::to_string(frames),
+                     "--outcome", (dir / "outcome.json").string(), "--config", NAOKICK_CONFIG_DIR},
+                    (dir / "fake.txt").string());
+  if (!waitForSocket(sock, 10s)) ADD_FAILURE() << readText(dir / "fake.txt");
+  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--walk", velocity, "--for", forS,
+                    "--no-realtime", "--report", (dir / "nao.json").string(), "--config",
+                    NAOKICK_CONFIG_DIR},
+                   (dir / "nao.txt").string());
+  const auto fakeExit = fake.waitFor(100s);
+  EXPECT_TRUE(fakeExit.has_value()) << "fakelola did not finish";
+  nao.signal(SIGTERM);
+  EXPECT_TRUE(nao.waitFor(20s).has_value()) << readText(dir / "nao.txt");
+  SimWalkRun run{readJsonFile(dir / "outcome.json"), readJsonFile(dir / "nao.json")};
+  std::cout << name << " walk: " << run.outcome["walk"].dump()
+            << "\nplanned: " << run.report["walk"].dump() << "\n";
+  return run;
+}
+
+/// How far the torso went (x, y in m, yaw in deg) from the release to the last frame.
+std::array<double, 3> moved(const SimWalkRun& run) {
+  const auto& w = run.outcome["walk"];
+  std::array<double, 3> d{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    d[i] = w["torso_end"][i].get<double>() - w["torso_start"][i].get<double>();
+  }
+  return d;
+}
+
+// Measured at 647b230: forward 0.1 m/s for 3 s moved the torso 0.235 m of the planned 0.24 m,
+// 0.15° of yaw, tilting at most 2.7°.
+TEST(SimWalk, ForwardGoesWherePlannedAndStaysUp) {
+  const SimWalkRun run = walkInSim("sim-walk-forward", "0.1,0,0", "2", 1100);
+  EXPECT_FALSE(run.outcome["fell"].get<bool>());
+  EXPECT_EQ(run.report["kicks_played"].get<int>(), 1) << "the walk was played";
+  const double planned = run.report["walk"]["odometry"][0].get<double>();
+  ASSERT_GT(planned, 0.1);
+  const auto d = moved(run);
+  EXPECT_GT(d[0], 0.7 * planned);
+  EXPECT_LT(d[0], 1.3 * planned);
+  EXPECT_LT(std::abs(d[1]), 0.05);
+  EXPECT_LT(std::abs(d[2]), 8.0);
+  EXPECT_LT(run.outcome["max_tilt_deg"].get<double>(), 10.0);
+}
+
+// Measured at 647b230: turning at 0.5 rad/s for 4 s turned the torso 99.5° of the planned 97.4°.
+TEST(SimWalk, TurningOnTheSpotTurnsAsPlanned) {
+  const SimWalkRun run = walkInSim("sim-walk-turn", "0,0,0.5", "2", 1100);
+  EXPECT_FALSE(run.outcome["fell"].get<bool>());
+  const double planned = run.report["walk"]["odometry"][2].get<double>();
+  ASSERT_GT(planned, 20.0);
+  const auto d = moved(run);
+  EXPECT_GT(d[2], 0.7 * planned);
+  EXPECT_LT(d[2], 1.3 * planned);
+  EXPECT_LT(std::hypot(d[0], d[1]), 0.08);
+}
+
+}  // namespace
+}  // namespace naokick::test
