@@ -22,9 +22,9 @@ limits:
   # What a request may ask for; together inside the ellipse of these (a request at 100 % of one
   # asks for nothing of the others).
   forward_mps: 0.15
-  backward_mps: 0.10
+  backward_mps: 0.15
   sideways_mps: 0.10
-  turn_rad_per_s: 0.50
+  turn_rad_per_s: 0.75
   acceleration_mps2: 0.20
   turn_acceleration_rad_per_s2: 1.0
   longest_walk_s: 12.0      # the trajectory holds 18 s with the start, the end and the settle

@@ -31,10 +31,10 @@ SimWalkRun walkInSim(const std::string& name, const std::string& velocity, const
                      "--outcome", (dir / "outcome.json").string(), "--config", NAOKICK_CONFIG_DIR},
                     (dir / "fake.txt").string());
   if (!waitForSocket(sock, 10s)) ADD_FAILURE() << readText(dir / "fake.txt");
-  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--walk", velocity, "--for", forS,
-                    "--no-realtime", "--report", (dir / "nao.json").string(), "--config",
-                    NAOKICK_CONFIG_DIR},
-                   (dir / "nao.txt").string());
+  ChildProcess nao(
+      {NAOKICK_BINARY, "--lola", sock.string(), "--walk", velocity, "--for", forS, "--no-realtime",
+       "--report", (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
+      (dir / "nao.txt").string());
   const auto fakeExit = fake.waitFor(100s);
   EXPECT_TRUE(fakeExit.has_value()) << "fakelola did not finish";
   nao.signal(SIGTERM);
@@ -55,8 +55,8 @@ std::array<double, 3> moved(const SimWalkRun& run) {
   return d;
 }
 
-// Measured at 647b230: forward 0.1 m/s for 3 s moved the torso 0.235 m of the planned 0.24 m,
-// 0.15° of yaw, tilting at most 2.7°.
+// Measured as this test was written (2021bae): forward 0.1 m/s for 3 s moved the torso 0.235 m of
+// the planned 0.24 m, 0.15° of yaw, tilting at most 2.7°.
 TEST(SimWalk, ForwardGoesWherePlannedAndStaysUp) {
   const SimWalkRun run = walkInSim("sim-walk-forward", "0.1,0,0", "2", 1100);
   EXPECT_FALSE(run.outcome["fell"].get<bool>());
@@ -71,7 +71,8 @@ TEST(SimWalk, ForwardGoesWherePlannedAndStaysUp) {
   EXPECT_LT(run.outcome["max_tilt_deg"].get<double>(), 10.0);
 }
 
-// Measured at 647b230: turning at 0.5 rad/s for 4 s turned the torso 99.5° of the planned 97.4°.
+// Measured as this test was written (2021bae): turning at 0.5 rad/s for 4 s turned the torso 99.5°
+// of the planned 97.4°.
 TEST(SimWalk, TurningOnTheSpotTurnsAsPlanned) {
   const SimWalkRun run = walkInSim("sim-walk-turn", "0,0,0.5", "2", 1100);
   EXPECT_FALSE(run.outcome["fell"].get<bool>());

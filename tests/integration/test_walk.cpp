@@ -39,10 +39,10 @@ TEST(Walk, AForwardTurningWalkIsPlayedAsPlannedWithoutTheSafetyFilter) {
        "--report", (dir / "fake.json").string(), "--config", NAOKICK_CONFIG_DIR},
       (dir / "fake.txt").string());
   ASSERT_TRUE(waitForSocket(sock, 5s));
-  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--walk", "0.1,0,0.3", "--for", "2",
-                    "--once", "--report", (dir / "nao.json").string(), "--config",
-                    NAOKICK_CONFIG_DIR},
-                   (dir / "nao.txt").string());
+  ChildProcess nao(
+      {NAOKICK_BINARY, "--lola", sock.string(), "--walk", "0.1,0,0.3", "--for", "2", "--once",
+       "--report", (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
+      (dir / "nao.txt").string());
   const auto naoExit = nao.waitFor(90s);
   ASSERT_TRUE(naoExit.has_value()) << readText(dir / "nao.txt");
   EXPECT_EQ(*naoExit, 0) << readText(dir / "nao.txt");
