@@ -26,8 +26,9 @@ TEST(Walk, AForwardTurningWalkIsPlayedAsPlannedWithoutTheSafetyFilter) {
   const auto cfg =
       std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(*robot, NAOKICK_CONFIG_DIR));
   const walk::WalkConfig walkCfg = walk::loadWalkConfig(fs::path(NAOKICK_CONFIG_DIR) / "walk.yaml");
-  const walk::WalkPlan plan = walk::planWalk(
-      {*robot, cfg->stand.postureRad, cfg->safety.speedFraction}, walkCfg, {0.1, 0.0, 0.3, 2.0});
+  const walk::WalkPlan plan =
+      walk::planWalk({*robot, cfg->stand.postureRad, cfg->safety.speedFraction}, walkCfg,
+                     walk::velocityRequest(0.1, 0.0, 0.3, 2.0));
   ASSERT_TRUE(plan.accepted) << plan.message;
   const model::JointTrajectory& traj = *plan.trajectory;
 

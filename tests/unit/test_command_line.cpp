@@ -47,6 +47,21 @@ TEST(CommandLine, KickPositionsThatAreNotFiniteNumbersAreRefusedAtOnce) {
   EXPECT_EQ(exitCodeOf({"--kick-ball", "0.15,0.05", "--kick-goal", "1,0.5,1"}), 2);
 }
 
+TEST(CommandLine, AWalkTakesThreeNumbersAndExcludesAKickAndTheOtherWalk) {
+  CommandLine out;
+  EXPECT_EQ(exitCodeOf({"--walk", "0.1,0,0.2", "--for", "4"}, out), -1);
+  EXPECT_TRUE(out.walkRequested());
+  EXPECT_EQ(out.walkForS, 4.0);
+  EXPECT_EQ(exitCodeOf({"--walk-to", "0.5,0.2,45"}), -1);
+  EXPECT_EQ(exitCodeOf({"--walk", "0.1,0"}), 2);
+  EXPECT_EQ(exitCodeOf({"--walk", "0.1,nan,0"}), 2);
+  EXPECT_EQ(exitCodeOf({"--walk", "0.1,0,0", "--for", "-1"}), 2);
+  EXPECT_EQ(exitCodeOf({"--for", "3"}), 2) << "--for needs --walk";
+  EXPECT_EQ(exitCodeOf({"--walk", "0.1,0,0", "--walk-to", "1,0,0"}), 2);
+  EXPECT_EQ(exitCodeOf({"--walk", "0.1,0,0", "--kick-ball", "0.15,0", "--kick-target", "1,0"}), 2);
+  EXPECT_EQ(exitCodeOf({"--walk-to", "1,0,0", "--auto", "--images", "x.png"}), 2);
+}
+
 TEST(CommandLine, RealtimeNumbersOutOfRangeAreRefused) {
   EXPECT_EQ(exitCodeOf({"--realtime-priority", "100"}), 2);
   EXPECT_EQ(exitCodeOf({"--cpu", "-2"}), 2);

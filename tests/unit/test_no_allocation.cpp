@@ -123,7 +123,7 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWalk) {
       walk::loadWalkConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "walk.yaml");
   const walk::WalkPlan plan =
       walk::planWalk({test::realRobot(), cfg.stand.postureRad, cfg.safety.speedFraction}, walkCfg,
-                     {0.1, 0.0, 0.2, 2.0});
+                     walk::velocityRequest(0.1, 0.0, 0.2, 2.0));
   ASSERT_TRUE(plan.accepted) << plan.message;
   const TickRun run = standPlaySit(-1, plan.trajectory.get());
   EXPECT_TRUE(run.finished) << "stood up and sat down within " << run.frames << " frames";

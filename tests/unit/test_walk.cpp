@@ -34,7 +34,7 @@ std::array<GroundPose, 2> standSoles() { return {GroundPose{0, 0.05, 0}, GroundP
 
 TEST(Footsteps, ForwardStepsAlternateRampAndCloseUpSideBySide) {
   const WalkConfig& c = fixture().walk;
-  const FootstepPlan p = planFootsteps({0.1, 0.0, 0.0, 3.0}, c, standSoles());
+  const FootstepPlan p = planFootsteps(velocityRequest(0.1, 0.0, 0.0, 3.0), c, standSoles());
   ASSERT_GE(p.steps.size(), 10u);
   for (std::size_t i = 1; i < p.steps.size(); ++i) {
     EXPECT_NE(p.steps[i].swing, p.steps[i - 1].swing) << i;
@@ -76,8 +76,10 @@ double soleGapM(const GroundPose& support, const GroundPose& swing, Side swingSi
 TEST(Footsteps, SidewaysAndTurningAreLedByTheFootOnThatSideAndTheFeetNeverCross) {
   const WalkConfig& c = fixture().walk;
   for (const WalkRequest& r :
-       {WalkRequest{0.0, 0.08, 0.0, 3.0}, WalkRequest{0.0, -0.08, 0.0, 3.0},
-        WalkRequest{0.0, 0.0, 0.4, 3.0}, WalkRequest{0.05, 0.05, -0.2, 3.0}}) {
+       {velocityRequest(0.0, 0.08, 0.0, 3.0), velocityRequest(0.0, -0.08, 0.0, 3.0),
+        velocityRequest(0.0, 0.0, 0.4, 3.0), velocityRequest(0.05, 0.05, -0.2, 3.0),
+        velocityRequest(0.0, 0.0, c.turnRadPerS, 3.0),
+        velocityRequest(0.0, 0.0, -c.turnRadPerS, 3.0)}) {
     const FootstepPlan p = planFootsteps(r, c, standSoles());
     EXPECT_EQ(p.steps.front().swing,
               r.vyMps > 0 || (r.vyMps == 0 && r.omegaRadPerS > 0) ? Side::Left : Side::Right);
@@ -85,22 +87,60 @@ TEST(Footsteps, SidewaysAndTurningAreLedByTheFootOnThatSideAndTheFeetNeverCross)
       EXPECT_GT(soleGapM(s.support, s.to, s.swing), 0.01) << r.vyMps << " " << r.omegaRadPerS;
     }
   }
-  const FootstepPlan turn = planFootsteps({0.0, 0.0, 0.4, 3.0}, c, standSoles());
+  const FootstepPlan turn = planFootsteps(velocityRequest(0.0, 0.0, 0.4, 3.0), c, standSoles());
   EXPECT_GT(turn.end.yaw, 0.4 * 3.0 * 0.7);
   EXPECT_LT(turn.end.yaw, 0.4 * 3.0 + 1e-9);
 }
 
 TEST(Footsteps, RequestsPastTheLimitsAreRefusedByName) {
   const WalkConfig& c = fixture().walk;
-  EXPECT_EQ(requestRefusal({0.1, 0, 0, 3}, c), "");
-  EXPECT_NE(requestRefusal({1.0, 0, 0, 3}, c).find("limits.forward_mps"), std::string::npos);
-  EXPECT_NE(requestRefusal({-1.0, 0, 0, 3}, c).find("limits.backward_mps"), std::string::npos);
-  EXPECT_NE(requestRefusal({0, 1.0, 0, 3}, c).find("limits.sideways_mps"), std::string::npos);
-  EXPECT_NE(requestRefusal({0, 0, 9.0, 3}, c).find("limits.turn_rad_per_s"), std::string::npos);
-  EXPECT_NE(requestRefusal({c.forwardMps, c.sidewaysMps, 0, 3}, c).find("ellipse"),
+  EXPECT_EQ(requestRefusal(velocityRequest(0.1, 0, 0, 3), c), "");
+  EXPECT_NE(requestRefusal(velocityRequest(1.0, 0, 0, 3), c).find("limits.forward_mps"),
             std::string::npos);
-  EXPECT_NE(requestRefusal({0.1, 0, 0, 60}, c).find("longest_walk_s"), std::string::npos);
-  EXPECT_NE(requestRefusal({NAN, 0, 0, 3}, c).find("finite"), std::string::npos);
+  EXPECT_NE(requestRefusal(velocityRequest(-1.0, 0, 0, 3), c).find("limits.backward_mps"),
+            std::string::npos);
+  EXPECT_NE(requestRefusal(velocityRequest(0, 1.0, 0, 3), c).find("limits.sideways_mps"),
+            std::string::npos);
+  EXPECT_NE(requestRefusal(velocityRequest(0, 0, 9.0, 3), c).find("limits.turn_rad_per_s"),
+            std::string::npos);
+  EXPECT_NE(requestRefusal(velocityRequest(c.forwardMps, c.sidewaysMps, 0, 3), c).find("ellipse"),
+            std::string::npos);
+  EXPECT_NE(requestRefusal(velocityRequest(0.1, 0, 0, 60), c).find("longest_walk_s"),
+            std::string::npos);
+  EXPECT_NE(requestRefusal(velocityRequest(NAN, 0, 0, 3), c).find("finite"), std::string::npos);
+}
+
+TEST(Footsteps, AWalkToEndsOnItsTargetInsideTheLimitsWithTheFeetApart) {
+  const WalkConfig& c = fixture().walk;
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  for (const GroundPose& to : {GroundPose{0.5, 0.2, 45 * kDeg}, GroundPose{-0.3, -0.1, -90 * kDeg},
+                               GroundPose{0.0, 0.0, 170 * kDeg}, GroundPose{1.2, -0.4, 0.0}}) {
+    const FootstepPlan p = planFootsteps(walkToRequest(to), c, standSoles());
+    EXPECT_NEAR(p.end.x, to.x, 1e-4);
+    EXPECT_NEAR(p.end.y, to.y, 1e-4);
+    EXPECT_NEAR(p.end.yaw, to.yaw, 1e-3);
+    for (const Footstep& s : p.steps) {
+      EXPECT_GT(soleGapM(s.support, s.to, s.swing), 0.01) << to.x << " " << to.y;
+      // A foot's step, seen from where it was: at most twice a step's advance at the limits.
+      const Eigen::Vector2d d =
+          Eigen::Rotation2Dd(-s.from.yaw) * Eigen::Vector2d(s.to.x - s.from.x, s.to.y - s.from.y);
+      EXPECT_LE(std::abs(d.x()), 2.0 * c.stepS * std::max(c.forwardMps, c.backwardMps) + 0.02);
+      EXPECT_LE(std::abs(s.to.yaw - s.from.yaw), 2.0 * c.stepS * c.turnRadPerS + 1e-9);
+    }
+  }
+  EXPECT_NE(requestRefusal(walkToRequest({5.0, 0.0, 0.0}), c).find("farther"), std::string::npos);
+  EXPECT_NE(requestRefusal(walkToRequest({NAN, 0.0, 0.0}), c).find("finite"), std::string::npos);
+  EXPECT_NE(requestRefusal(walkToRequest({0.0, 0.0, 4.0}), c).find("180"), std::string::npos);
+}
+
+TEST(WalkPlan, AWalkToIsPlannedAndItsOdometryIsTheTarget) {
+  const Fixture& f = fixture();
+  const WalkPlan p = planWalk(f.body(), f.walk, walkToRequest({0.4, 0.15, 0.6}));
+  ASSERT_TRUE(p.accepted) << p.message;
+  EXPECT_NEAR(p.odometry().x, 0.4, 1e-4);
+  EXPECT_NEAR(p.odometry().y, 0.15, 1e-4);
+  EXPECT_NEAR(p.odometry().yaw, 0.6, 1e-3);
+  EXPECT_GT(p.diagnostics.minZmpMarginM, 0.005);
 }
 
 TEST(ZmpPreview, TheCartTablesZmpFollowsAStepAndTheComComesToRestOverIt) {
@@ -132,7 +172,7 @@ std::array<Eigen::Isometry3d, 2> solesOf(const model::JointAngles& q, Side suppo
 
 TEST(WalkPlan, ForwardWalkStartsAndEndsOnTheStandInsideTheJointsAndTheSupportSole) {
   const Fixture& f = fixture();
-  const WalkPlan p = planWalk(f.body(), f.walk, {0.1, 0.0, 0.0, 3.0});
+  const WalkPlan p = planWalk(f.body(), f.walk, velocityRequest(0.1, 0.0, 0.0, 3.0));
   ASSERT_TRUE(p.accepted) << p.message;
   const model::JointTrajectory& t = *p.trajectory;
   ASSERT_GT(t.size(), 300u);
@@ -160,7 +200,7 @@ TEST(WalkPlan, ForwardWalkStartsAndEndsOnTheStandInsideTheJointsAndTheSupportSol
 
 TEST(WalkPlan, EveryFootstepIsMetByTheJointsAndTheSwingSoleClearsTheGround) {
   const Fixture& f = fixture();
-  const WalkPlan p = planWalk(f.body(), f.walk, {0.0, 0.05, 0.3, 2.4});
+  const WalkPlan p = planWalk(f.body(), f.walk, velocityRequest(0.0, 0.05, 0.3, 2.4));
   ASSERT_TRUE(p.accepted) << p.message;
   const model::JointTrajectory& t = *p.trajectory;
   // Walk the plan's single-support runs: at the end of each, the swing sole (by FK from the
@@ -191,11 +231,11 @@ TEST(WalkPlan, AWalkTooLongForATrajectoryOrPastTheLimitsIsRefusedAndGivesNoTraje
   const Fixture& f = fixture();
   WalkConfig c = f.walk;
   c.longestWalkS = 30.0;  // past what walk.yaml may say, to reach the trajectory's capacity
-  const WalkPlan tooLong = planWalk(f.body(), c, {0.1, 0.0, 0.0, 17.0});
+  const WalkPlan tooLong = planWalk(f.body(), c, velocityRequest(0.1, 0.0, 0.0, 17.0));
   EXPECT_FALSE(tooLong.accepted);
   EXPECT_NE(tooLong.message.find("do not fit"), std::string::npos) << tooLong.message;
   EXPECT_EQ(tooLong.trajectory, nullptr);
-  const WalkPlan tooFast = planWalk(f.body(), f.walk, {1.0, 0.0, 0.0, 2.0});
+  const WalkPlan tooFast = planWalk(f.body(), f.walk, velocityRequest(1.0, 0.0, 0.0, 2.0));
   EXPECT_FALSE(tooFast.accepted);
   EXPECT_EQ(tooFast.trajectory, nullptr);
 }

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "naokick/config/config_dir.hpp"
 #include "naokick/model/robot.hpp"
@@ -19,6 +20,7 @@ namespace {
 struct WalkOptions {
   std::string configDir = config::defaultConfigDir().string();
   std::string velocity;
+  std::string to;  // x,y,θ (deg): a walk-to
   double forS = 3.0;
   bool json = false;
   std::string steps;  // CSV of the footsteps
@@ -36,16 +38,25 @@ void writeSteps(const walk::WalkPlan& plan, const std::string& file) {
   }
 }
 
+walk::WalkRequest requestOf(const WalkOptions& o) {
+  if (!o.to.empty()) {
+    const std::vector<double> p = parseNumberList(o.to, 3, "--to (x,y in m, θ in degrees)");
+    return walk::walkToRequest({p[0], p[1], p[2] * std::numbers::pi / 180.0});
+  }
+  if (o.velocity.empty()) throw UsageError("plan-walk needs --velocity or --to");
+  const std::vector<double> v =
+      parseNumberList(o.velocity, 3, "--velocity (vx,vy,ω in m/s, rad/s)");
+  return walk::velocityRequest(v[0], v[1], v[2], o.forS);
+}
+
 int runPlanWalk(const WalkOptions& o) {
   const model::Robot robot = model::loadRobot(o.configDir);
   const auto motion =
       std::make_unique<motion::MotionConfig>(motion::loadMotionConfig(robot, o.configDir));
   const walk::WalkConfig config =
       walk::loadWalkConfig(std::filesystem::path(o.configDir) / "walk.yaml");
-  const std::vector<double> v =
-      parseNumberList(o.velocity, 3, "--velocity (vx,vy,ω in m/s, rad/s)");
   const walk::WalkBody body{robot, motion->stand.postureRad, motion->safety.speedFraction};
-  const walk::WalkPlan plan = walk::planWalk(body, config, {v[0], v[1], v[2], o.forS});
+  const walk::WalkPlan plan = walk::planWalk(body, config, requestOf(o));
   if (!o.steps.empty() && plan.accepted) writeSteps(plan, o.steps);
   const nlohmann::json j = walk::walkSummary(plan);
   if (o.json) {
@@ -68,9 +79,12 @@ int runPlanWalk(const WalkOptions& o) {
 void addWalkCommands(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<WalkOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "plan-walk", "plan a walk from the stand at a velocity for a time, and back to the stand");
-  cmd->add_option("--velocity", o->velocity, "vx,vy,ω: m/s forward, m/s left, rad/s left")
-      ->required();
+      "plan-walk",
+      "plan a walk from the stand at a velocity for a time (or to a pose), and back to the stand");
+  auto* velocity =
+      cmd->add_option("--velocity", o->velocity, "vx,vy,ω: m/s forward, m/s left, rad/s left");
+  cmd->add_option("--to", o->to, "x,y,θ: walk to this pose in {R} (m, m, degrees)")
+      ->excludes(velocity);
   cmd->add_option("--for", o->forS, "seconds at that velocity (ramps included)");
   cmd->add_option("--steps", o->steps, "write the footsteps as CSV");
   cmd->add_flag("--json", o->json, "machine-readable output");

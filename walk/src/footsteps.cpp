@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace naokick::walk {
 namespace {
@@ -64,7 +65,47 @@ Eigen::Isometry3d GroundPose::isometry() const {
   return t;
 }
 
+/// Why a walk-to cannot be walked; "" when it can.
+std::string walkToRefusal(const GroundPose& to) {
+  for (double v : {to.x, to.y, to.yaw}) {
+    if (!std::isfinite(v)) return "walk-to: x, y or θ is not a finite number";
+  }
+  if (std::hypot(to.x, to.y) > kLongestWalkToM) {
+    return fmt::format("walk-to: ({}, {}) m is farther than {} m", to.x, to.y, kLongestWalkToM);
+  }
+  if (std::abs(to.yaw) > std::numbers::pi) return "walk-to: θ is not within ±180°";
+  return "";
+}
+
+/// The scale (≤ 1) that brings a step's motion d inside the limits' ellipse at fraction `s`.
+double ellipseScale(const GroundPose& d, const WalkConfig& c, Side swing, double s) {
+  const double t = s * c.stepS;
+  const double vx = d.x / (t * (d.x >= 0.0 ? c.forwardMps : c.backwardMps));
+  const double vy = leads(swing, d.y) ? d.y / (2.0 * t * c.sidewaysMps) : 0.0;
+  const double w = leads(swing, d.yaw) ? d.yaw / (2.0 * t * c.turnRadPerS) : 0.0;
+  const double n = std::sqrt(vx * vx + vy * vy + w * w);
+  return n > 1.0 ? 1.0 / n : 1.0;
+}
+
+/// The walk frame's motion toward `rest` (what is left, in W's frame) on a step of `swing` at
+/// full speed's fraction `s`: sideways and turning only by the leading foot, all inside the
+/// limits' ellipse.
+GroundPose stepToward(const GroundPose& rest, const WalkConfig& c, Side swing, double s) {
+  GroundPose d{rest.x, leads(swing, rest.y) ? rest.y : 0.0,
+               leads(swing, rest.yaw) ? rest.yaw : 0.0};
+  const double k = ellipseScale(d, c, swing, s);
+  return {k * d.x, k * d.y, k * d.yaw};
+}
+
+/// `to` seen from `from`: the motion left.
+GroundPose relative(const GroundPose& from, const GroundPose& to) {
+  const Eigen::Vector2d p =
+      Eigen::Rotation2Dd(-from.yaw) * Eigen::Vector2d(to.x - from.x, to.y - from.y);
+  return {p.x(), p.y(), std::remainder(to.yaw - from.yaw, 2.0 * std::numbers::pi)};
+}
+
 std::string requestRefusal(const WalkRequest& r, const WalkConfig& c) {
+  if (r.to) return walkToRefusal(*r.to);
   for (double v : {r.vxMps, r.vyMps, r.omegaRadPerS, r.forS}) {
     if (!std::isfinite(v)) return "walk: a speed or the duration is not a finite number";
   }
@@ -92,31 +133,86 @@ std::string requestRefusal(const WalkRequest& r, const WalkConfig& c) {
   return "";
 }
 
+namespace {
+
+/// A turning step lands the sole this much farther out per radian it turns: at 0.45 rad (the
+/// turning limit's step) 11 mm, which keeps the soles ≥ 10 mm apart (tested).
+constexpr double kWiderPerTurnMPerRad = 0.025;
+
+/// The steps for the request (velocity or target) into `plan`; the final W returned.
+class StepWriter {
+ public:
+  StepWriter(FootstepPlan& plan, const std::array<GroundPose, 2>& standSoles)
+      : plan_(plan), stand_(standSoles), feet_(standSoles) {}
+  /// W moved by `d`, the swing sole to its stand place in the new W; when the step turns, that
+  /// much wider (turning W about its origin swings the sole's heel toward the other foot).
+  void step(Side swing, const GroundPose& d) {
+    w_ = w_.then(d);
+    const double wider = model::sideSign(swing) * kWiderPerTurnMPerRad * std::abs(d.yaw);
+    stepTo(swing, w_.then(stand_[index(swing)]).then({0.0, wider, 0.0}));
+  }
+  /// Each foot not yet at its stand place in W steps there, `first` first.
+  void closeUp(Side first) {
+    Side swing = first;
+    for (int k = 0; k < 2; ++k) {
+      const GroundPose home = w_.then(stand_[index(swing)]);
+      if (!samePose(feet_[index(swing)], home)) stepTo(swing, home);
+      swing = model::otherSide(swing);
+    }
+    plan_.end = w_;
+  }
+  const GroundPose& w() const { return w_; }
+
+ private:
+  void stepTo(Side side, const GroundPose& to) {
+    plan_.steps.push_back({side, feet_[index(side)], to, feet_[index(model::otherSide(side))]});
+    feet_[index(side)] = to;
+  }
+  FootstepPlan& plan_;
+  std::array<GroundPose, 2> stand_;
+  std::array<GroundPose, 2> feet_;
+  GroundPose w_;
+};
+
+/// A walk-to: steps toward the target, each as large as the limits allow (ramped up from the
+/// stand), until W is there; sideways and turning by the leading foot.
+void walkTo(const GroundPose& to, double share, const WalkConfig& c, StepWriter& out, Side& swing) {
+  const double ramp =
+      std::max(c.forwardMps / c.accelerationMps2, c.turnRadPerS / c.turnAccelerationRadPerS2) /
+          c.stepS +
+      1.0;
+  const int most = static_cast<int>(std::ceil(kLongestWalkToM / (c.stepS * 0.02))) + 8;
+  for (int k = 0; k < most; ++k) {
+    const GroundPose rest = relative(out.w(), to);
+    if (std::hypot(rest.x, rest.y) < 1e-4 && std::abs(rest.yaw) < 1e-3) return;
+    out.step(swing, stepToward(rest, c, swing, share * std::min(1.0, (k + 1) / ramp)));
+    swing = model::otherSide(swing);
+  }
+}
+
+}  // namespace
+
 FootstepPlan planFootsteps(const WalkRequest& r, const WalkConfig& c,
                            const std::array<GroundPose, 2>& standSoles) {
   FootstepPlan plan;
-  std::array<GroundPose, 2> feet = standSoles;
+  if (r.to) {
+    StepWriter out(plan, standSoles);
+    Side swing = r.to->y != 0.0 ? (r.to->y > 0.0 ? Side::Left : Side::Right)
+                                : (r.to->yaw > 0.0 ? Side::Left : Side::Right);
+    walkTo(*r.to, r.toSpeedShare, c, out, swing);
+    out.closeUp(swing);
+    return plan;
+  }
+  StepWriter out(plan, standSoles);
   const int n = std::max(1, static_cast<int>(std::lround(r.forS / c.stepS)));
   const double ramp = static_cast<double>(rampSteps(r, c) + 1);
   Side swing = firstSwing(r);
-  GroundPose w;
-  auto stepTo = [&](Side side, const GroundPose& to) {
-    plan.steps.push_back({side, feet[index(side)], to, feet[index(model::otherSide(side))]});
-    feet[index(side)] = to;
-  };
   for (int k = 0; k < n; ++k) {
     const double s = std::min({1.0, (k + 1) / ramp, (n - k) / ramp});
-    w = w.then(stepMotion(r, c, swing, s));
-    stepTo(swing, w.then(standSoles[index(swing)]));
+    out.step(swing, stepMotion(r, c, swing, s));
     swing = model::otherSide(swing);
   }
-  // Close up: each foot not yet at its stand place in the last W steps there, in turn.
-  for (int k = 0; k < 2; ++k) {
-    const GroundPose home = w.then(standSoles[index(swing)]);
-    if (!samePose(feet[index(swing)], home)) stepTo(swing, home);
-    swing = model::otherSide(swing);
-  }
-  plan.end = w;
+  out.closeUp(swing);
   return plan;
 }
 

@@ -276,6 +276,7 @@ bool buildTrajectory(const WalkBody& body, const StandFrame& stand,
         std::max(d.maxSoleYawErrorRad, std::abs(p.legs.otherLeg.soleYawErrorRad));
     judgeZmp(body, com, ticks[k], k, d);
     if (!judgeSpeed(body, last, p.q, d)) {
+      plan.speedRefused = true;
       return refuse(plan, fmt::format("walk: at t = {:.3f} s {} would move {:.2f}× as fast as "
                                       "allowed (motion.yaml safety.speed_fraction)",
                                       t, lola::name(d.fastestJoint), d.maxSpeedRatio)),
@@ -293,7 +294,33 @@ bool buildTrajectory(const WalkBody& body, const StandFrame& stand,
 
 }  // namespace
 
+namespace {
+
+WalkPlan planOnce(const WalkBody& body, const WalkConfig& config, const WalkRequest& request);
+
+}  // namespace
+
+/// A walk-to's steps are planned at kWalkToShares[0] of the limits' ellipse: a long walk-to at
+/// the whole ellipse (1.5 m, 0.5 m, −60°: joints at 91 %) fell in the physics body after 8.5 s.
+/// Where a joint would still be too fast (the ellipse is set per speed, not for every mix), the
+/// steps are planned smaller.
+constexpr std::array<double, 3> kWalkToShares{0.8, 0.65, 0.5};
+
 WalkPlan planWalk(const WalkBody& body, const WalkConfig& config, const WalkRequest& request) {
+  if (!request.to) return planOnce(body, config, request);
+  WalkPlan plan;
+  for (double share : kWalkToShares) {
+    WalkRequest smaller = request;
+    smaller.toSpeedShare = share;
+    plan = planOnce(body, config, smaller);
+    if (plan.accepted || !plan.speedRefused) return plan;
+  }
+  return plan;
+}
+
+namespace {
+
+WalkPlan planOnce(const WalkBody& body, const WalkConfig& config, const WalkRequest& request) {
   WalkPlan plan;
   plan.request = request;
   if (std::string why = requestRefusal(request, config); !why.empty()) {
@@ -304,9 +331,10 @@ WalkPlan planWalk(const WalkBody& body, const WalkConfig& config, const WalkRequ
   plan.footsteps = planFootsteps(request, config, stand.soles);
   const std::vector<TickPlan> ticks = scheduleOf(body, config, stand, plan.footsteps);
   if (ticks.size() > model::JointTrajectory::kCapacity) {
-    refuse(plan, fmt::format("walk: {} ticks do not fit in a trajectory ({}); ask for less than "
-                             "{} s",
-                             ticks.size(), model::JointTrajectory::kCapacity, request.forS));
+    refuse(plan, fmt::format("walk: {} ticks do not fit in a trajectory ({}); {}", ticks.size(),
+                             model::JointTrajectory::kCapacity,
+                             request.to ? "walk to a nearer pose"
+                                        : fmt::format("ask for less than {} s", request.forS)));
     return plan;
   }
   const ComPath com = comPathOf(config, stand, ticks);
@@ -321,6 +349,8 @@ WalkPlan planWalk(const WalkBody& body, const WalkConfig& config, const WalkRequ
   plan.accepted = true;
   return plan;
 }
+
+}  // namespace
 
 nlohmann::json walkSummary(const WalkPlan& plan) {
   const WalkDiagnostics& d = plan.diagnostics;

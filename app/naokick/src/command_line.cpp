@@ -96,7 +96,11 @@ KickOptions addKickOptions(CLI::App& cli, CommandLine& o) {
   cli.add_option("--for", o.walkForS, "with --walk: seconds at that velocity, ramps included")
       ->needs(walk)
       ->check(CLI::Range(0.1, 60.0));
-  walk->excludes(k.ball)->excludes(k.autoFlag);
+  auto* walkTo = cli.add_option("--walk-to", o.walkTo,
+                                "walk to x,y,θ in {R} (m, m, degrees) once standing, then stand")
+                     ->check(numberList(3, "x,y in m and θ in degrees"));
+  walk->excludes(k.ball)->excludes(k.autoFlag)->excludes(walkTo);
+  walkTo->excludes(k.ball)->excludes(k.autoFlag);
   return k;
 }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,13 +31,34 @@ struct GroundPose {
 };
 
 /// The velocity asked for, in the robot's own frame (x forward, y left, ω counter-clockwise),
-/// held for `forS` seconds (the ramps up and down included).
+/// held for `forS` seconds (the ramps up and down included); or, with `to`, the pose in the
+/// start frame to walk to, as fast as the limits allow (the velocity and `forS` unused).
 struct WalkRequest {
   double vxMps = 0.0;
   double vyMps = 0.0;
   double omegaRadPerS = 0.0;
   double forS = 0.0;
+  std::optional<GroundPose> to;
+  double toSpeedShare = 1.0;  // a walk-to's steps at this share of the limits' ellipse
 };
+
+/// A walk at (vx, vy, ω) for `forS`.
+[[nodiscard]] inline WalkRequest velocityRequest(double vxMps, double vyMps, double omegaRadPerS,
+                                                 double forS) {
+  WalkRequest r;
+  r.vxMps = vxMps;
+  r.vyMps = vyMps;
+  r.omegaRadPerS = omegaRadPerS;
+  r.forS = forS;
+  return r;
+}
+
+/// A walk to `to` (in the start frame).
+[[nodiscard]] inline WalkRequest walkToRequest(const GroundPose& to) {
+  WalkRequest r;
+  r.to = to;
+  return r;
+}
 
 struct Footstep {
   model::Side swing = model::Side::Left;
@@ -54,6 +76,9 @@ struct FootstepPlan {
 /// Why a request cannot be walked (speeds past walk.yaml's limits, together past their
 /// ellipse, a duration out of range, a number not finite), naming the key; "" when it can.
 [[nodiscard]] std::string requestRefusal(const WalkRequest& request, const WalkConfig& config);
+
+/// The farthest a walk-to may go, and the most steps it may take to get there.
+inline constexpr double kLongestWalkToM = 3.0;
 
 /// The footsteps of `request`, which must pass requestRefusal. `standSoles` are the soles at
 /// the stand (left, right) in the start frame. Not real-time safe (allocates).

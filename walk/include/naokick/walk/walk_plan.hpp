@@ -37,7 +37,8 @@ struct WalkDiagnostics {
 
 struct WalkPlan {
   bool accepted = false;
-  std::string message;  // why not, when refused
+  std::string message;        // why not, when refused
+  bool speedRefused = false;  // refused because a joint would move too fast
   WalkRequest request;
   FootstepPlan footsteps;
   std::unique_ptr<model::JointTrajectory> trajectory;  // set when accepted
@@ -46,7 +47,8 @@ struct WalkPlan {
   [[nodiscard]] GroundPose odometry() const { return footsteps.end; }
 };
 
-/// Plans `request`; refused (with the reason named) when the request is past the limits, a
+/// Plans `request` (a walk-to with smaller steps where a joint would be too fast at the
+/// limits); refused (with the reason named) when the request is past the limits, a
 /// pose is out of the legs' reach, a joint would move faster than allowed or the walk does not
 /// fit in a trajectory. Not real-time safe (allocates; a few ms a second walked).
 [[nodiscard]] WalkPlan planWalk(const WalkBody& body, const WalkConfig& config,

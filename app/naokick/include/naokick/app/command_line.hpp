@@ -24,6 +24,7 @@ struct CommandLine {
   bool autoKick = false;       // --auto: the paper's flow
   std::string walk;            // --walk vx,vy,ω: walk at this velocity …
   double walkForS = 3.0;       // … --for this long, then stand
+  std::string walkTo;          // --walk-to x,y,θ: walk to this pose in {R} (m, m, deg)
   AutoKickOptions autoOptions;
   bool noRealtime = false;
   std::optional<int> realtimePriority;
@@ -31,7 +32,7 @@ struct CommandLine {
   std::optional<int> overrunBudgetUs;
 
   bool kickRequested() const { return !kick.ball.empty(); }
-  bool walkRequested() const { return !walk.empty(); }
+  bool walkRequested() const { return !walk.empty() || !walkTo.empty(); }
 };
 
 /// Reads and checks argv. Returns the code to exit with (0 after --help, 2 for a bad command
