@@ -93,10 +93,6 @@ using lola::kCycleS;
 /// The counter-swinging arms stop this short of their ShoulderPitch limits.
 constexpr double kArmLimitSlackRad = 0.05;
 
-std::size_t ticksFor(double seconds) {
-  return static_cast<std::size_t>(std::max(1.0, std::round(seconds / kCycleS)));
-}
-
 /// A pose blended from a to b by s ∈ [0, 1] (position lerp, rotation slerp).
 Isometry3d blend(const Isometry3d& a, const Isometry3d& b, double sPosition, double sRotation) {
   Isometry3d out = Isometry3d::Identity();
@@ -106,9 +102,6 @@ Isometry3d blend(const Isometry3d& a, const Isometry3d& b, double sPosition, dou
   out.linear() = qa.slerp(sRotation, qb).toRotationMatrix();
   return out;
 }
-
-/// 16 s²(1 − s)²: a bump from 0 to 1 and back with zero slope at both ends.
-double bump(double s) { return 16.0 * s * s * (1.0 - s) * (1.0 - s); }
 
 /// Everything fixed for one kick: the stand, the feet, who supports, the CoM target.
 struct KickFrame {
@@ -495,7 +488,7 @@ Pose tractionPose(PhaseState& st, std::size_t i, std::size_t n) {
   const double turn = (s - kTractionTurnStart) / (1.0 - kTractionTurnStart);
   Isometry3d sole = blend(st.f.swingSoleAtStand, st.swingStart, model::minimumJerk(s),
                           model::minimumJerk(std::clamp(turn, 0.0, 1.0)));
-  sole.translation().z() += st.liftM * bump(s);
+  sole.translation().z() += st.liftM * model::liftBump(s);
   return balancedPose(st.f, sole, st.torsoXY, st.explain);
 }
 
@@ -552,7 +545,7 @@ Pose wrapUpPose(PhaseState& st, std::size_t i, std::size_t n) {
   const double s = static_cast<double>(i) / static_cast<double>(n);
   Isometry3d sole = blend(st.swingEnd, st.f.swingSoleAtStand, model::minimumJerk(s),
                           model::minimumJerk(std::clamp(s / kWrapUpTurnEnd, 0.0, 1.0)));
-  sole.translation().z() += st.liftM * bump(s);
+  sole.translation().z() += st.liftM * model::liftBump(s);
   const double arms = armSwingAt(st, st.g.endInRobotM) * (1.0 - model::minimumJerk(s));
   return balancedPose(st.f, sole, st.torsoXY, st.explain, arms);
 }
@@ -637,11 +630,11 @@ PhaseState startPhases(const KickFrame& f, KickPlanResult& out, bool explain,
           .g = g,
           .d = out.kick.diagnostics,
           .explain = explain,
-          .ticks = {.incline = ticksFor(c.inclineS),
-                    .traction = ticksFor(c.tractionS),
-                    .toContact = ticksFor(g.segments.toContactS),
-                    .afterContact = ticksFor(g.segments.afterContactS),
-                    .wrapUp = ticksFor(c.wrapUpS)},
+          .ticks = {.incline = lola::cyclesIn(c.inclineS),
+                    .traction = lola::cyclesIn(c.tractionS),
+                    .toContact = lola::cyclesIn(g.segments.toContactS),
+                    .afterContact = lola::cyclesIn(g.segments.afterContactS),
+                    .wrapUp = lola::cyclesIn(c.wrapUpS)},
           .offsetInRobot = offsetInRobot,
           .stand = stand,
           .swingStart = swingStart,
@@ -715,8 +708,8 @@ KickGeometryResult geometryFor(const kin::RobotModel& m, const KickConfig& confi
   free.startOffsetAlongKUpM = shape.startOffsetAlongKUpM;
   free.endOffsetAlongKUpM = shape.endOffsetAlongKUpM;
   // Whole ticks to contact and after it, so that a tick lands on t_k.
-  free.toContactS = static_cast<double>(ticksFor(config.toContactS)) * kCycleS;
-  free.afterContactS = static_cast<double>(ticksFor(config.afterContactS)) * kCycleS;
+  free.toContactS = static_cast<double>(lola::cyclesIn(config.toContactS)) * kCycleS;
+  free.afterContactS = static_cast<double>(lola::cyclesIn(config.afterContactS)) * kCycleS;
   free.swingSoleRotationInRobot = swingRotation;
   KickGeometryResult out = planKickGeometry(m.footFront.contour, config, request.ballInRobotM,
                                             request.targetInRobotM, free);

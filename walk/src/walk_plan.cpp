@@ -30,13 +30,6 @@ constexpr std::size_t kRight = 1;
 
 constexpr std::size_t index(Side s) { return s == Side::Left ? kLeft : kRight; }
 
-std::size_t ticksFor(double seconds) {
-  return static_cast<std::size_t>(std::max(1L, std::lround(seconds / kDt)));
-}
-
-/// The swing sole's lift over a step, 0 at both ends and 1 at mid-step (as the kick's).
-double bump(double s) { return 16.0 * s * s * (1.0 - s) * (1.0 - s); }
-
 Vector2d lerp(const Vector2d& a, const Vector2d& b, double s) { return a + s * (b - a); }
 
 GroundPose groundOf(const Isometry3d& t) {
@@ -100,7 +93,7 @@ class Schedule {
                  model::supportOn(support),
                  support};
       t.soles[sw] = g.isometry();
-      t.soles[sw].translation().z() = heightM * bump(s);
+      t.soles[sw].translation().z() = heightM * model::liftBump(s);
       ticks_.push_back(t);
     }
     feet_[sw] = step.to;
@@ -119,17 +112,17 @@ std::vector<TickPlan> scheduleOf(const WalkBody& body, const WalkConfig& c, cons
   Schedule s(body.robot.model, stand.soles);
   const Vector2d standCom = stand.com.head<2>();
   const Side first = model::otherSide(plan.steps.front().swing);
-  s.shiftZmp(standCom, s.centreOf(first), ticksFor(c.startS), first);
+  s.shiftZmp(standCom, s.centreOf(first), lola::cyclesIn(c.startS), first);
   Side last = first;
   for (const Footstep& step : plan.steps) {
     const Side support = model::otherSide(step.swing);
-    s.shiftZmp(s.centreOf(last), s.centreOf(support), ticksFor(c.doubleSupportS), support);
-    s.swing(step, ticksFor(c.stepS - c.doubleSupportS), c.stepHeightM);
+    s.shiftZmp(s.centreOf(last), s.centreOf(support), lola::cyclesIn(c.doubleSupportS), support);
+    s.swing(step, lola::cyclesIn(c.stepS - c.doubleSupportS), c.stepHeightM);
     last = support;
   }
   const Vector2d home = plan.end.apply(standCom);
-  s.shiftZmp(s.centreOf(last), home, ticksFor(c.endS), last);
-  s.shiftZmp(home, home, ticksFor(c.settleS) + 1, last);
+  s.shiftZmp(s.centreOf(last), home, lola::cyclesIn(c.endS), last);
+  s.shiftZmp(home, home, lola::cyclesIn(c.settleS) + 1, last);
   return s.take();
 }
 
@@ -141,7 +134,7 @@ struct ComPath {
 
 ComPath comPathOf(const WalkConfig& c, const StandFrame& stand,
                   const std::vector<TickPlan>& ticks) {
-  ComPath p{previewGains(kDt, stand.com.z(), ticksFor(c.previewHorizonS),
+  ComPath p{previewGains(kDt, stand.com.z(), lola::cyclesIn(c.previewHorizonS),
                          {c.trackingWeight, c.jerkWeight}),
             {},
             {}};
@@ -282,43 +275,11 @@ bool buildTrajectory(const WalkBody& body, const StandFrame& stand,
                                       t, lola::name(d.fastestJoint), d.maxSpeedRatio)),
              false;
     }
-    if (!plan.trajectory->push(p.q, ticks[k].support)) {
-      return refuse(plan, fmt::format("walk: {} ticks do not fit in a trajectory ({})",
-                                      ticks.size(), model::JointTrajectory::kCapacity)),
-             false;
-    }
+    plan.trajectory->push(p.q, ticks[k].support);  // fits: planOnce checked the ticks' count
     last = p.q;
   }
   return true;
 }
-
-}  // namespace
-
-namespace {
-
-WalkPlan planOnce(const WalkBody& body, const WalkConfig& config, const WalkRequest& request);
-
-}  // namespace
-
-/// A walk-to's steps are planned at kWalkToShares[0] of the limits' ellipse: a long walk-to at
-/// the whole ellipse (1.5 m, 0.5 m, −60°: joints at 91 %) fell in the physics body after 8.5 s.
-/// Where a joint would still be too fast (the ellipse is set per speed, not for every mix), the
-/// steps are planned smaller.
-constexpr std::array<double, 3> kWalkToShares{0.8, 0.65, 0.5};
-
-WalkPlan planWalk(const WalkBody& body, const WalkConfig& config, const WalkRequest& request) {
-  if (!request.to) return planOnce(body, config, request);
-  WalkPlan plan;
-  for (double share : kWalkToShares) {
-    WalkRequest smaller = request;
-    smaller.toSpeedShare = share;
-    plan = planOnce(body, config, smaller);
-    if (plan.accepted || !plan.speedRefused) return plan;
-  }
-  return plan;
-}
-
-namespace {
 
 WalkPlan planOnce(const WalkBody& body, const WalkConfig& config, const WalkRequest& request) {
   WalkPlan plan;
@@ -351,6 +312,24 @@ WalkPlan planOnce(const WalkBody& body, const WalkConfig& config, const WalkRequ
 }
 
 }  // namespace
+
+/// A walk-to's steps are planned at kWalkToShares[0] of the limits' ellipse: a long walk-to at
+/// the whole ellipse (1.5 m, 0.5 m, −60°: joints at 91 %) fell in the physics body after 8.5 s.
+/// Where a joint would still be too fast (the ellipse is set per speed, not for every mix), the
+/// steps are planned smaller.
+constexpr std::array<double, 3> kWalkToShares{0.8, 0.65, 0.5};
+
+WalkPlan planWalk(const WalkBody& body, const WalkConfig& config, const WalkRequest& request) {
+  if (!request.to) return planOnce(body, config, request);
+  WalkPlan plan;
+  for (double share : kWalkToShares) {
+    WalkRequest smaller = request;
+    smaller.toSpeedShare = share;
+    plan = planOnce(body, config, smaller);
+    if (plan.accepted || !plan.speedRefused) return plan;
+  }
+  return plan;
+}
 
 nlohmann::json walkSummary(const WalkPlan& plan) {
   const WalkDiagnostics& d = plan.diagnostics;
