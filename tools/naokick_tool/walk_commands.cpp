@@ -6,7 +6,6 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <numbers>
 
 #include "naokick/config/config_dir.hpp"
 #include "naokick/model/robot.hpp"
@@ -39,14 +38,13 @@ void writeSteps(const walk::WalkPlan& plan, const std::string& file) {
 }
 
 walk::WalkRequest requestOf(const WalkOptions& o) {
-  if (!o.to.empty()) {
-    const std::vector<double> p = parseNumberList(o.to, 3, "--to (x,y in m, θ in degrees)");
-    return walk::walkToRequest({p[0], p[1], p[2] * std::numbers::pi / 180.0});
+  if (o.velocity.empty() && o.to.empty()) throw UsageError("plan-walk needs --velocity or --to");
+  try {
+    return walk::parseWalkRequest(o.velocity, o.forS, o.to, "--velocity (vx,vy,ω in m/s, rad/s)",
+                                  "--to (x,y in m, θ in degrees)");
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
-  if (o.velocity.empty()) throw UsageError("plan-walk needs --velocity or --to");
-  const std::vector<double> v =
-      parseNumberList(o.velocity, 3, "--velocity (vx,vy,ω in m/s, rad/s)");
-  return walk::velocityRequest(v[0], v[1], v[2], o.forS);
 }
 
 int runPlanWalk(const WalkOptions& o) {

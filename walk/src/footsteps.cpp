@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "naokick/config/number_list.hpp"
+
 namespace naokick::walk {
 namespace {
 
@@ -102,6 +104,16 @@ GroundPose relative(const GroundPose& from, const GroundPose& to) {
   const Eigen::Vector2d p =
       Eigen::Rotation2Dd(-from.yaw) * Eigen::Vector2d(to.x - from.x, to.y - from.y);
   return {p.x(), p.y(), std::remainder(to.yaw - from.yaw, 2.0 * std::numbers::pi)};
+}
+
+WalkRequest parseWalkRequest(const std::string& velocity, double forS, const std::string& to,
+                             std::string_view velocityOption, std::string_view toOption) {
+  if (!to.empty()) {
+    const std::vector<double> p = config::parseNumberList(to, 3, toOption);
+    return walkToRequest({p[0], p[1], p[2] * std::numbers::pi / 180.0});
+  }
+  const std::vector<double> v = config::parseNumberList(velocity, 3, velocityOption);
+  return velocityRequest(v[0], v[1], v[2], forS);
 }
 
 std::string requestRefusal(const WalkRequest& r, const WalkConfig& c) {

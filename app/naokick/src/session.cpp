@@ -7,8 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "naokick/config/number_list.hpp"
-
 namespace naokick::app {
 namespace {
 
@@ -68,21 +66,14 @@ PlannedKick plannedKick(const CommandLine& cl, const NaokickConfig& c) {
   return k;
 }
 
-/// --walk's velocity and --for, or --walk-to's pose (θ in degrees).
-walk::WalkRequest walkRequestOf(const CommandLine& cl) {
-  if (!cl.walkTo.empty()) {
-    const std::vector<double> p = config::parseNumberList(cl.walkTo, 3, "--walk-to (x,y,θ)");
-    return walk::walkToRequest({p[0], p[1], p[2] * std::numbers::pi / 180.0});
-  }
-  const std::vector<double> v = config::parseNumberList(cl.walk, 3, "--walk (vx,vy,ω)");
-  return walk::velocityRequest(v[0], v[1], v[2], cl.walkForS);
-}
-
 /// Plans the walk asked for on the command line before anything moves: a refused plan is
 /// reported and the robot just stands.
 walk::WalkPlan plannedWalk(const CommandLine& cl, const NaokickConfig& c) {
   if (!cl.walkRequested()) return {};
-  walk::WalkPlan w = walk::planWalk(c.walkBody(), c.walk, walkRequestOf(cl));
+  walk::WalkPlan w =
+      walk::planWalk(c.walkBody(), c.walk,
+                     walk::parseWalkRequest(cl.walk, cl.walkForS, cl.walkTo, "--walk (vx,vy,ω)",
+                                            "--walk-to (x,y,θ)"));
   if (w.accepted) {
     const walk::GroundPose o = w.odometry();
     spdlog::info("walk: {} steps in {:.2f} s, planned odometry ({:.3f} m, {:.3f} m, {:.1f} deg)",

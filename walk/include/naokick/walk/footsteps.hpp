@@ -10,6 +10,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "naokick/model/side.hpp"
@@ -59,6 +60,13 @@ struct WalkRequest {
   r.to = to;
   return r;
 }
+
+/// A walk from the command line: `to` ("x,y,θ", θ in degrees) when it is not empty, else
+/// `velocity` ("vx,vy,ω") for `forS`. `velocityOption` and `toOption` name the options in the
+/// error, a config::NumberListError (std::invalid_argument). Not real-time safe.
+[[nodiscard]] WalkRequest parseWalkRequest(const std::string& velocity, double forS,
+                                           const std::string& to, std::string_view velocityOption,
+                                           std::string_view toOption);
 
 struct Footstep {
   model::Side swing = model::Side::Left;
