@@ -293,15 +293,21 @@ target_link_libraries(physics_tests PRIVATE naokick::physics naokick::motion GTe
 target_compile_definitions(physics_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim)
 
-# One kick in the physics body, lockstep (fakelola --sim against naokick). Not in the robot
-# build's emulated run: the physics is the laptop's, not the robot's.
-add_executable(integration_sim_kick integration/test_sim_kick.cpp)
-target_link_libraries(integration_sim_kick PRIVATE naokick::lola GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(integration_sim_kick PRIVATE
-  NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
-  NAOKICK_BINARY="$<TARGET_FILE:naokick>"
-  NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
-add_dependencies(integration_sim_kick naokick fakelola)
+# Drivers of lockstep runs against the physics body (fakelola --sim against naokick). Not in
+# the robot build's emulated run: the physics is the laptop's, not the robot's.
+function(naokick_sim_driver name)
+  add_executable(integration_sim_${name} integration/test_sim_${name}.cpp)
+  target_link_libraries(integration_sim_${name} PRIVATE naokick::lola GTest::gtest_main
+                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(integration_sim_${name} PRIVATE
+    NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
+    NAOKICK_BINARY="$<TARGET_FILE:naokick>"
+    NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
+  add_dependencies(integration_sim_${name} naokick fakelola)
+endfunction()
+
+# Kicks in the physics body.
+naokick_sim_driver(kick)
 add_test(NAME sim.table2_kick COMMAND integration_sim_kick --gtest_filter=SimKick.TableTwo*)
 add_test(NAME sim.straight_kick COMMAND integration_sim_kick --gtest_filter=SimKick.Straight*)
 add_test(NAME sim.left_kick COMMAND integration_sim_kick --gtest_filter=SimKick.ToTheLeft*)
@@ -313,25 +319,13 @@ set_tests_properties(sim.table2_kick sim.straight_kick sim.left_kick sim.stand_s
                      sim.after_client_option PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
 # A short walk in the physics body, lockstep (docs/walk.md).
-add_executable(integration_sim_walk integration/test_sim_walk.cpp)
-target_link_libraries(integration_sim_walk PRIVATE naokick::lola GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(integration_sim_walk PRIVATE
-  NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
-  NAOKICK_BINARY="$<TARGET_FILE:naokick>"
-  NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
-add_dependencies(integration_sim_walk naokick fakelola)
+naokick_sim_driver(walk)
 add_test(NAME sim.walk_forward COMMAND integration_sim_walk --gtest_filter=SimWalk.Forward*)
 add_test(NAME sim.walk_turn COMMAND integration_sim_walk --gtest_filter=SimWalk.Turning*)
 set_tests_properties(sim.walk_forward sim.walk_turn PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
 # A push topples the physics body: naokick falls safe and finishes (docs/safety.md).
-add_executable(integration_sim_fall integration/test_sim_fall.cpp)
-target_link_libraries(integration_sim_fall PRIVATE naokick::lola GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(integration_sim_fall PRIVATE
-  NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config"
-  NAOKICK_BINARY="$<TARGET_FILE:naokick>"
-  NAOKICK_FAKELOLA="$<TARGET_FILE:fakelola>")
-add_dependencies(integration_sim_fall naokick fakelola)
+naokick_sim_driver(fall)
 add_test(NAME sim.fall COMMAND integration_sim_fall)
 set_tests_properties(sim.fall PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 

@@ -14,6 +14,7 @@
 #include "naokick/model/center_of_mass.hpp"
 #include "naokick/model/support_polygon.hpp"
 #include "naokick/motion/motion_config.hpp"
+#include "played_trajectory.hpp"
 
 namespace naokick::test {
 namespace {
@@ -21,12 +22,6 @@ namespace {
 using namespace std::chrono_literals;
 namespace kin = model;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-double maxDifference(const lola::JointArray<float>& a, const model::JointAngles& b) {
-  double d = 0.0;
-  for (std::size_t i = 0; i < lola::kJointCount; ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  return d;
-}
 
 TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   const auto robot = std::make_unique<model::Robot>(model::loadRobot(NAOKICK_CONFIG_DIR));
@@ -72,22 +67,9 @@ TEST(Kick, TableTwoIsPlannedExecutedThroughTheLoopAndMeetsTheBall) {
   EXPECT_EQ(nrep["safety"]["clamped"].get<int>(), 0);
 
   const Recording rec = readRecording(dir / "fake.framelog");
-  // Find the kick in the command stream: the one command that is the trajectory's contact pose.
-  std::size_t contact = rec.commands.size();
-  for (std::size_t k = 0; k < rec.commands.size(); ++k) {
-    if (maxDifference(rec.commands[k].position, traj[diag.contactTick]) < 1e-5) {
-      contact = k;
-      break;
-    }
-  }
-  ASSERT_LT(contact, rec.commands.size()) << "the contact pose was never commanded";
-  ASSERT_GE(contact, diag.contactTick);
-  const std::size_t start = contact - diag.contactTick;
-  ASSERT_LE(start + traj.size(), rec.commands.size());
-  for (std::size_t i = 0; i < traj.size(); ++i) {
-    ASSERT_LT(maxDifference(rec.commands[start + i].position, traj[i]), 1e-5)
-        << "command " << i << " of the kick";
-  }
+  // Find the kick in the command stream by its contact pose, and check it command for command.
+  std::size_t start = 0;
+  ASSERT_TRUE(playedAsPlanned(rec, traj, diag.contactTick, start));
 
   // The world: {R} of the stand, in which the support sole stays put.
   const kin::RobotModel& m = robot->model;

@@ -9,17 +9,12 @@
 #include "loop_run.hpp"
 #include "naokick/motion/motion_config.hpp"
 #include "naokick/walk/walk_plan.hpp"
+#include "played_trajectory.hpp"
 
 namespace naokick::test {
 namespace {
 
 using namespace std::chrono_literals;
-
-double maxDifference(const lola::JointArray<float>& a, const model::JointAngles& b) {
-  double d = 0.0;
-  for (std::size_t i = 0; i < lola::kJointCount; ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  return d;
-}
 
 TEST(Walk, AForwardTurningWalkIsPlayedAsPlannedWithoutTheSafetyFilter) {
   const auto robot = std::make_unique<model::Robot>(model::loadRobot(NAOKICK_CONFIG_DIR));
@@ -60,24 +55,10 @@ TEST(Walk, AForwardTurningWalkIsPlayedAsPlannedWithoutTheSafetyFilter) {
   EXPECT_EQ(nrep["safety"]["rate_limited"].get<int>(), 0) << "the plan never needs the filter";
   EXPECT_EQ(nrep["safety"]["clamped"].get<int>(), 0);
 
-  // The walk's middle pose, found in the command stream, and the whole walk around it.
+  // The walk, found in the command stream by its middle pose, played command for command.
   const Recording rec = readRecording(dir / "fake.framelog");
-  const std::size_t middle = traj.size() / 2;
-  std::size_t at = rec.commands.size();
-  for (std::size_t k = 0; k < rec.commands.size(); ++k) {
-    if (maxDifference(rec.commands[k].position, traj[middle]) < 1e-5) {
-      at = k;
-      break;
-    }
-  }
-  ASSERT_LT(at, rec.commands.size()) << "the walk's middle pose was never commanded";
-  ASSERT_GE(at, middle);
-  const std::size_t start = at - middle;
-  ASSERT_LE(start + traj.size(), rec.commands.size());
-  for (std::size_t i = 0; i < traj.size(); ++i) {
-    ASSERT_LT(maxDifference(rec.commands[start + i].position, traj[i]), 1e-5)
-        << "command " << i << " of the walk";
-  }
+  std::size_t start = 0;
+  EXPECT_TRUE(playedAsPlanned(rec, traj, traj.size() / 2, start));
 }
 
 }  // namespace
