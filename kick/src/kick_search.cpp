@@ -261,12 +261,8 @@ Eigen::Vector2d stepToTableIISpot(const KickRequest& request) {
   return request.ballInRobotM.head<2>() - spot;
 }
 
-/// The steps to try, nearest first: around here, then (for a ball far from it) around the step
-/// that puts the ball on the Table II spot. They are ordered in the kicking side's frame so that
-/// mirrored requests find mirrored steps.
-std::vector<Eigen::Vector2d> stepsToTry(const KickRequest& request,
-                                        const Eigen::Vector2d& toTableIISpot) {
-  const double side = rightLegSign(request);
+/// The step grid's cells (±6 cm, 2 cm apart), nearest first.
+std::vector<Eigen::Vector2d> stepGrid() {
   std::vector<Eigen::Vector2d> grid;
   for (int ix = -kStepGridReach; ix <= kStepGridReach; ++ix) {
     for (int iy = -kStepGridReach; iy <= kStepGridReach; ++iy) {
@@ -276,13 +272,33 @@ std::vector<Eigen::Vector2d> stepsToTry(const KickRequest& request,
   std::stable_sort(grid.begin(), grid.end(), [](const auto& a, const auto& b) {
     return a.norm() < b.norm() - kStepLengthTieM;
   });
+  return grid;
+}
+
+/// The steps around the one that puts the ball on the Table II spot, nearest to it first, in the
+/// kicking side's frame so that mirrored requests find mirrored steps.
+std::vector<Eigen::Vector2d> stepsAroundTableIISpot(const KickRequest& request,
+                                                    const Eigen::Vector2d& toTableIISpot) {
+  const double side = rightLegSign(request);
   std::vector<Eigen::Vector2d> steps;
-  for (const Eigen::Vector2d& cell : grid) {
+  for (const Eigen::Vector2d& cell : stepGrid()) {
+    steps.emplace_back(toTableIISpot.x() + cell.x(), toTableIISpot.y() + side * cell.y());
+  }
+  return steps;
+}
+
+/// The steps to try, nearest first: around here, then (for a ball far from it) around the step
+/// that puts the ball on the Table II spot.
+std::vector<Eigen::Vector2d> stepsToTry(const KickRequest& request,
+                                        const Eigen::Vector2d& toTableIISpot) {
+  const double side = rightLegSign(request);
+  std::vector<Eigen::Vector2d> steps;
+  for (const Eigen::Vector2d& cell : stepGrid()) {
     if (cell.norm() > 0.0) steps.emplace_back(cell.x(), side * cell.y());
   }
   if (farFromTableIISpot(toTableIISpot)) {
-    for (const Eigen::Vector2d& cell : grid) {
-      steps.emplace_back(toTableIISpot.x() + cell.x(), toTableIISpot.y() + side * cell.y());
+    for (const Eigen::Vector2d& step : stepsAroundTableIISpot(request, toTableIISpot)) {
+      steps.push_back(step);
     }
   }
   return steps;
@@ -395,6 +411,51 @@ std::size_t searchedValueCount() { return kAxes.size(); }
 
 namespace {
 
+/// No kick reaches a ball farther than this from its leg's Table II spot: the farthest accepted
+/// lie ≈ 0.11 m from it (x 0.26 m ahead; y 0.11 m outward are refused), docs/kick.md.
+constexpr double kBeyondEveryKickM = 0.20;
+
+/// The first step around the Table II spot's at which the table's kick plans (planWarm).
+std::optional<Eigen::Vector2d> warmStepNear(const KickBody& body, const KickConfig& config,
+                                            const KickRequest& request,
+                                            const Eigen::Vector2d& toSpot) {
+  for (const Eigen::Vector2d& step : stepsAroundTableIISpot(request, toSpot)) {
+    const KickRequest there = shifted(request, step);
+    const KickRequest twin = rightLegTwin(there);
+    const std::optional<KickShape> start = warmStart(config, twin);
+    if (!start) continue;
+    KickSearchStats scratch;
+    Searcher search{body, config, twin, scratch};
+    search.nominalContactSpeedMps = nominalContactSpeedMps(search, there);
+    if (planWarm(search, there, *start).ok()) return step;
+  }
+  return std::nullopt;
+}
+
+/// A ball far beyond every kick's reach, refused at once with the step nearest the one that puts
+/// it on the Table II spot at which the table's kick plans: the shape searches take ≈ 1.5 s (a
+/// minute under qemu) to say as much. Empty when the ball is nearer, or when no step around the
+/// spot plans from the table (the full search then looks for one).
+std::optional<KickPlanResult> beyondEveryKick(const KickBody& body, const KickConfig& config,
+                                              const KickRequest& request) {
+  const Eigen::Vector2d toSpot = stepToTableIISpot(request);
+  if (toSpot.norm() <= kBeyondEveryKickM) return std::nullopt;
+  const std::optional<Eigen::Vector2d> step = warmStepNear(body, config, request, toSpot);
+  if (!step) return std::nullopt;
+  KickPlanResult out = evaluateKick(body, config, request, defaultShape(config), kWarmStride);
+  if (out.ok()) return std::nullopt;
+  out.reason = KickRefusal::Unreachable;
+  out.kick.trajectory = nullptr;
+  out.message = fmt::format(
+      "the ball at ({:.3f}, {:.3f}) is {:.2f} m from its leg's Table II spot, beyond every "
+      "kick's reach ({:.2f} m); stepping by ({:+.2f}, {:+.2f}) m would let it fit",
+      request.ballInRobotM.x(), request.ballInRobotM.y(), toSpot.norm(), kBeyondEveryKickM,
+      step->x(), step->y());
+  out.suggestedOffsetM = *step;
+  out.offsetFound = true;
+  return out;
+}
+
 KickPlanResult planAtItsSpeed(const KickBody& body, const KickConfig& config,
                               const KickRequest& request, KickSearchStats& stats) {
   // The shape is searched for the right-leg twin of the request, so that mirrored requests get
@@ -445,6 +506,9 @@ KickPlanResult planKick(const KickBody& body, const KickConfig& config, const Ki
                         KickSearchStats& stats) {
   if (std::optional<KickPlanResult> refused = passTooLong(body, config, request)) {
     return std::move(*refused);
+  }
+  if (std::optional<KickPlanResult> far = beyondEveryKick(body, config, request)) {
+    return std::move(*far);
   }
   // The fastest kick the requirements hold: the config's t_k first, then the slower ones.
   KickPlanResult fastest = planAtItsSpeed(body, config, request, stats);

@@ -9,6 +9,7 @@
 
 #include "kick_fixture.hpp"
 #include "motion_fixture.hpp"
+#include "naokick/kick/kick_search.hpp"
 #include "naokick/kick/sole_clearance.hpp"
 #include "naokick/kick/whole_body_kick.hpp"
 #include "naokick/model/center_of_mass.hpp"
@@ -229,6 +230,26 @@ TEST(WholeBodyKick, ABallFarAwayIsRefusedAsUnreachableWithAStepSuggested) {
   ASSERT_TRUE(r.offsetFound) << r.message;
   EXPECT_GT(r.suggestedOffsetM.x(), 0.3);  // forward, most of the way to the ball
   // The suggestion does fit.
+  KickRequest there = far;
+  there.ballInRobotM.head<2>() -= r.suggestedOffsetM;
+  there.targetInRobotM.head<2>() -= r.suggestedOffsetM;
+  EXPECT_TRUE(planKick(body(), kickConfig(), there).ok());
+}
+
+// A ball a metre away (the walk's approach asks often): refused at once, without a shape
+// search, with a step near the one that puts it on the Table II spot, and that step does fit.
+TEST(WholeBodyKick, ABallBeyondEveryKicksReachIsRefusedWithoutASearch) {
+  const KickRequest far = request(1.0, 0.35, 3.0, 0.8);
+  KickSearchStats stats;
+  const KickPlanResult r = planKick(body(), kickConfig(), far, stats);
+  EXPECT_EQ(r.reason, KickRefusal::Unreachable) << r.message;
+  EXPECT_FALSE(stats.searchedCold);
+  EXPECT_NE(r.message.find("beyond every kick's reach"), std::string::npos) << r.message;
+  EXPECT_EQ(r.kick.trajectory, nullptr);
+  ASSERT_TRUE(r.offsetFound);
+  // Within the step grid (±6 cm) of the step that puts the ball on the Table II spot.
+  EXPECT_LE(std::abs(r.suggestedOffsetM.x() - (1.0 - 0.15)), 0.06 + 1e-9);
+  EXPECT_LE(std::abs(r.suggestedOffsetM.y() - (0.35 - 0.05)), 0.06 + 1e-9);
   KickRequest there = far;
   there.ballInRobotM.head<2>() -= r.suggestedOffsetM;
   there.targetInRobotM.head<2>() -= r.suggestedOffsetM;
