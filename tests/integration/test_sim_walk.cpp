@@ -8,6 +8,7 @@
 #include <signal.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "loop_run.hpp"
 
@@ -55,6 +56,26 @@ std::array<double, 3> moved(const SimWalkRun& run) {
   return d;
 }
 
+/// The torso's move in its start frame (x, y in m, yaw in deg): what the odometry estimates.
+std::array<double, 3> movedInStartFrame(const SimWalkRun& run) {
+  const auto d = moved(run);
+  const double yaw = run.outcome["walk"]["torso_start"][2].get<double>() * std::numbers::pi / 180;
+  return {std::cos(yaw) * d[0] + std::sin(yaw) * d[1], -std::sin(yaw) * d[0] + std::cos(yaw) * d[1],
+          d[2]};
+}
+
+/// naokick's odometry against the body's truth: the position within 10 % of the path walked
+/// (issue 21's bound) and 1 cm; the heading within `headingShare` of the turn and 2°.
+void expectOdometryNearTruth(const SimWalkRun& run, double headingShare) {
+  const auto truth = movedInStartFrame(run);
+  const auto& odo = run.report["odometry"]["torso"];
+  const double pathM = run.outcome["walk"]["path_m"].get<double>();
+  std::cout << "odometry " << run.report["odometry"].dump() << "\n";
+  EXPECT_LT(std::hypot(odo[0].get<double>() - truth[0], odo[1].get<double>() - truth[1]),
+            0.1 * pathM + 0.01);
+  EXPECT_NEAR(odo[2].get<double>(), truth[2], headingShare * std::abs(truth[2]) + 2.0);
+}
+
 // Measured as this test was written (2021bae): forward 0.1 m/s for 3 s moved the torso 0.235 m of
 // the planned 0.24 m, 0.15° of yaw, tilting at most 2.7°.
 TEST(SimWalk, ForwardGoesWherePlannedAndStaysUp) {
@@ -69,6 +90,7 @@ TEST(SimWalk, ForwardGoesWherePlannedAndStaysUp) {
   EXPECT_LT(std::abs(d[1]), 0.05);
   EXPECT_LT(std::abs(d[2]), 8.0);
   EXPECT_LT(run.outcome["max_tilt_deg"].get<double>(), 10.0);
+  expectOdometryNearTruth(run, 0.1);
 }
 
 // Measured as this test was written (2021bae): turning at 0.5 rad/s for 4 s turned the torso 99.5°
@@ -82,6 +104,8 @@ TEST(SimWalk, TurningOnTheSpotTurnsAsPlanned) {
   EXPECT_GT(d[2], 0.7 * planned);
   EXPECT_LT(d[2], 1.3 * planned);
   EXPECT_LT(std::hypot(d[0], d[1]), 0.08);
+  // The gyro's heading falls ≈ 12 % short in a commanded turn (docs/walk.md, "Odometry").
+  expectOdometryNearTruth(run, 0.2);
 }
 
 }  // namespace

@@ -10,11 +10,13 @@
 
 #include "allocation_counter.hpp"
 #include "motion_fixture.hpp"
+#include "naokick/lola/cycle.hpp"
 #include "naokick/lola/decode.hpp"
 #include "naokick/lola/encode.hpp"
 #include "naokick/lola/frame_log.hpp"
 #include "naokick/lola/frame_reader.hpp"
 #include "naokick/motion/motion_module.hpp"
+#include "naokick/walk/leg_odometry.hpp"
 #include "naokick/walk/walk_plan.hpp"
 #include "temp_dir.hpp"
 
@@ -39,6 +41,7 @@ struct TickRun {
   std::uint64_t playsCompleted = 0;
   bool imuLive = false;
   double maxSagCorrectionRad = 0.0;
+  walk::OdometryEstimate odometry;  // updated after every answer, as the loop does
 };
 
 /// Stand (chest press at frame 10), play a knee dip, sit (press at frame 1200) — or, from
@@ -56,6 +59,7 @@ TickRun standPlaySit(int faultAtFrame, const model::JointTrajectory* play = null
   for (auto& s : body.robotConfig) s.assign("P0000073A03S83I00011");
   lola::SensorFrame decoded;
   lola::ActuatorFrame echoed;
+  walk::LegOdometry odometry(test::realRobot().model);
   // A planned trajectory (a knee dip) to play once standing: the kick's path through the tick,
   // its middle in single support so that the balance and the sag compensation run too (the
   // gyro below is live).
@@ -89,6 +93,7 @@ TickRun standPlaySit(int faultAtFrame, const model::JointTrajectory* play = null
     // module side: the tick and the answer
     const lola::ActuatorFrame& cmd = module.tick(decoded, requests);
     if (!lola::encodeActuator(cmd, actuatorBytes)) return run;
+    odometry.update(decoded, lola::kCycleS);
     // robot side again: read the command
     if (!decoder.decodeActuator(actuatorBytes.bytes(), echoed).ok()) return run;
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
@@ -102,6 +107,7 @@ TickRun standPlaySit(int faultAtFrame, const model::JointTrajectory* play = null
   run.playsCompleted = module.playsCompleted();
   run.imuLive = module.balance().imuLive();
   run.maxSagCorrectionRad = module.sag().maxCorrectionRad();
+  run.odometry = odometry.estimate();
   return run;
 }
 
@@ -129,6 +135,8 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWalk) {
   EXPECT_TRUE(run.finished) << "stood up and sat down within " << run.frames << " frames";
   EXPECT_EQ(run.playsCompleted, 1U) << "the walk was played in between";
   EXPECT_EQ(run.allocations, 0U);
+  EXPECT_EQ(run.odometry.updates, static_cast<std::uint64_t>(run.frames)) << "every frame";
+  EXPECT_GT(run.odometry.pathM, 0.05) << "the odometry followed the walk's legs";
 }
 
 /// A fault in the middle of the play: the hold, the sit-down and the release allocate nothing.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "naokick/lola/cycle.hpp"
 #include "naokick/lola/encode.hpp"
 
 namespace naokick::app {
@@ -105,6 +106,7 @@ struct Loop {
         guardedTick(module, report,
                     [&]() -> const lola::ActuatorFrame& { return module.tick(sensors, requests); });
     if (!answer(cmd, t0, true)) return false;
+    if (options.odometry != nullptr) options.odometry->update(sensors, lola::kCycleS);
     queueNextKick();
     // An input from this tick for the next: the plan it hands over is played one tick later.
     if (options.autoKick != nullptr) options.autoKick->afterTick(sensors, module.state(), requests);

@@ -129,6 +129,7 @@ void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool
   }
   options.once = cl_.once;
   options.autoKick = vision_.get();
+  options.odometry = &odometry_;
   options.overrunBudgetUs = static_cast<std::uint64_t>(config_->realtime.overrunBudgetUs);
   if (first != nullptr) {
     options.firstFrame = &first->frame;
@@ -204,6 +205,7 @@ nlohmann::json Session::report(const lola::ClientStats& cs) const {
   }
   if (cl_.kickRequested()) j["kick"] = kick_.summary;
   if (cl_.walkRequested()) j["walk"] = walk::walkSummary(walk_);
+  j["odometry"] = walk::odometryJson(odometry_.estimate());
   if (vision_) j["auto"] = vision_->summary();
   return j;
 }

@@ -11,6 +11,7 @@
 #include "naokick/lola/frame_log.hpp"
 #include "naokick/motion/latency_histogram.hpp"
 #include "naokick/motion/motion_module.hpp"
+#include "naokick/walk/leg_odometry.hpp"
 
 namespace naokick::app {
 
@@ -27,6 +28,8 @@ struct LoopOptions {
   const model::JointTrajectory* kickAgain = nullptr;
   bool once = false;             // after the kick (or at once, if there is none) sit down and exit
   AutoKick* autoKick = nullptr;  // --auto: vision and planning decide the kick
+  /// Updated from every valid frame once its reply is sent (the walk's odometry; optional).
+  walk::LegOdometry* odometry = nullptr;
   std::uint64_t overrunBudgetUs = 1000;  // a longer tick is counted (and logged) as an overrun
   /// The frame the caller already received (to learn the robot's ids), and when: answered
   /// first if it is younger than kFirstFrameMaxAge, else left for the next (LoLA's newest).

@@ -62,6 +62,7 @@ class Session {
   std::unique_ptr<AutoKick> vision_;
   std::unique_ptr<lola::FrameLogWriter> recorder_;
   std::unique_ptr<motion::MotionModule> module_;
+  walk::LegOdometry odometry_{config_->robot.model};  // from the first frame on
   LoopReport report_;
   std::optional<lola::RecorderCounts> recorded_;  // what --record took, once the run is over
   std::vector<RealtimeStep> realtimeSteps_;
