@@ -43,7 +43,7 @@ endif()
 # the tick's error boundary, and strict configs (duplicate, unknown keys, impossible values).
 add_executable(app_unit_tests unit/test_config_layers.cpp unit/test_robot_overrides.cpp
   unit/test_tick_boundary.cpp unit/test_realtime_config.cpp unit/test_strict_config.cpp
-  unit/test_command_line.cpp)
+  unit/test_command_line.cpp unit/test_approach.cpp)
 target_link_libraries(app_unit_tests PRIVATE naokick::app naokick::vision_offline GTest::gtest_main)
 target_compile_definitions(app_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(app_unit_tests)
@@ -323,6 +323,11 @@ naokick_sim_driver(walk)
 add_test(NAME sim.walk_forward COMMAND integration_sim_walk --gtest_filter=SimWalk.Forward*)
 add_test(NAME sim.walk_turn COMMAND integration_sim_walk --gtest_filter=SimWalk.Turning*)
 set_tests_properties(sim.walk_forward sim.walk_turn PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
+
+# The approach (naokick --approach): a far ball walked to by the odometry, then kicked.
+naokick_sim_driver(approach)
+add_test(NAME sim.approach COMMAND integration_sim_approach)
+set_tests_properties(sim.approach PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 LABELS sim)
 
 # A push topples the physics body: naokick falls safe and finishes (docs/safety.md).
 naokick_sim_driver(fall)

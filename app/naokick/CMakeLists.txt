@@ -8,6 +8,7 @@ add_library(naokick_app
   src/session.cpp
   src/run_loop.cpp
   src/auto_kick.cpp
+  src/approach.cpp
   src/kick_setup.cpp
   src/realtime_setup.cpp
   src/event_log.cpp

@@ -257,8 +257,8 @@ double rightLegSign(const KickRequest& request) {
 
 /// The step that puts the ball on the Table II spot for its kicking leg.
 Eigen::Vector2d stepToTableIISpot(const KickRequest& request) {
-  const Eigen::Vector2d spot(kTableIIBallXM, kTableIIBallRightYM * rightLegSign(request));
-  return request.ballInRobotM.head<2>() - spot;
+  return request.ballInRobotM.head<2>() -
+         tableIIBallSpot(rightLegSign(request) > 0.0 ? model::Side::Right : model::Side::Left);
 }
 
 /// The step grid's cells (±6 cm, 2 cm apart), nearest first.
@@ -399,6 +399,10 @@ KickPlanResult planWarm(Searcher& search, const KickRequest& request, const Kick
 }
 
 }  // namespace
+
+Eigen::Vector2d tableIIBallSpot(model::Side kickingLeg) {
+  return {kTableIIBallXM, kTableIIBallRightYM * (kickingLeg == model::Side::Right ? 1.0 : -1.0)};
+}
 
 std::vector<double> searchedValues(const KickShape& shape) {
   KickShape s = shape;

@@ -99,6 +99,10 @@ KickOptions addKickOptions(CLI::App& cli, CommandLine& o) {
   auto* walkTo = cli.add_option("--walk-to", o.walkTo,
                                 "walk to x,y,θ in {R} (m, m, degrees) once standing, then stand")
                      ->check(numberList(3, "x,y in m and θ in degrees"));
+  cli.add_flag("--approach", o.approach,
+               "with --kick-ball: a ball out of the kick's reach is walked to (the planner's "
+               "step), then kicked from where the odometry puts it")
+      ->needs(k.ball);
   walk->excludes(k.ball)->excludes(k.autoFlag)->excludes(walkTo);
   walkTo->excludes(k.ball)->excludes(k.autoFlag);
   return k;

@@ -92,6 +92,7 @@ struct Loop {
       return o == AutoOutcome::Refused || o == AutoOutcome::GaveUp ||
              (o == AutoOutcome::Planned && module.playsCompleted() > 0);
     }
+    if (options.approach != nullptr) return options.approach->done(module.playsCompleted());
     return options.play == nullptr || module.playsCompleted() >= options.kicks;
   }
 
@@ -110,6 +111,10 @@ struct Loop {
     queueNextKick();
     // An input from this tick for the next: the plan it hands over is played one tick later.
     if (options.autoKick != nullptr) options.autoKick->afterTick(sensors, module.state(), requests);
+    if (options.approach != nullptr && options.odometry != nullptr) {
+      options.approach->afterTick(module.state(), module.playsCompleted(),
+                                  options.odometry->estimate(), requests);
+    }
     return true;
   }
 

@@ -85,6 +85,13 @@ walk::WalkPlan plannedWalk(const CommandLine& cl, const NaokickConfig& c) {
   return w;
 }
 
+/// --approach: a kick refused from here is walked to first (from the stance it is straight).
+std::unique_ptr<Approach> plannedApproach(const CommandLine& cl, const NaokickConfig& c,
+                                          const PlannedKick& k) {
+  if (!cl.approach || k.trajectory) return nullptr;
+  return std::make_unique<Approach>(c, kick::parseKickRequest(c.kick, cl.kick, "--kick-"));
+}
+
 }  // namespace
 
 Session::Session(const CommandLine& cl, const config::ConfigDir& dir)
@@ -93,6 +100,7 @@ Session::Session(const CommandLine& cl, const config::ConfigDir& dir)
   if (cl.autoKick) vision_ = std::make_unique<AutoKick>(cl.autoOptions, *config_);
   kick_ = plannedKick(cl, *config_);
   walk_ = plannedWalk(cl, *config_);
+  approach_ = plannedApproach(cl, *config_, kick_);
   if (!cl.recordPath.empty()) recorder_ = std::make_unique<lola::FrameLogWriter>(cl.recordPath);
   module_ = std::make_unique<motion::MotionModule>(config_->robot, config_->motion);
   if (kick_.trajectory && !module_->joinsStand(*kick_.trajectory)) {
@@ -111,6 +119,7 @@ Session::~Session() = default;
 void Session::startVision() {
   // The vision thread sets its own policy and CPUs first thing (setUpVisionThread).
   if (vision_) vision_->start();
+  if (approach_) approach_->start();
 }
 
 void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool>& stop,
@@ -122,6 +131,10 @@ void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool
   options.stop = &stop;
   options.maxFrames = cl_.maxFrames;
   options.play = walk_.trajectory ? walk_.trajectory.get() : kick_.trajectory.get();
+  if (approach_) {
+    options.play = approach_->walk();
+    options.approach = approach_.get();
+  }
   options.kicks = cl_.kicks;
   if (kick_.trajectory && cl_.kicks > 1) {
     kickAgain_ = std::make_unique<model::JointTrajectory>(*kick_.trajectory);
@@ -141,6 +154,7 @@ void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool
       static_cast<std::int64_t>(1000.0 * (sit.durationS + sit.stiffnessReleaseS + 1.0)));
   runLoop(client, *module_, events, options, report_);
   if (vision_) vision_->stop();
+  if (approach_) approach_->stop();
   if (recorder_) recorded_ = recorder_->counts();
   recorder_.reset();  // flushes
 }
@@ -207,6 +221,7 @@ nlohmann::json Session::report(const lola::ClientStats& cs) const {
   if (cl_.walkRequested()) j["walk"] = walk::walkSummary(walk_);
   j["odometry"] = walk::odometryJson(odometry_.estimate());
   if (vision_) j["auto"] = vision_->summary();
+  if (approach_) j["approach"] = approach_->summary();
   return j;
 }
 

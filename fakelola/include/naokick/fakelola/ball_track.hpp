@@ -16,7 +16,7 @@
 namespace naokick::fakelola {
 
 struct BallTrackOptions {
-  std::size_t maxSamples = 2000;     // 24 s at 12 ms; later samples are dropped and counted
+  std::size_t maxSamples = 10000;    // 120 s at 12 ms (an approach and its kick); later dropped
   double kickedThresholdM = 0.005;   // this far from rest: kicked
   double contactThresholdM = 0.001;  // the first sample this far from rest marks the contact
   double skipS = 0.05;               // after contact, left out of the fit: the foot still pushes

@@ -33,6 +33,10 @@ struct KickSearchStats {
                                                       const KickConfig& config,
                                                       const KickRequest& request);
 
+/// Where the paper's Table II kick has its ball in {R}: (0.15, −0.05) for the right leg, its
+/// mirror for the left. The spot refused kicks' steps aim for, and an approach's stance.
+[[nodiscard]] Eigen::Vector2d tableIIBallSpot(model::Side kickingLeg);
+
 /// The shape's free parameters in the search's order, and their count.
 [[nodiscard]] std::vector<double> searchedValues(const KickShape& shape);
 [[nodiscard]] std::size_t searchedValueCount();

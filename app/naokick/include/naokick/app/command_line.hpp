@@ -21,6 +21,7 @@ struct CommandLine {
   std::uint64_t maxFrames = 0;
   kick::KickRequestText kick;  // --kick-ball with --kick-target or --kick-goal
   std::uint64_t kicks = 1;     // --kicks: play it this many times, standing between them
+  bool approach = false;       // --approach: a ball out of reach is walked to, then kicked
   bool autoKick = false;       // --auto: the paper's flow
   std::string walk;            // --walk vx,vy,ω: walk at this velocity …
   double walkForS = 3.0;       // … --for this long, then stand

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 
+#include "naokick/app/approach.hpp"
 #include "naokick/app/auto_kick.hpp"
 #include "naokick/app/event_log.hpp"
 #include "naokick/lola/client.hpp"
@@ -30,6 +31,8 @@ struct LoopOptions {
   AutoKick* autoKick = nullptr;  // --auto: vision and planning decide the kick
   /// Updated from every valid frame once its reply is sent (the walk's odometry; optional).
   walk::LegOdometry* odometry = nullptr;
+  /// --approach: the walk (as `play`), then the kick it plans; needs `odometry`.
+  Approach* approach = nullptr;
   std::uint64_t overrunBudgetUs = 1000;  // a longer tick is counted (and logged) as an overrun
   /// The frame the caller already received (to learn the robot's ids), and when: answered
   /// first if it is younger than kFirstFrameMaxAge, else left for the next (LoLA's newest).
