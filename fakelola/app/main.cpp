@@ -4,7 +4,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -19,6 +18,7 @@
 #include "naokick/fakelola/report.hpp"
 #include "naokick/fakelola/server.hpp"
 #include "naokick/model/joint_limits.hpp"
+#include "naokick/physics/push.hpp"
 #include "naokick/physics/sim_scene.hpp"
 #include "naokick/physics/sim_source.hpp"
 #include "options.hpp"
@@ -38,24 +38,28 @@ Eigen::Vector2d ballPlace(const std::string& ball, const std::string& scenario) 
   return {v[0], v[1]};
 }
 
+/// --push's and each --push-at's, in that order. Throws std::invalid_argument naming the bad one.
+std::vector<ph::Push> pushesOf(const fl::FakelolaOptions& o) {
+  std::vector<ph::Push> pushes;
+  if (!o.push.empty()) pushes.push_back(ph::parseFramePush(o.push));
+  for (const std::string& spec : o.pushAt) pushes.push_back(ph::parsePushAt(spec));
+  return pushes;
+}
+
 /// What answers the module. Throws (config::ConfigError, std::invalid_argument, a bad log).
 std::unique_ptr<fl::SensorSource> makeBody(fl::FakelolaOptions& o,
                                            const naokick::model::JointLimits& limits,
                                            ph::SimSource*& sim) {
   std::unique_ptr<fl::SensorSource> source;
   if (o.sim) {
+    const std::vector<ph::Push> pushes = pushesOf(o);  // refused before the scene is built
     auto s = std::make_unique<ph::SimSource>(ph::loadSimScene(o.configDir),
                                              ballPlace(o.ball, o.scenarioPath),
                                              fl::ChestPresses(o.chestPresses));
     if (!o.modelPath.empty() && !s->body().saveXml(o.modelPath))
       throw std::runtime_error("cannot write the model to '" + o.modelPath + "'");
     if (!o.tracePath.empty()) s->keepTrace(20000);  // 4 min of frames, reserved up front
-    if (!o.push.empty()) {
-      const auto v = naokick::config::parseNumberList(o.push, 3, "--push (frame,fx,fy in N)");
-      if (v[0] < 0 || v[0] != std::floor(v[0]))
-        throw std::invalid_argument("--push: the frame must be a whole number ≥ 0, not " + o.push);
-      s->schedulePush(static_cast<std::uint64_t>(v[0]), Eigen::Vector3d(v[1], v[2], 0.0));
-    }
+    for (const ph::Push& p : pushes) s->addPush(p);
     if (!o.target.empty()) {
       const auto t = naokick::config::parseNumberList(o.target, 2, "--target (x,y in m)");
       s->setTarget({t[0], t[1]});

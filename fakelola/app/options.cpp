@@ -35,8 +35,15 @@ BodyOptions addBodyOptions(CLI::App& cli, FakelolaOptions& o) {
                  "rolled as far")
       ->needs(simOpt);
   cli.add_option("--push", o.push,
-                 "with --sim: FRAME,FX,FY: push the torso with (FX, FY) N, world frame, for 0.1 s "
-                 "from frame FRAME (to test a fall)")
+                 "with --sim: FRAME,FX,FY: push the torso with (FX, FY) N, world frame, for 8 "
+                 "frames (96 ms) from frame FRAME's start: --push-at FRAME×0.012:FX,FY:0.096")
+      ->needs(simOpt);
+  cli.add_option("--push-at", o.pushAt,
+                 "with --sim: T:FX,FY[:DURATION_S]: push the torso's CoM with (FX, FY) N, world "
+                 "frame, for DURATION_S (default 0.1, in whole 1 ms physics steps) from T s; T on "
+                 "the frame clock: frame n at n × 12 ms, frame 0 the first client's first frame "
+                 "(as --press-chest-at counts and the outcome's fell_at_s reads); |F| ≤ 200 N; "
+                 "repeatable, each recorded in the outcome's pushes")
       ->needs(simOpt);
   cli.add_option("--outcome", o.outcomePath,
                  "with --sim: write the kick's outcome (ball direction, speed, distance; fall) "

@@ -29,7 +29,8 @@ struct FakelolaOptions {
   std::string robotIds;    // "BODY,HEAD": the ids the frames report instead of the fixture's
   std::string faultsPath;  // --faults: one fault spec a line
   std::vector<std::string> faultSpecs;  // --fault: one each
-  std::string push;  // --sim: "FRAME,FX,FY": push the torso (N) for 0.1 s from FRAME
+  std::string push;  // --sim: "FRAME,FX,FY": push the torso (N) for 8 frames from FRAME
+  std::vector<std::string> pushAt;  // --sim: "T:FX,FY[:DURATION_S]" each (physics/push.hpp)
 };
 
 /// Reads argv. Returns the code to exit with (0 after --help, non-zero for a bad command line,

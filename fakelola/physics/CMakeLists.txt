@@ -8,6 +8,8 @@ add_library(naokick_physics
   src/sim_body.cpp
   src/sim_scene.cpp
   src/sim_source.cpp
+  src/push.cpp
+  src/foot_slips.cpp
 )
 add_library(naokick::physics ALIAS naokick_physics)
 target_include_directories(naokick_physics PUBLIC include)

@@ -91,6 +91,17 @@ TEST(SimWalk, ForwardGoesWherePlannedAndStaysUp) {
   EXPECT_LT(std::abs(d[2]), 8.0);
   EXPECT_LT(run.outcome["max_tilt_deg"].get<double>(), 10.0);
   expectOdometryNearTruth(run, 0.1);
+  // The walk's record has the fall and the feet's slips while they bore weight; a foot skating
+  // centimetres would be a body that no longer carries the walk.
+  const auto& w = run.outcome["walk"];
+  EXPECT_FALSE(w["fell"].get<bool>());
+  for (const char* foot : {"left", "right"}) {
+    const double slip = w["slip_m"][foot].get<double>();
+    EXPECT_GE(w["max_slip_step_m"][foot].get<double>(), 0.0) << foot;
+    EXPECT_LE(w["max_slip_step_m"][foot].get<double>(), slip) << foot;
+    EXPECT_LT(slip, 0.02) << foot;
+    EXPECT_GT(w["bearing_ticks"][foot].get<int>(), 0) << foot;
+  }
 }
 
 // Measured as this test was written (2021bae): turning at 0.5 rad/s for 4 s turned the torso 99.5°

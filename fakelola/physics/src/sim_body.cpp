@@ -130,22 +130,26 @@ void SimBody::setServoCommand(const lola::JointArray<float>& positionRad,
   stiffness_ = stiffness;
 }
 
-void SimBody::stepFrame() {
+void SimBody::stepFrame(std::span<const Eigen::Vector2d> torsoPushN) {
   const int steps = physics_.stepsPerFrame();
+  if (!torsoPushN.empty() && torsoPushN.size() != static_cast<std::size_t>(steps))
+    throw std::invalid_argument(
+        fmt::format("a push of {} steps for a frame of {}", torsoPushN.size(), steps));
+  mjtNum* push = data_->xfrc_applied + 6 * torsoBody_;  // force, then torque
   for (int k = 0; k < steps; ++k) {
     for (std::size_t i = 0; i < lola::kJointCount; ++i) {
       if (jointId_[i] < 0) continue;
       data_->ctrl[actuator_[i]] = servoTorque(servo_[i], stiffness_[i], target_[i],
                                               data_->qpos[qposAdr_[i]], data_->qvel[dofAdr_[i]]);
     }
+    const Eigen::Vector2d f =
+        torsoPushN.empty() ? Eigen::Vector2d::Zero() : torsoPushN[static_cast<std::size_t>(k)];
+    push[0] = f.x();
+    push[1] = f.y();
+    push[2] = 0.0;
     mj_step(model_, data_);
     addBallImpact();
   }
-}
-
-void SimBody::pushTorso(const Eigen::Vector3d& forceN) {
-  mjtNum* f = data_->xfrc_applied + 6 * torsoBody_;  // force, then torque
-  for (int k = 0; k < 3; ++k) f[k] = forceN[k];
 }
 
 std::optional<Eigen::Vector3d> SimBody::footBallNormal() const {
@@ -297,6 +301,27 @@ std::array<float, 8> SimBody::fsr(const model::FsrLayout& layout) const {
     out[base + 2] += static_cast<float>(normalKg * (1.0 - u) * fl);
     out[base + 3] += static_cast<float>(normalKg * (1.0 - u) * (1.0 - fl));
   }
+  return out;
+}
+
+SoleContact SimBody::soleContact(bool left) const {
+  const int sole = left ? leftSoleGeom_ : rightSoleGeom_;
+  SoleContact out;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    const bool onFloor = (con.geom1 == sole && con.geom2 == floorGeom_) ||
+                         (con.geom2 == sole && con.geom1 == floorGeom_);
+    if (!onFloor) continue;
+    mjtNum f[6];
+    mj_contactForce(model_, data_, c, f);
+    const double n = std::abs(f[0]);  // the normal part, in the contact frame
+    out.normalN += n;
+    moment += n * Eigen::Vector3d(con.pos[0], con.pos[1], con.pos[2]);
+  }
+  const mjtNum* g = data_->geom_xpos + 3 * sole;
+  out.copInWorldM =
+      out.normalN > 0.0 ? Eigen::Vector3d(moment / out.normalN) : Eigen::Vector3d(g[0], g[1], g[2]);
   return out;
 }
 

@@ -60,12 +60,36 @@ nlohmann::json targetJson(const SimOutcome& o) {
           {"stop_to_target_m", (*o.targetM - o.ball.finalXyM).norm()}};
 }
 
-/// The torso's record (a walk's): [x, y, yaw_deg] at the release and at the client's last
-/// frame in the world frame, and the path between; null before a release.
-nlohmann::json walkJson(const TorsoTrack& t) {
+/// A walk's record, from the release to the client's last frame, null before a release: the
+/// torso's [x, y, yaw_deg] at both ends (world frame) and its path; the feet's slips while they
+/// bore weight (foot_slips.hpp), summed and the largest in one tick; and the fall, as above.
+nlohmann::json walkJson(const SimOutcome& o) {
+  const TorsoTrack& t = o.torso;
   if (t.empty()) return nullptr;
   auto pose = [](const GroundPose3& p) { return nlohmann::json{p[0], p[1], p[2] * kDeg}; };
-  return {{"torso_start", pose(t.start())}, {"torso_end", pose(t.end())}, {"path_m", t.pathM()}};
+  auto feet = [](auto of) { return nlohmann::json{{"left", of(0)}, {"right", of(1)}}; };
+  const FootSlips& s = o.slips;
+  return {{"torso_start", pose(t.start())},
+          {"torso_end", pose(t.end())},
+          {"path_m", t.pathM()},
+          {"slip_m", feet([&s](int f) { return s.slipM(f); })},
+          {"max_slip_step_m", feet([&s](int f) { return s.maxStepM(f); })},
+          {"slip_turn_deg", feet([&s](int f) { return s.turnRad(f) * kDeg; })},
+          {"bearing_ticks", feet([&s](int f) { return s.bearingTicks(f); })},
+          {"fell", o.fell},
+          {"fell_at_s", o.fellAtS}};
+}
+
+/// Each push as asked for, with its impulse and how long it acted on the body.
+nlohmann::json pushesJson(const std::vector<Push>& pushes) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Push& p : pushes)
+    out.push_back({{"t_s", p.atS},
+                   {"force_n", {p.forceN.x(), p.forceN.y()}},
+                   {"duration_s", p.durationS},
+                   {"impulse_ns", p.impulseNs()},
+                   {"applied_s", p.appliedS}});
+  return out;
 }
 
 }  // namespace
@@ -83,7 +107,8 @@ nlohmann::json toJson(const SimOutcome& o) {
       {"target", targetJson(o)},
       {"support_foot",
        {{"turn_deg", numberOrNull(o.supportTurnDeg)}, {"slide_m", numberOrNull(o.supportSlideM)}}},
-      {"walk", walkJson(o.torso)},
+      {"walk", walkJson(o)},
+      {"pushes", pushesJson(o.pushes)},
       {"without_client", o.withoutClientS > 0.0
                              ? nlohmann::json{{"simulated_s", o.withoutClientS},
                                               {"fell", o.fellWithoutClient},
@@ -107,6 +132,10 @@ std::string toText(const SimOutcome& o) {
         o.fellWithoutClient ? fmt::format("FELL at {:.2f} s", o.fellWithoutClientAtS)
                             : std::string("stayed"),
         o.maxTiltWithoutClientDeg);
+  for (const Push& p : o.pushes)
+    t += fmt::format(
+        "sim: push ({:.1f}, {:.1f}) N at {:.3f} s for {:.3f} s ({:.2f} N·s), acted {:.3f} s\n",
+        p.forceN.x(), p.forceN.y(), p.atS, p.durationS, p.impulseNs(), p.appliedS);
   const auto& b = o.ball;
   if (!b.kicked) return t + "sim: ball not kicked\n";
   const BallImpact& i = o.impact;
@@ -137,6 +166,8 @@ SimSource::SimSource(const SimScene& scene, const Eigen::Vector2d& ballXyM,
       presses_(std::move(presses)),
       delay_(static_cast<std::size_t>(scene.physics.commandDelayFrames),
              limpAt(scene.stand.jointsRad)),
+      stepPushN_(static_cast<std::size_t>(scene.physics.stepsPerFrame())),
+      slips_(kBearingWeightFraction * kGravityMps2 * model::totalMassKg(scene.robot)),
       frame_(fakelola::standingStillTemplate()),
       robot_(scene.robot) {
   body_.reset(scene.stand, ballXyM);
@@ -160,22 +191,7 @@ std::span<const char> SimSource::nextFrame(std::uint64_t frame) {
     releasedAtS_ = frameTimeS;
     soleAtRelease_ = {soleInWorld(true), soleInWorld(false)};
   }
-  if (released_) {
-    body_.setServoCommand(cmd.position, cmd.stiffness);
-    const bool pushing = frame >= pushFrame_ && frame < pushFrame_ + kPushFrames;
-    body_.pushTorso(pushing ? pushForceN_ : Eigen::Vector3d::Zero());
-    body_.stepFrame();
-    const double tilt = body_.torsoTiltRad();
-    double& maxTilt = withoutClient_ ? maxTiltWithoutClientRad_ : maxTiltRad_;
-    bool& fell = withoutClient_ ? fellWithoutClient_ : fell_;
-    double& fellAt = withoutClient_ ? fellWithoutClientAtS_ : fellAtS_;
-    maxTilt = std::max(maxTilt, tilt);
-    if (!withoutClient_) torso_.add(body_.torsoInWorld());
-    if (!fell && tilt * kDeg > physics_.fallTiltDeg) {
-      fell = true;
-      fellAt = frameTimeS;
-    }
-  }
+  if (released_) stepBody(frame, cmd);
   const Eigen::Vector3d ball = body_.ballPositionM();
   ballTrack_.add(frameTimeS, ball.head<2>());
 
@@ -194,6 +210,31 @@ std::span<const char> SimSource::nextFrame(std::uint64_t frame) {
   if (trace_.size() < traceCapacity_) addTraceRow(frameTimeS, ball, cmd);
   if (!lola::encodeSensor(frame_, buffer_)) return {};  // cannot happen: 896 bytes
   return buffer_.bytes();
+}
+
+void SimSource::stepBody(std::uint64_t frame, const fakelola::JointCommand& cmd) {
+  const double frameTimeS = static_cast<double>(frame) * lola::kCycleS;
+  body_.setServoCommand(cmd.position, cmd.stiffness);
+  const double dtS = physics_.timestepS;
+  for (std::size_t k = 0; k < stepPushN_.size(); ++k)
+    stepPushN_[k] = pushes_.apply(frameTimeS + (static_cast<double>(k) + 0.5) * dtS, dtS);
+  body_.stepFrame(stepPushN_);
+  const double tilt = body_.torsoTiltRad();
+  double& maxTilt = withoutClient_ ? maxTiltWithoutClientRad_ : maxTiltRad_;
+  bool& fell = withoutClient_ ? fellWithoutClient_ : fell_;
+  double& fellAt = withoutClient_ ? fellWithoutClientAtS_ : fellAtS_;
+  maxTilt = std::max(maxTilt, tilt);
+  if (!withoutClient_) {
+    // mj_step leaves the contacts and the bodies' poses of one state (its last step's start),
+    // so each centre of pressure is read in the foot frame it belongs with.
+    torso_.add(body_.torsoInWorld());
+    slips_.add({body_.soleContact(true), body_.soleContact(false)},
+               {body_.footInWorld(true), body_.footInWorld(false)});
+  }
+  if (!fell && tilt * kDeg > physics_.fallTiltDeg) {
+    fell = true;
+    fellAt = frameTimeS;
+  }
 }
 
 Eigen::Isometry3d SimSource::soleInWorld(bool left) const {
@@ -326,6 +367,8 @@ SimOutcome SimSource::outcome() const {
   o.fellWithoutClientAtS = fellWithoutClientAtS_;
   o.maxTiltWithoutClientDeg = maxTiltWithoutClientRad_ * kDeg;
   o.torso = torso_;
+  o.slips = slips_;
+  o.pushes = pushes_.pushes();
   return o;
 }
 

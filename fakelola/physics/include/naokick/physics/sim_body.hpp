@@ -9,6 +9,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "naokick/lola/joints.hpp"
@@ -45,6 +46,11 @@ struct BallImpact {
   double ballSpeedAfterMps = 0.0;
 };
 
+struct SoleContact {
+  double normalN = 0.0;
+  Eigen::Vector3d copInWorldM = Eigen::Vector3d::Zero();
+};
+
 class SimBody {
  public:
   /// Loads `mjcf`; throws std::runtime_error with MuJoCo's message if it does not compile. The
@@ -63,11 +69,10 @@ class SimBody {
   /// The servo targets and stiffness now in force (after LoLA's delay).
   void setServoCommand(const lola::JointArray<float>& positionRad,
                        const lola::JointArray<float>& stiffness);
-  /// Advances one 12 ms LoLA frame.
-  void stepFrame();
-  /// An outside force on the torso (world frame, N, at its CoM) for the frames that follow,
-  /// until changed: a push, to test what the module does in a fall. Zero: none.
-  void pushTorso(const Eigen::Vector3d& forceN);
+  /// Advances one 12 ms LoLA frame. `torsoPushN`: none, or one horizontal force (world frame,
+  /// N, at the torso's CoM) for each of the frame's physics steps: a push, to test what the
+  /// module does with it. Throws std::invalid_argument for another count.
+  void stepFrame(std::span<const Eigen::Vector2d> torsoPushN = {});
 
   double timeS() const;
   /// Joint angles (hands: the commanded value; the model has no hands).
@@ -81,6 +86,9 @@ class SimBody {
   double torsoTiltRad() const;
   /// Sole load (kg) at the 8 FSRs: LFoot FL, FR, RL, RR, then RFoot.
   std::array<float, 8> fsr(const model::FsrLayout& layout) const;
+  /// One sole's contact with the floor at the last physics step: the normal force and where it
+  /// acts (the centre of pressure, world frame; the sole box's centre when nothing touches).
+  SoleContact soleContact(bool left) const;
   Eigen::Vector3d ballPositionM() const;
   Eigen::Vector3d ballVelocityMps() const;
   /// Sets the ball rolling without slipping at `velocityMps` over ground (its spin to match),

@@ -2,7 +2,8 @@
 // fakelola --sim: sensor frames from the MuJoCo body. Each frame: the command as it stood
 // `command_delay_frames` ago drives the servos for one 12 ms frame, then the joints, IMU, FSRs
 // and chest button are read into the same 896-byte frame LoLA sends. The ball's path is
-// tracked for the kick's outcome, the torso's tilt for a fall.
+// tracked for the kick's outcome, the torso's tilt for a fall, the torso's path and the feet's
+// slips for a walk; pushes (push.hpp) act on the torso and are recorded.
 //
 // The body starts standing on the stand posture, held still (not simulated) until every leg
 // joint's delayed stiffness reaches release_stiffness: a person setting the robot down.
@@ -19,6 +20,8 @@
 #include "naokick/fakelola/sensor_source.hpp"
 #include "naokick/lola/encode.hpp"
 #include "naokick/model/robot_model.hpp"
+#include "naokick/physics/foot_slips.hpp"
+#include "naokick/physics/push.hpp"
 #include "naokick/physics/sim_body.hpp"
 #include "naokick/physics/sim_scene.hpp"
 #include "naokick/physics/torso_track.hpp"
@@ -50,6 +53,10 @@ struct SimOutcome {
   double maxTiltWithoutClientDeg = 0.0;
   // The torso from the release to the client's last frame (a walk's record).
   TorsoTrack torso;
+  // The feet's slips over the same time (a walk's record too).
+  FootSlips slips{0.0};
+  // Every push asked for, with how long it acted.
+  std::vector<Push> pushes;
 };
 
 nlohmann::json toJson(const SimOutcome& o);
@@ -75,12 +82,8 @@ class SimSource final : public fakelola::SensorSource {
   /// keeps a departed client's last positions and stiffnesses (it does not make the robot
   /// safe itself), so what the body does then is what the module left it in.
   void runWithoutClient(double seconds);
-  /// Pushes the torso with `forceN` (world frame) for kPushFrames from frame `frame` on.
-  void schedulePush(std::uint64_t frame, const Eigen::Vector3d& forceN) {
-    pushFrame_ = frame;
-    pushForceN_ = forceN;
-  }
-  static constexpr std::uint64_t kPushFrames = 8;  // ≈ 0.1 s
+  /// Pushes the torso (push.hpp: on the frame clock, whole physics steps). Call before the run.
+  void addPush(const Push& push) { pushes_.add(push); }
   /// Keeps one row a frame (time, torso, both ankles, ball, CoM, tilt) in a buffer reserved
   /// here for `maxFrames`, for writeTrace(). Call before the run.
   void keepTrace(std::size_t maxFrames);
@@ -91,6 +94,7 @@ class SimSource final : public fakelola::SensorSource {
 
  private:
   bool legsStiff(const fakelola::JointCommand& c) const;
+  void stepBody(std::uint64_t frame, const fakelola::JointCommand& cmd);
   Eigen::Isometry3d soleInWorld(bool left) const;
   void setSupportFoot(SimOutcome& o) const;
   void addTraceRow(double timeS, const Eigen::Vector3d& ball, const fakelola::JointCommand& cmd);
@@ -109,8 +113,9 @@ class SimSource final : public fakelola::SensorSource {
   TorsoTrack torso_;             // while the client runs
   std::uint64_t nextFrame_ = 0;  // the frame after the last one made
   bool withoutClient_ = false;   // runWithoutClient() has begun
-  std::uint64_t pushFrame_ = 0;
-  Eigen::Vector3d pushForceN_ = Eigen::Vector3d::Zero();
+  PushSchedule pushes_;
+  std::vector<Eigen::Vector2d> stepPushN_;  // this frame's push, one a physics step
+  FootSlips slips_;                         // while the client runs
   double withoutClientS_ = 0.0;
   bool fellWithoutClient_ = false;
   double fellWithoutClientAtS_ = -1.0;
