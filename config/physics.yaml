@@ -63,3 +63,10 @@ ball:
 imu:
   accelerometer_m: [-0.008, 0.00606, 0.027]
   gyrometer_m: [-0.008, 0.006, 0.029]
+  # What the gyro sends each frame. false: the rate at the frame's last physics step, a sample;
+  # the servos step to a new target each frame, so a turn driven by the joints is fastest early
+  # in the frame and the sample reads it 11-12 % short (docs/walk.md, "Odometry"). true: the mean
+  # over the frame's steps, what an IMU's low-pass filter would give (an estimate: no public
+  # figure for the NAO V6 IMU's filter was found; rUNSWift scales the real gyro's yaw by 1.05).
+  # Kept false: every kick figure was measured with it; the odometry's are shown with both.
+  gyro_frame_mean: false

@@ -21,15 +21,15 @@ using namespace std::chrono_literals;
 TEST(SimApproach, AFarBallIsWalkedToAndKickedTowardTheTarget) {
   const fs::path dir = scratchDir("sim-approach");
   const fs::path sock = dir / "lola.sock";
-  ChildProcess fake({NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball",
-                     "0.45,-0.1", "--target", "2.5,0.3", "--press-chest-at", "50", "--frames",
-                     "4000", "--exit-on-disconnect", "--outcome", (dir / "outcome.json").string(),
-                     "--config", NAOKICK_CONFIG_DIR},
-                    (dir / "fake.txt").string());
+  ChildProcess fake(
+      {NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball", "0.45,-0.1",
+       "--target", "2.5,0.3", "--press-chest-at", "50", "--frames", "4000", "--exit-on-disconnect",
+       "--outcome", (dir / "outcome.json").string(), "--config", NAOKICK_CONFIG_DIR},
+      (dir / "fake.txt").string());
   ASSERT_TRUE(waitForSocket(sock, 10s)) << readText(dir / "fake.txt");
   ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--kick-ball", "0.45,-0.1",
-                    "--kick-target", "2.5,0.3", "--approach", "--once", "--no-realtime",
-                    "--report", (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
+                    "--kick-target", "2.5,0.3", "--approach", "--once", "--no-realtime", "--report",
+                    (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
                    (dir / "nao.txt").string());
   ASSERT_TRUE(fake.waitFor(150s).has_value()) << "fakelola did not finish";
   nao.signal(SIGTERM);

@@ -8,6 +8,7 @@
 #include <signal.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
 #include "loop_run.hpp"
@@ -24,18 +25,17 @@ struct SimWalkRun {
 
 /// Walks `velocity` for `forS` in the physics body: the stand (≈ 300 frames), the walk, 150 more.
 SimWalkRun walkInSim(const std::string& name, const std::string& velocity, const std::string& forS,
-                     int frames) {
+                     int frames, const std::string& config = NAOKICK_CONFIG_DIR) {
   const fs::path dir = scratchDir(name);
   const fs::path sock = dir / "lola.sock";
   ChildProcess fake({NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball",
                      "3,1.5", "--press-chest-at", "50", "--frames", std::to_string(frames),
-                     "--outcome", (dir / "outcome.json").string(), "--config", NAOKICK_CONFIG_DIR},
+                     "--outcome", (dir / "outcome.json").string(), "--config", config},
                     (dir / "fake.txt").string());
   if (!waitForSocket(sock, 10s)) ADD_FAILURE() << readText(dir / "fake.txt");
-  ChildProcess nao(
-      {NAOKICK_BINARY, "--lola", sock.string(), "--walk", velocity, "--for", forS, "--no-realtime",
-       "--report", (dir / "nao.json").string(), "--config", NAOKICK_CONFIG_DIR},
-      (dir / "nao.txt").string());
+  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--walk", velocity, "--for", forS,
+                    "--no-realtime", "--report", (dir / "nao.json").string(), "--config", config},
+                   (dir / "nao.txt").string());
   const auto fakeExit = fake.waitFor(100s);
   EXPECT_TRUE(fakeExit.has_value()) << "fakelola did not finish";
   nao.signal(SIGTERM);
@@ -117,6 +117,29 @@ TEST(SimWalk, TurningOnTheSpotTurnsAsPlanned) {
   EXPECT_LT(std::hypot(d[0], d[1]), 0.08);
   // The gyro's heading falls ≈ 12 % short in a commanded turn (docs/walk.md, "Odometry").
   expectOdometryNearTruth(run, 0.2);
+}
+
+/// The shipped config with physics.yaml's gyro sending the frame's mean rate.
+std::string configWithFrameMeanGyro(const std::string& name) {
+  const fs::path config = scratchDir(name) / "config";
+  fs::copy(NAOKICK_CONFIG_DIR, config, fs::copy_options::recursive);
+  std::string yaml = readText(config / "physics.yaml");
+  const std::string from = "gyro_frame_mean: false";
+  const std::size_t at = yaml.find(from);
+  EXPECT_NE(at, std::string::npos) << "physics.yaml has no gyro_frame_mean: false";
+  if (at != std::string::npos) yaml.replace(at, from.size(), "gyro_frame_mean: true");
+  std::ofstream(config / "physics.yaml") << yaml;
+  return config.string();
+}
+
+// Measured as this test was written: the same turn's heading by the odometry 47.39° against the
+// body's 47.39° with the frame's mean rate (with the sample: 41.4° against 47.2°).
+TEST(SimWalk, WithTheFrameMeanGyroTheOdometryTurnsAsTheBodyDoes) {
+  const std::string config = configWithFrameMeanGyro("sim-walk-turn-mean-gyro");
+  const SimWalkRun run = walkInSim("sim-walk-turn-mean", "0,0,0.5", "2", 1100, config);
+  EXPECT_FALSE(run.outcome["fell"].get<bool>());
+  ASSERT_GT(moved(run)[2], 20.0);
+  expectOdometryNearTruth(run, 0.03);
 }
 
 }  // namespace

@@ -53,9 +53,9 @@ OdometryEstimate odometryOf(const WalkPlan& plan) {
 }
 
 TEST(LegOdometry, ThePlannedWalksJointsAddUpToItsPlannedOdometry) {
-  for (const WalkRequest& r : {velocityRequest(0.15, 0.0, 0.0, 4.0),
-                               velocityRequest(-0.1, 0.0, 0.0, 3.0),
-                               velocityRequest(0.0, 0.08, 0.0, 3.0)}) {
+  for (const WalkRequest& r :
+       {velocityRequest(0.15, 0.0, 0.0, 4.0), velocityRequest(-0.1, 0.0, 0.0, 3.0),
+        velocityRequest(0.0, 0.08, 0.0, 3.0)}) {
     const WalkPlan plan = planWalk(fixture().body(), fixture().walk, r);
     ASSERT_TRUE(plan.accepted) << plan.message;
     const OdometryEstimate e = odometryOf(plan);
@@ -77,9 +77,8 @@ TEST(LegOdometry, TheHeadingFollowsTheGyroAndTheLegsHeadingTheJoints) {
   EXPECT_NEAR(odometry.estimate().torso.yaw, 0.5, 1e-6);
   EXPECT_NEAR(odometry.estimate().legsYawRad, 0.0, 1e-9);
   // The torso swings about the support sole (the left one, at the start) and keeps its distance.
-  const GroundPose sole = groundPoseOf(
-      model::soleInTorso(fixture().robot.model, model::Side::Left, model::legAngles(stand,
-                                                                                   model::Side::Left)));
+  const GroundPose sole = groundPoseOf(model::soleInTorso(
+      fixture().robot.model, model::Side::Left, model::legAngles(stand, model::Side::Left)));
   const double r = std::hypot(sole.x, sole.y);
   const GroundPose& torso = odometry.estimate().torso;
   EXPECT_NEAR(std::hypot(torso.x, torso.y), 2.0 * r * std::sin(0.5 / 2), 1e-6);

@@ -54,8 +54,7 @@ void LegOdometry::start(const Eigen::Isometry3d& torsoInSole) {
   soleLegsYawRad_ = -t.yaw;
 }
 
-void LegOdometry::changeSupport(const Eigen::Isometry3d& newSoleInOldSole,
-                                double oldSoleYawRad) {
+void LegOdometry::changeSupport(const Eigen::Isometry3d& newSoleInOldSole, double oldSoleYawRad) {
   const GroundPose step = groundPoseOf(newSoleInOldSole);
   const GroundPose newSole = GroundPose{soleXY_.x(), soleXY_.y(), oldSoleYawRad}.then(step);
   soleXY_ = {newSole.x, newSole.y};

@@ -37,8 +37,8 @@ walk::WalkPlan planApproachWalk(const NaokickConfig& c, const walk::GroundPose& 
     spdlog::info("approach: walking {} steps to ({:+.3f} m, {:+.3f} m, {:+.1f}°)",
                  w.footsteps.steps.size(), stance.x, stance.y, deg);
   } else {
-    spdlog::error("approach: the walk to ({:+.3f} m, {:+.3f} m, {:+.1f}°) is refused: {}",
-                  stance.x, stance.y, deg, w.message);
+    spdlog::error("approach: the walk to ({:+.3f} m, {:+.3f} m, {:+.1f}°) is refused: {}", stance.x,
+                  stance.y, deg, w.message);
   }
   return w;
 }
@@ -87,7 +87,8 @@ ApproachLeg nextLeg(const kick::KickRequest& here) {
     const walk::GroundPose shortOf = stanceFor(here, kFarBackM);
     return {ApproachLeg::Kind::Walk, {shortOf.x, shortOf.y, 0.0}};
   }
-  if (std::abs(stance.yaw) > kTurnFirstRad) return {ApproachLeg::Kind::Walk, {0.0, 0.0, stance.yaw}};
+  if (std::abs(stance.yaw) > kTurnFirstRad)
+    return {ApproachLeg::Kind::Walk, {0.0, 0.0, stance.yaw}};
   return {ApproachLeg::Kind::Walk, stance};
 }
 
@@ -143,7 +144,8 @@ void Approach::next(const walk::GroundPose& torsoMoved) {
   a["ball_now"] = {here.ballInRobotM.x(), here.ballInRobotM.y()};
   spdlog::info("approach: the odometry puts the ball at ({:.3f}, {:.3f}) m now",
                here.ballInRobotM.x(), here.ballInRobotM.y());
-  const ApproachLeg leg = walks_ >= kMaxWalks ? ApproachLeg{ApproachLeg::Kind::Kick, {}} : nextLeg(here);
+  const ApproachLeg leg =
+      walks_ >= kMaxWalks ? ApproachLeg{ApproachLeg::Kind::Kick, {}} : nextLeg(here);
   if (leg.kind == ApproachLeg::Kind::Kick) {
     PlannedKick k = planKickRequest(here, config_.kickBody(), config_.kick);
     spdlog::info("approach: {}", k.text);

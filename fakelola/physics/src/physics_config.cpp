@@ -85,6 +85,7 @@ PhysicsConfig loadPhysicsConfig(const std::filesystem::path& file) {
   const config::YamlNode imu = root.child("imu");
   c.accelerometerInTorsoM = torsoPoint(imu, "accelerometer_m");
   c.gyrometerInTorsoM = torsoPoint(imu, "gyrometer_m");
+  c.gyroFrameMean = imu.boolean("gyro_frame_mean");
   return c;
 }
 

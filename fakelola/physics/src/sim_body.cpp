@@ -149,7 +149,12 @@ void SimBody::stepFrame(std::span<const Eigen::Vector2d> torsoPushN) {
     push[2] = 0.0;
     mj_step(model_, data_);
     addBallImpact();
+    // mj_step's sensors are of the state it started from: one sample per physics step.
+    const mjtNum* g = data_->sensordata + gyroAdr_;
+    gyroSumRadPerS_ += Eigen::Vector3d(g[0], g[1], g[2]);
   }
+  gyroFrameMeanRadPerS_ = gyroSumRadPerS_ / steps;
+  gyroSumRadPerS_.setZero();
 }
 
 std::optional<Eigen::Vector3d> SimBody::footBallNormal() const {
@@ -239,6 +244,7 @@ Eigen::Vector3f SimBody::accelerometer() const {
 }
 
 Eigen::Vector3f SimBody::gyroscope() const {
+  if (physics_.gyroFrameMean) return gyroFrameMeanRadPerS_.cast<float>();
   const mjtNum* g = data_->sensordata + gyroAdr_;
   return {static_cast<float>(g[0]), static_cast<float>(g[1]), static_cast<float>(g[2])};
 }

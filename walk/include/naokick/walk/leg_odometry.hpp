@@ -18,9 +18,9 @@
 namespace naokick::walk {
 
 struct OdometryEstimate {
-  GroundPose torso;           // the torso's ground pose in the first frame's, heading by gyro
-  double legsYawRad = 0.0;    // the heading the leg kinematics alone give
-  double pathM = 0.0;         // the torso's path on the ground
+  GroundPose torso;         // the torso's ground pose in the first frame's, heading by gyro
+  double legsYawRad = 0.0;  // the heading the leg kinematics alone give
+  double pathM = 0.0;       // the torso's path on the ground
   std::uint64_t supportChanges = 0;
   model::Side support = model::Side::Left;
   std::uint64_t updates = 0;

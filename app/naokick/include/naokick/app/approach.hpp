@@ -3,12 +3,13 @@
 // The stance: facing the target from the ball, the ball on the right leg's Table II spot (a
 // straight kick from there). A far stance is walked to in legs (turn on the spot toward it, walk
 // to 5 cm short of it, then the rest), each leg re-planned from the odometry; the kick is planned
-// once the ball is within 2 cm of the spot and the target within 5° of straight ahead. Each time the robot stands again after a walk, a planning thread of
-// its own moves the ball and the target into the robot's new frame by the odometry's estimate
-// and plans the kick there; refused, it walks to the stance again (the open-loop walk ends
-// where its feet slipped it to), up to kMaxWalks walks. What it plans reaches the loop through an
-// atomic pointer, as --auto's plan does. Dead reckoning: nothing measures the ball again in this
-// form (the cameras would, in --auto's, which does not walk yet).
+// once the ball is within 2 cm of the spot and the target within 5° of straight ahead. Each time
+// the robot stands again after a walk, a planning thread of its own moves the ball and the target
+// into the robot's new frame by the odometry's estimate and plans the kick there; refused, it walks
+// to the stance again (the open-loop walk ends where its feet slipped it to), up to kMaxWalks
+// walks. What it plans reaches the loop through an atomic pointer, as --auto's plan does. Dead
+// reckoning: nothing measures the ball again in this form (the cameras would, in --auto's, which
+// does not walk yet).
 
 #include <atomic>
 #include <memory>

@@ -32,6 +32,9 @@ struct PhysicsConfig {
   double footBallFriction = 0.3;
   Eigen::Vector3d accelerometerInTorsoM = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyrometerInTorsoM = Eigen::Vector3d::Zero();
+  /// The gyro sent each frame: the mean rate over the frame's physics steps (an IMU's low-pass
+  /// filter, estimated) instead of the last step's sample.
+  bool gyroFrameMean = false;
 
   /// Physics steps per 12 ms LoLA frame.
   int stepsPerFrame() const;

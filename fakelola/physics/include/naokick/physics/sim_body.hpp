@@ -79,7 +79,9 @@ class SimBody {
   lola::JointArray<float> jointPositions() const;
   /// As LoLA reports them: gravity in the torso frame when still (upright z ≈ −9.81).
   Eigen::Vector3f accelerometer() const;
-  Eigen::Vector3f gyroscope() const;  // rad/s in the torso frame
+  /// rad/s in the torso frame: the last physics step's, or with physics.yaml's
+  /// imu.gyro_frame_mean the mean over the frame's steps.
+  Eigen::Vector3f gyroscope() const;
   /// Torso roll (about x) and pitch (about y, + leaning forward), rad.
   Eigen::Vector2f torsoAngles() const;
   /// The angle between the torso's z axis and the vertical, rad.
@@ -135,6 +137,8 @@ class SimBody {
   int rootQpos_ = 0;
   int accelAdr_ = 0;
   int gyroAdr_ = 0;
+  Eigen::Vector3d gyroSumRadPerS_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyroFrameMeanRadPerS_ = Eigen::Vector3d::Zero();
   int ballGeom_ = 0;
   int floorGeom_ = 0;
   int leftSoleGeom_ = 0;
