@@ -27,6 +27,9 @@ target_link_libraries(naokick_fakelola
 
 # --sim: the MuJoCo body (fakelola/physics).
 add_subdirectory(physics)
+# --camera-image: the body's camera rendered (fakelola/camera).
+add_subdirectory(camera)
 
 add_executable(fakelola app/main.cpp app/options.cpp)
-target_link_libraries(fakelola PRIVATE naokick::fakelola naokick::physics CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(fakelola PRIVATE naokick::fakelola naokick::physics naokick::sim_camera CLI11::CLI11
+                      spdlog::spdlog)

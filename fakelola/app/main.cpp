@@ -21,6 +21,7 @@
 #include "naokick/physics/push.hpp"
 #include "naokick/physics/sim_scene.hpp"
 #include "naokick/physics/sim_source.hpp"
+#include "naokick/sim_camera/sim_camera.hpp"
 #include "options.hpp"
 
 namespace fl = naokick::fakelola;
@@ -65,7 +66,14 @@ std::unique_ptr<fl::SensorSource> makeBody(fl::FakelolaOptions& o,
       s->setTarget({t[0], t[1]});
     }
     sim = s.get();
-    source = std::move(s);
+    if (o.cameraImage.empty()) {
+      source = std::move(s);
+    } else {
+      namespace cam = naokick::sim_camera;
+      source = std::make_unique<cam::SimSourceWithCamera>(
+          std::move(s), std::make_unique<cam::SimCamera>(
+                            o.configDir, cam::SimCameraOptions{o.cameraImage, o.cameraEvery}));
+    }
     o.server.mode = "sim";
   } else if (!o.replayPath.empty()) {
     source = std::make_unique<fl::ReplaySource>(o.replayPath, o.loop);

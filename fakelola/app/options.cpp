@@ -45,6 +45,15 @@ BodyOptions addBodyOptions(CLI::App& cli, FakelolaOptions& o) {
                  "(as --press-chest-at counts and the outcome's fell_at_s reads); |F| ≤ 200 N; "
                  "repeatable, each recorded in the outcome's pushes")
       ->needs(simOpt);
+  auto* cameraOpt =
+      cli.add_option("--camera-image", o.cameraImage,
+                     "with --sim: render the bottom camera's view of the body (synthetic field, "
+                     "ball, lens) into this .png every --camera-every frames, for naokick's "
+                     "--images")
+          ->needs(simOpt);
+  cli.add_option("--camera-every", o.cameraEvery, "with --camera-image: frames between images")
+      ->check(CLI::Range(1, 1000))
+      ->needs(cameraOpt);
   cli.add_option("--outcome", o.outcomePath,
                  "with --sim: write the kick's outcome (ball direction, speed, distance; fall) "
                  "as JSON to this file")

@@ -31,6 +31,8 @@ struct FakelolaOptions {
   std::vector<std::string> faultSpecs;  // --fault: one each
   std::string push;  // --sim: "FRAME,FX,FY": push the torso (N) for 8 frames from FRAME
   std::vector<std::string> pushAt;  // --sim: "T:FX,FY[:DURATION_S]" each (physics/push.hpp)
+  std::string cameraImage;          // --sim: the bottom camera's view, written to this .png
+  int cameraEvery = 8;              // … every this many frames
 };
 
 /// Reads argv. Returns the code to exit with (0 after --help, non-zero for a bad command line,

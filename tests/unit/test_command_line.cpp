@@ -62,6 +62,20 @@ TEST(CommandLine, AWalkTakesThreeNumbersAndExcludesAKickAndTheOtherWalk) {
   EXPECT_EQ(exitCodeOf({"--walk-to", "1,0,0", "--auto", "--images", "x.png"}), 2);
 }
 
+TEST(CommandLine, AnApproachNeedsAKickAndMayHaveTheBottomCamera) {
+  CommandLine out;
+  EXPECT_EQ(exitCodeOf({"--kick-ball", "0.8,0.2", "--kick-target", "3,0.5", "--approach",
+                        "--images", "bottom.png"},
+                       out),
+            -1);
+  EXPECT_TRUE(out.approach);
+  EXPECT_EQ(out.autoOptions.bottomImages, "bottom.png");
+  EXPECT_EQ(exitCodeOf({"--approach"}), 2) << "--approach needs --kick-ball";
+  EXPECT_EQ(exitCodeOf({"--kick-ball", "0.8,0.2", "--kick-target", "3,0.5", "--images", "b.png"}),
+            2)
+      << "the images belong to --auto or --approach";
+}
+
 TEST(CommandLine, RealtimeNumbersOutOfRangeAreRefused) {
   EXPECT_EQ(exitCodeOf({"--realtime-priority", "100"}), 2);
   EXPECT_EQ(exitCodeOf({"--cpu", "-2"}), 2);

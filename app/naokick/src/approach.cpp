@@ -5,10 +5,13 @@
 #include <chrono>
 #include <numbers>
 
+#include "naokick/app/camera_setup.hpp"
 #include "naokick/app/kick_setup.hpp"
 #include "naokick/kick/kick_search.hpp"
 #include "naokick/lola/cycle.hpp"
 #include "naokick/model/forward_kinematics.hpp"
+#include "naokick/vision/dms_placer.hpp"
+#include "naokick/vision/perception.hpp"
 
 namespace naokick::app {
 namespace {
@@ -96,8 +99,40 @@ walk::GroundPose frameMoved(const walk::GroundPose& torsoMoved, const walk::Grou
   return torsoInR.then(torsoMoved).then(inverse(torsoInR));
 }
 
-Approach::Approach(const NaokickConfig& config, const kick::KickRequest& request)
+/// The bottom camera and the DMS behind it; used by the planning thread only.
+struct Approach::Camera {
+  vision::DmsPlacer placer;
+  vision::Perception perception;
+  std::unique_ptr<vision::CameraSupervisor> bottom;
+  cv::Mat frame;
+  Camera(const NaokickConfig& c, std::unique_ptr<vision::CameraSupervisor> camera)
+      : placer(c.dms), perception(c.cameras, placer), bottom(std::move(camera)) {}
+  /// The ball in the first frame grabbed after `afterNs`, or nothing within kFrameWaitS.
+  std::optional<vision::PlacedPoint> ballAfter(const ApproachAsk& ask, const std::stop_token& stop);
+};
+
+std::optional<vision::PlacedPoint> Approach::Camera::ballAfter(const ApproachAsk& ask,
+                                                               const std::stop_token& stop) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(Approach::kFrameWaitS);
+  while (!stop.stop_requested() && std::chrono::steady_clock::now() < deadline) {
+    const auto now = std::chrono::steady_clock::now();
+    const bool grabbed = bottom->poll(now, frame);
+    if (grabbed && now.time_since_epoch().count() > ask.settledAtNs) {
+      return perception.ball(frame, ask.headYawRad, ask.headPitchRad);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return std::nullopt;
+}
+
+Approach::Approach(const NaokickConfig& config, const kick::KickRequest& request,
+                   const AutoKickOptions& camera)
     : config_(config), request_(request) {
+  if (auto bottom =
+          cameraSupervisor(camera.bottomCamera, camera.bottomImages, config.capture, "bottom")) {
+    camera_ = std::make_unique<Camera>(config, std::move(bottom));
+  }
   walk::WalkPlan w = planApproachWalk(config, nextLeg(request).walkTo);
   attempts_.push_back({{"walk", walk::walkSummary(w)}});
   if (w.trajectory) {
@@ -119,9 +154,9 @@ void Approach::start() {
 }
 
 void Approach::run(std::stop_token stop) {
-  walk::GroundPose moved;
+  ApproachAsk ask;
   while (!stop.stop_requested() && !gaveUp_.load(std::memory_order_relaxed)) {
-    if (moved_.take(moved)) next(moved);
+    if (asks_.take(ask)) next(ask, stop);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
@@ -132,18 +167,35 @@ void Approach::handOver(std::unique_ptr<model::JointTrajectory> t, bool isKick) 
   owned_.push_back(std::move(t));
 }
 
-void Approach::next(const walk::GroundPose& torsoMoved) {
+kick::KickRequest Approach::whereNow(const ApproachAsk& ask, const std::stop_token& stop) {
   const walk::GroundPose torsoInR =
       torsoOverSoles(config_.robot.model, config_.motion.stand.postureRad);
-  const walk::GroundPose rNowInRBefore = inverse(frameMoved(torsoMoved, torsoInR));
+  const walk::GroundPose rNowInRBefore = frameMoved(ask.torsoMoved, torsoInR);
+  const walk::GroundPose toNow = inverse(rNowInRBefore);
   kick::KickRequest here = request_;
-  here.ballInRobotM.head<2>() = rNowInRBefore.apply(request_.ballInRobotM.head<2>());
-  here.targetInRobotM.head<2>() = rNowInRBefore.apply(request_.targetInRobotM.head<2>());
+  here.ballInRobotM.head<2>() = toNow.apply(request_.ballInRobotM.head<2>());
+  here.targetInRobotM.head<2>() = toNow.apply(request_.targetInRobotM.head<2>());
   nlohmann::json& a = attempts_.back();
-  a["torso_moved"] = poseJson(torsoMoved);
+  a["torso_moved"] = poseJson(ask.torsoMoved);
+  a["ball_by_odometry"] = {here.ballInRobotM.x(), here.ballInRobotM.y()};
+  const std::optional<vision::PlacedPoint> seen =
+      camera_ ? camera_->ballAfter(ask, stop) : std::nullopt;
+  a["ball_placed_by_dms"] = seen && seen->placed;
+  if (seen && seen->placed) {
+    here.ballInRobotM.head<2>() = Eigen::Vector2d(seen->xM, seen->yM);
+    // From here on the odometry carries the measured ball, not the first guess.
+    request_.ballInRobotM.head<2>() = rNowInRBefore.apply(here.ballInRobotM.head<2>());
+  }
   a["ball_now"] = {here.ballInRobotM.x(), here.ballInRobotM.y()};
-  spdlog::info("approach: the odometry puts the ball at ({:.3f}, {:.3f}) m now",
-               here.ballInRobotM.x(), here.ballInRobotM.y());
+  spdlog::info("approach: the {} puts the ball at ({:.3f}, {:.3f}) m now",
+               seen && seen->placed ? "DMS" : "odometry", here.ballInRobotM.x(),
+               here.ballInRobotM.y());
+  return here;
+}
+
+void Approach::next(const ApproachAsk& ask, const std::stop_token& stop) {
+  const kick::KickRequest here = whereNow(ask, stop);
+  nlohmann::json& a = attempts_.back();
   const ApproachLeg leg =
       walks_ >= kMaxWalks ? ApproachLeg{ApproachLeg::Kind::Kick, {}} : nextLeg(here);
   if (leg.kind == ApproachLeg::Kind::Kick) {
@@ -168,8 +220,8 @@ void Approach::next(const walk::GroundPose& torsoMoved) {
   handOver(std::move(w.trajectory), false);
 }
 
-void Approach::afterTick(motion::State state, std::uint64_t playsCompleted,
-                         const walk::OdometryEstimate& odometry,
+void Approach::afterTick(const lola::SensorFrame& sensors, motion::State state,
+                         std::uint64_t playsCompleted, const walk::OdometryEstimate& odometry,
                          motion::Requests& nextTick) noexcept {
   ++ticks_;
   if (!walkStarted_ && state == motion::State::Playing) {
@@ -179,7 +231,10 @@ void Approach::afterTick(motion::State state, std::uint64_t playsCompleted,
   standingTicks_ = state == motion::State::Standing ? standingTicks_ + 1 : 0;
   const bool settled = static_cast<double>(standingTicks_) * lola::kCycleS >= kSettleS;
   if (walkStarted_ && playsCompleted >= handed_ && settled && !asked_ && !kickHanded_) {
-    moved_.publish(inverse(odometryAtStart_).then(odometry.torso));
+    asks_.publish({inverse(odometryAtStart_).then(odometry.torso),
+                   std::chrono::steady_clock::now().time_since_epoch().count(),
+                   sensors.position[lola::Joint::HeadYaw],
+                   sensors.position[lola::Joint::HeadPitch]});
     asked_ = true;
   }
   if (const model::JointTrajectory* t = handover_.exchange(nullptr, std::memory_order_acquire)) {

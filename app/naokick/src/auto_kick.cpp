@@ -7,49 +7,20 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "naokick/app/camera_setup.hpp"
 #include "naokick/app/realtime_setup.hpp"
 #include "naokick/config/number_list.hpp"
 #include "naokick/kick/kick_request.hpp"
 #include "naokick/vision/camera_supervisor.hpp"
 #include "naokick/vision/capture_settings.hpp"
 #include "naokick/vision/dms_placer.hpp"
-#include "naokick/vision/image_file_source.hpp"
 #include "naokick/vision/perception.hpp"
-#include "naokick/vision/v4l2_source.hpp"
 
 namespace naokick::app {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::unique_ptr<vision::CameraSupervisor> supervisor(const std::string& device,
-                                                     const std::string& images,
-                                                     const vision::CaptureSettings& capture,
-                                                     const char* which) {
-  std::unique_ptr<vision::FrameSource> source;
-  if (!images.empty()) {
-    vision::ImageFileSettings s;
-    s.path = images;
-    s.fps = capture.fps;
-    s.noiseSigma = 1.0;  // a still image is not a frozen camera
-    source = std::make_unique<vision::ImageFileSource>(s);
-  } else if (!device.empty()) {
-    vision::CaptureSettings c = capture;
-    c.device = device;
-    source = std::make_unique<vision::V4l2Source>(c);
-  } else {
-    return nullptr;
-  }
-  const std::string name = which;
-  return std::make_unique<vision::CameraSupervisor>(
-      std::move(source), vision::supervisorSettings(capture), [name](const vision::CameraEvent& e) {
-        const bool ok = e.kind == vision::CameraEventKind::Opened ||
-                        e.kind == vision::CameraEventKind::Reopened;
-        spdlog::log(ok ? spdlog::level::info : spdlog::level::warn, "{} camera: {}: {}", name,
-                    vision::toString(e.kind), e.message);
-      });
-}
 
 nlohmann::json pointJson(const vision::PlacedPoint& p) {
   nlohmann::json j = {{"seen", p.seen}, {"placed", p.placed}};
@@ -81,8 +52,8 @@ struct AutoKick::Impl {
 
   Impl(const AutoKickOptions& o, const NaokickConfig& c)
       : config(c), placer(c.dms), perception(c.cameras, placer), options(o) {
-    bottom = supervisor(o.bottomCamera, o.bottomImages, c.capture, "bottom");
-    top = supervisor(o.topCamera, o.topImages, c.capture, "top");
+    bottom = cameraSupervisor(o.bottomCamera, o.bottomImages, c.capture, "bottom");
+    top = cameraSupervisor(o.topCamera, o.topImages, c.capture, "top");
     if (!bottom)
       throw std::invalid_argument("--auto needs --camera DEV or --images DIR (the ball)");
     if (!o.target.target.empty()) {

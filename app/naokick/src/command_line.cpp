@@ -145,8 +145,8 @@ std::optional<std::string> misuse(const CommandLine& o) {
   if (!o.autoKick && !ball && target)
     return "--kick-target and --kick-goal need --kick-ball or --auto";
   const AutoKickOptions& a = o.autoOptions;
-  if (!o.autoKick && (!a.bottomCamera.empty() || !a.bottomImages.empty()))
-    return "--camera and --images belong to --auto";
+  if (!o.autoKick && !o.approach && (!a.bottomCamera.empty() || !a.bottomImages.empty()))
+    return "--camera and --images belong to --auto or --approach";
   return std::nullopt;
 }
 
@@ -182,7 +182,9 @@ void applyCommandLine(const CommandLine& cl, NaokickConfig& config) {
   if (cl.motionCpu) rt.motionCpu = *cl.motionCpu;
   if (cl.overrunBudgetUs) rt.overrunBudgetUs = *cl.overrunBudgetUs;
   if (cl.noRealtime) turnOffRealtime(rt);
-  if (cl.autoKick) lookAtTheBall(config);
+  const bool approachCamera =
+      cl.approach && (!cl.autoOptions.bottomImages.empty() || !cl.autoOptions.bottomCamera.empty());
+  if (cl.autoKick || approachCamera) lookAtTheBall(config);
 }
 
 }  // namespace naokick::app

@@ -112,7 +112,7 @@ struct Loop {
     // An input from this tick for the next: the plan it hands over is played one tick later.
     if (options.autoKick != nullptr) options.autoKick->afterTick(sensors, module.state(), requests);
     if (options.approach != nullptr && options.odometry != nullptr) {
-      options.approach->afterTick(module.state(), module.playsCompleted(),
+      options.approach->afterTick(sensors, module.state(), module.playsCompleted(),
                                   options.odometry->estimate(), requests);
     }
     return true;

@@ -89,7 +89,8 @@ walk::WalkPlan plannedWalk(const CommandLine& cl, const NaokickConfig& c) {
 std::unique_ptr<Approach> plannedApproach(const CommandLine& cl, const NaokickConfig& c,
                                           const PlannedKick& k) {
   if (!cl.approach || k.trajectory) return nullptr;
-  return std::make_unique<Approach>(c, kick::parseKickRequest(c.kick, cl.kick, "--kick-"));
+  return std::make_unique<Approach>(c, kick::parseKickRequest(c.kick, cl.kick, "--kick-"),
+                                    cl.autoOptions);
 }
 
 }  // namespace

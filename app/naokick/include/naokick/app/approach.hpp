@@ -2,14 +2,13 @@
 // `naokick --kick-ball X,Y --approach`: a ball out of the kick's reach is walked to, then kicked.
 // The stance: facing the target from the ball, the ball on the right leg's Table II spot (a
 // straight kick from there). A far stance is walked to in legs (turn on the spot toward it, walk
-// to 5 cm short of it, then the rest), each leg re-planned from the odometry; the kick is planned
-// once the ball is within 2 cm of the spot and the target within 5° of straight ahead. Each time
-// the robot stands again after a walk, a planning thread of its own moves the ball and the target
-// into the robot's new frame by the odometry's estimate and plans the kick there; refused, it walks
-// to the stance again (the open-loop walk ends where its feet slipped it to), up to kMaxWalks
-// walks. What it plans reaches the loop through an atomic pointer, as --auto's plan does. Dead
-// reckoning: nothing measures the ball again in this form (the cameras would, in --auto's, which
-// does not walk yet).
+// to 5 cm short of it, then the rest); the kick is planned once the ball is within 2 cm of the
+// spot and the target within 5° of straight ahead. Each time the robot stands again after a
+// walk, a planning thread of its own moves the ball and the target into the robot's new frame
+// and decides the next leg, up to kMaxWalks walks. The target goes by the odometry; the ball by
+// the DMS when a bottom camera (--images or --camera) sees it in a frame grabbed once the robot
+// stood still, else by the odometry too (dead reckoning). What it plans reaches the loop through
+// an atomic pointer, as --auto's plan does.
 
 #include <atomic>
 #include <memory>
@@ -17,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "naokick/app/auto_kick.hpp"
 #include "naokick/app/naokick_config.hpp"
 #include "naokick/kick/kick_request.hpp"
 #include "naokick/motion/motion_module.hpp"
@@ -26,11 +26,21 @@
 
 namespace naokick::app {
 
+/// What the loop tells the planner once the robot stands still after a play.
+struct ApproachAsk {
+  walk::GroundPose torsoMoved;   // since the first walk began, by the odometry
+  std::int64_t settledAtNs = 0;  // steady clock: a camera frame after this sees it standing
+  double headYawRad = 0.0;       // the measured head, for the DMS
+  double headPitchRad = 0.0;
+};
+
 class Approach {
  public:
-  /// Plans the first walk to the stance for `request` (ball and target in {R}). Keeps a
+  /// Plans the first walk to the stance for `request` (ball and target in {R}). With a bottom
+  /// camera in `camera` (device or images), the ball is measured again before each leg. Keeps a
   /// reference to `config`: it must outlive this. Not real-time safe.
-  Approach(const NaokickConfig& config, const kick::KickRequest& request);
+  Approach(const NaokickConfig& config, const kick::KickRequest& request,
+           const AutoKickOptions& camera);
   ~Approach();  // stops and joins the planning thread
   Approach(const Approach&) = delete;
   Approach& operator=(const Approach&) = delete;
@@ -44,8 +54,9 @@ class Approach {
   /// Real-time: after every tick. Notes the odometry when the first walk starts; whenever the
   /// robot has stood for kSettleS after what it last played, asks the planner what next (with
   /// the torso's move since then); hands what comes back to the next tick.
-  void afterTick(motion::State state, std::uint64_t playsCompleted,
-                 const walk::OdometryEstimate& odometry, motion::Requests& nextTick) noexcept;
+  void afterTick(const lola::SensorFrame& sensors, motion::State state,
+                 std::uint64_t playsCompleted, const walk::OdometryEstimate& odometry,
+                 motion::Requests& nextTick) noexcept;
   /// Real-time: the kick has been played, or the approach gave up.
   bool done(std::uint64_t playsCompleted) const noexcept;
 
@@ -54,22 +65,28 @@ class Approach {
 
   static constexpr double kSettleS = 0.5;
   static constexpr int kMaxWalks = 6;
+  /// How long the planner waits for a camera frame of the standing robot (wall clock).
+  static constexpr double kFrameWaitS = 0.5;
 
  private:
   void run(std::stop_token stop);
   /// The planner's step: the kick from here, or another walk, or giving up.
-  void next(const walk::GroundPose& torsoMoved);
+  void next(const ApproachAsk& ask, const std::stop_token& stop);
+  /// The ball and target in {R} now: the odometry's, the ball the camera's when it sees it.
+  kick::KickRequest whereNow(const ApproachAsk& ask, const std::stop_token& stop);
   void handOver(std::unique_ptr<model::JointTrajectory> t, bool isKick);
 
+  struct Camera;
   const NaokickConfig& config_;
-  kick::KickRequest request_;
+  kick::KickRequest request_;       // in the frame the first walk began in (the ball re-measured)
+  std::unique_ptr<Camera> camera_;  // null: dead reckoning
   // The planner's (read by summary() after the thread stopped).
   std::vector<std::unique_ptr<model::JointTrajectory>> owned_;
   nlohmann::json attempts_ = nlohmann::json::array();
   int walks_ = 0;
   const model::JointTrajectory* firstWalk_ = nullptr;
   // Between the two threads.
-  vision::LatestMailbox<walk::GroundPose> moved_;  // loop → planner
+  vision::LatestMailbox<ApproachAsk> asks_;  // loop → planner
   std::atomic<const model::JointTrajectory*> handover_{nullptr};
   std::atomic<bool> handoverIsKick_{false};
   std::atomic<bool> gaveUp_{false};
