@@ -141,6 +141,11 @@ TEST(WalkPlan, AWalkToIsPlannedAndItsOdometryIsTheTarget) {
   EXPECT_NEAR(p.odometry().y, 0.15, 1e-4);
   EXPECT_NEAR(p.odometry().yaw, 0.6, 1e-3);
   EXPECT_GT(p.diagnostics.minZmpMarginM, 0.005);
+  // The summary names the pose asked for, in degrees, not a velocity of zeros.
+  const nlohmann::json j = walkSummary(p);
+  ASSERT_TRUE(j["request"].contains("to")) << j["request"].dump();
+  EXPECT_NEAR(j["request"]["to"][2].get<double>(), 0.6 * 180.0 / std::numbers::pi, 1e-9);
+  EXPECT_FALSE(j["request"].contains("vx_mps"));
 }
 
 TEST(ZmpPreview, TheCartTablesZmpFollowsAStepAndTheComComesToRestOverIt) {

@@ -13,8 +13,6 @@ namespace {
 
 using model::Side;
 
-constexpr std::size_t index(Side s) { return s == Side::Left ? 0 : 1; }
-
 /// The speed's share of its limit; infinite where the limit is 0 and the speed is not.
 double share(double v, double limit) {
   if (v == 0.0) return 0.0;
@@ -161,14 +159,14 @@ class StepWriter {
   void step(Side swing, const GroundPose& d) {
     w_ = w_.then(d);
     const double wider = model::sideSign(swing) * kWiderPerTurnMPerRad * std::abs(d.yaw);
-    stepTo(swing, w_.then(stand_[index(swing)]).then({0.0, wider, 0.0}));
+    stepTo(swing, w_.then(stand_[model::sideIndex(swing)]).then({0.0, wider, 0.0}));
   }
   /// Each foot not yet at its stand place in W steps there, `first` first.
   void closeUp(Side first) {
     Side swing = first;
     for (int k = 0; k < 2; ++k) {
-      const GroundPose home = w_.then(stand_[index(swing)]);
-      if (!samePose(feet_[index(swing)], home)) stepTo(swing, home);
+      const GroundPose home = w_.then(stand_[model::sideIndex(swing)]);
+      if (!samePose(feet_[model::sideIndex(swing)], home)) stepTo(swing, home);
       swing = model::otherSide(swing);
     }
     plan_.end = w_;
@@ -177,8 +175,9 @@ class StepWriter {
 
  private:
   void stepTo(Side side, const GroundPose& to) {
-    plan_.steps.push_back({side, feet_[index(side)], to, feet_[index(model::otherSide(side))]});
-    feet_[index(side)] = to;
+    plan_.steps.push_back(
+        {side, feet_[model::sideIndex(side)], to, feet_[model::sideIndex(model::otherSide(side))]});
+    feet_[model::sideIndex(side)] = to;
   }
   FootstepPlan& plan_;
   std::array<GroundPose, 2> stand_;

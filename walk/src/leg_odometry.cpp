@@ -8,19 +8,11 @@
 namespace naokick::walk {
 namespace {
 
-model::Side other(model::Side s) {
-  return s == model::Side::Left ? model::Side::Right : model::Side::Left;
-}
-
 /// The FSRs' total under each foot (kg): left first.
 std::array<double, 2> footLoadsKg(const lola::SensorFrame& s) {
   std::array<double, 2> load{};
   for (std::size_t i = 0; i < 8; ++i) load[i / 4] += s.fsr[i];
   return load;
-}
-
-double loadOn(const std::array<double, 2>& load, model::Side side) {
-  return load[side == model::Side::Left ? 0 : 1];
 }
 
 /// The yaw rate about the world's vertical from the torso's gyro and its roll φ and pitch θ
@@ -59,7 +51,7 @@ void LegOdometry::changeSupport(const Eigen::Isometry3d& newSoleInOldSole, doubl
   const GroundPose newSole = GroundPose{soleXY_.x(), soleXY_.y(), oldSoleYawRad}.then(step);
   soleXY_ = {newSole.x, newSole.y};
   soleLegsYawRad_ += step.yaw;
-  estimate_.support = other(estimate_.support);
+  estimate_.support = model::otherSide(estimate_.support);
   ++estimate_.supportChanges;
 }
 
@@ -90,8 +82,8 @@ void LegOdometry::update(const lola::SensorFrame& sensors, double dtS) {
   ++estimate_.updates;
   const std::array<double, 2> load = footLoadsKg(sensors);
   const double total = load[0] + load[1];
-  const model::Side next = other(estimate_.support);
-  if (total >= kMinLoadKg && loadOn(load, next) > kSupportShare * total) {
+  const model::Side next = model::otherSide(estimate_.support);
+  if (total >= kMinLoadKg && load[model::sideIndex(next)] > kSupportShare * total) {
     const Eigen::Isometry3d nextSoleInTorso = soleInTorso(next);
     changeSupport(torsoInSole * nextSoleInTorso,
                   estimate_.torso.yaw - groundPoseOf(torsoInSole).yaw);

@@ -28,8 +28,6 @@ constexpr double kDt = lola::kCycleS;
 constexpr std::size_t kLeft = 0;
 constexpr std::size_t kRight = 1;
 
-constexpr std::size_t index(Side s) { return s == Side::Left ? kLeft : kRight; }
-
 Vector2d lerp(const Vector2d& a, const Vector2d& b, double s) { return a + s * (b - a); }
 
 GroundPose groundOf(const Isometry3d& t) {
@@ -48,7 +46,7 @@ StandFrame standFrame(const WalkBody& body) {
   const Isometry3d torso = model::robotFrameInTorso(m, body.standRad).inverse(Eigen::Isometry);
   StandFrame s{torso, {}, torso * model::comInTorso(m, body.standRad)};
   for (Side side : {Side::Left, Side::Right}) {
-    s.soles[index(side)] =
+    s.soles[model::sideIndex(side)] =
         groundOf(torso * model::soleInTorso(m, side, model::legAngles(body.standRad, side)));
   }
   return s;
@@ -80,7 +78,7 @@ class Schedule {
   }
   /// The swing sole carried from its place to `step.to` over `ticks`, the ZMP on the support.
   void swing(const Footstep& step, std::size_t ticks, double heightM) {
-    const std::size_t sw = index(step.swing);
+    const std::size_t sw = model::sideIndex(step.swing);
     const Side support = model::otherSide(step.swing);
     for (std::size_t i = 1; i <= ticks; ++i) {
       const double s = static_cast<double>(i) / static_cast<double>(ticks);
@@ -98,7 +96,9 @@ class Schedule {
     }
     feet_[sw] = step.to;
   }
-  Vector2d centreOf(Side s) const { return feet_[index(s)].apply(m_.sole.centreInSoleM(s)); }
+  Vector2d centreOf(Side s) const {
+    return feet_[model::sideIndex(s)].apply(m_.sole.centreInSoleM(s));
+  }
   std::vector<TickPlan> take() { return std::move(ticks_); }
 
  private:
@@ -246,7 +246,7 @@ void judgeZmp(const WalkBody& body, const ComPath& com, const TickPlan& t, std::
   if (t.support == model::Support::Both) return;
   const Side side = t.ikSupport;
   const Vector3d inSole =
-      t.soles[index(side)].inverse(Eigen::Isometry) * Vector3d(zmp.x(), zmp.y(), 0);
+      t.soles[model::sideIndex(side)].inverse(Eigen::Isometry) * Vector3d(zmp.x(), zmp.y(), 0);
   d.minZmpMarginM = std::min(d.minZmpMarginM,
                              model::soleEdgeMarginM(body.robot.model.sole, side, inSole.head<2>()));
 }
@@ -311,6 +311,18 @@ WalkPlan planOnce(const WalkBody& body, const WalkConfig& config, const WalkRequ
   return plan;
 }
 
+/// A velocity for a time, or the pose walked to and at what share of the limits.
+nlohmann::json requestJson(const WalkRequest& r) {
+  if (r.to) {
+    return {{"to", {r.to->x, r.to->y, r.to->yaw * 180.0 / std::numbers::pi}},
+            {"speed_share", r.toSpeedShare}};
+  }
+  return {{"vx_mps", r.vxMps},
+          {"vy_mps", r.vyMps},
+          {"omega_rad_per_s", r.omegaRadPerS},
+          {"for_s", r.forS}};
+}
+
 }  // namespace
 
 /// A walk-to's steps are planned at kWalkToShares[0] of the limits' ellipse: a long walk-to at
@@ -334,15 +346,10 @@ WalkPlan planWalk(const WalkBody& body, const WalkConfig& config, const WalkRequ
 nlohmann::json walkSummary(const WalkPlan& plan) {
   const WalkDiagnostics& d = plan.diagnostics;
   const GroundPose o = plan.odometry();
-  const WalkRequest& r = plan.request;
   nlohmann::json j{
       {"accepted", plan.accepted},
       {"message", plan.message},
-      {"request",
-       {{"vx_mps", r.vxMps},
-        {"vy_mps", r.vyMps},
-        {"omega_rad_per_s", r.omegaRadPerS},
-        {"for_s", r.forS}}},
+      {"request", requestJson(plan.request)},
       {"steps", plan.footsteps.steps.size()},
       {"ticks", d.ticks},
       {"duration_s", d.durationS},

@@ -1,6 +1,7 @@
 #pragma once
 // Left or right, and which sole carries the robot: one of them, or both.
 
+#include <cstddef>
 #include <cstdint>
 
 namespace naokick::model {
@@ -9,6 +10,9 @@ enum class Side : std::uint8_t { Left, Right };
 
 /// +1 for the left side, −1 for the right: the sign of y for mirrored offsets.
 constexpr double sideSign(Side s) { return s == Side::Left ? 1.0 : -1.0; }
+
+/// 0 for the left side, 1 for the right: the index of a per-side array, left first.
+constexpr std::size_t sideIndex(Side s) { return s == Side::Left ? 0 : 1; }
 constexpr Side otherSide(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
 constexpr const char* sideName(Side s) { return s == Side::Left ? "left" : "right"; }
 
