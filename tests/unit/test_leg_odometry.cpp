@@ -8,23 +8,14 @@
 
 #include "naokick/lola/cycle.hpp"
 #include "naokick/model/forward_kinematics.hpp"
-#include "naokick/motion/motion_config.hpp"
 #include "naokick/walk/leg_odometry.hpp"
 #include "naokick/walk/walk_plan.hpp"
+#include "walk_fixture.hpp"
 
 namespace naokick::walk {
 namespace {
 
-struct Fixture {
-  model::Robot robot = model::loadRobot(NAOKICK_CONFIG_DIR);
-  motion::MotionConfig motion = motion::loadMotionConfig(robot, NAOKICK_CONFIG_DIR);
-  WalkConfig walk = loadWalkConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "walk.yaml");
-  WalkBody body() const { return {robot, motion.stand.postureRad, motion.safety.speedFraction}; }
-};
-const Fixture& fixture() {
-  static const Fixture f;
-  return f;
-}
+using test::fixture;
 
 constexpr float kBodyKg = 5.3F;
 

@@ -10,25 +10,17 @@
 #include "naokick/config/config_dir.hpp"
 #include "naokick/model/center_of_mass.hpp"
 #include "naokick/model/forward_kinematics.hpp"
-#include "naokick/motion/motion_config.hpp"
 #include "naokick/walk/walk_plan.hpp"
 #include "naokick/walk/zmp_preview.hpp"
+#include "walk_fixture.hpp"
 
 namespace naokick::walk {
 namespace {
 
 using model::Side;
 
-struct Fixture {
-  model::Robot robot = model::loadRobot(NAOKICK_CONFIG_DIR);
-  motion::MotionConfig motion = motion::loadMotionConfig(robot, NAOKICK_CONFIG_DIR);
-  WalkConfig walk = loadWalkConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "walk.yaml");
-  WalkBody body() const { return {robot, motion.stand.postureRad, motion.safety.speedFraction}; }
-};
-const Fixture& fixture() {
-  static const Fixture f;
-  return f;
-}
+using test::Fixture;
+using test::fixture;
 
 std::array<GroundPose, 2> standSoles() { return {GroundPose{0, 0.05, 0}, GroundPose{0, -0.05, 0}}; }
 
