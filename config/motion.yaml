@@ -121,6 +121,11 @@ balance:
   roll_hip_share: 1.0       # of the roll correction at the hip: at the ankle it tips the sole
   pitch_hip_share: 0.0      # of the pitch correction at the hip; the rest at the ankle
   max_correction_rad: 0.15
+  # A leg's correction once it no longer supports alone (double support, or the other foot's
+  # single support) is let go by this share a frame: at once (1.0) the support ankle's pitch
+  # jumped up to 0.069 rad in a tick as a walk's support changed, past its speed, and the safety
+  # filter held it back (a backward, sideways and turning walk in the physics body).
+  release_per_frame: 0.1
   # The support foot's centre of pressure from its FSRs (nao_v6.yaml fsr) against the plan's
   # ZMP (moved into the sensors' rectangle: they can place a CoP nowhere else): an error past
   # the dead band makes the ankle (pitch) and hip (roll, roll_hip_share) give way toward the

@@ -180,7 +180,8 @@ if(NAOKICK_BUILD_BENCHMARKS)
 endif()
 
 # The walk: footsteps, the ZMP preview and the planned walk, checked by FK (walk/).
-add_executable(walk_unit_tests unit/test_walk.cpp unit/test_leg_odometry.cpp)
+add_executable(walk_unit_tests unit/test_walk.cpp unit/test_leg_odometry.cpp
+  unit/test_walk_continuation.cpp unit/test_motion_continuation.cpp)
 target_link_libraries(walk_unit_tests PRIVATE naokick::walk naokick::motion GTest::gtest_main)
 target_compile_definitions(walk_unit_tests PRIVATE NAOKICK_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config")
 gtest_discover_tests(walk_unit_tests)

@@ -8,6 +8,7 @@ add_library(naokick_walk
   src/zmp_preview.cpp
   src/walk_plan.cpp
   src/leg_odometry.cpp
+  src/velocity_changes.cpp
 )
 add_library(naokick::walk ALIAS naokick_walk)
 target_include_directories(naokick_walk PUBLIC include)

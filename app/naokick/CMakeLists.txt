@@ -9,6 +9,7 @@ add_library(naokick_app
   src/run_loop.cpp
   src/auto_kick.cpp
   src/approach.cpp
+  src/walk_steering.cpp
   src/camera_setup.cpp
   src/kick_setup.cpp
   src/realtime_setup.cpp

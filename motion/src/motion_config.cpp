@@ -90,6 +90,7 @@ BalanceConfig loadBalance(const YamlNode& bal) {
                {"roll_hip_share", &C::rollHipShare, 0.0, 1.0},
                {"pitch_hip_share", &C::pitchHipShare, 0.0, 1.0},
                {"max_correction_rad", &C::maxCorrectionRad, 0.0, 0.3},
+               {"release_per_frame", &C::releasePerFrame, 0.01, 1.0},
                {"cop_dead_band_m", &C::copDeadBandM, 0.0, 0.04},
                {"cop_pitch_gain_rad_per_m", &C::copPitchGainRadPerM, 0.0, 50.0},
                {"cop_roll_gain_rad_per_m", &C::copRollGainRadPerM, 0.0, 50.0},

@@ -155,6 +155,7 @@ void MotionModule::advance() {
       position_ = config_.stand.postureRad;
       break;
     case State::Playing:
+      takeContinuation();
       position_ = (*playing_)[playIndex_++];
       if (playIndex_ == playing_->size()) {
         playing_ = nullptr;
@@ -184,6 +185,32 @@ void MotionModule::advance() {
     case State::Done:
       break;
   }
+}
+
+void MotionModule::noteContinuation(const Continuation& c) {
+  const auto same = [&c](const Continuation& o) { return o.with == c.with && o.at == c.at; };
+  if (c.with == nullptr || c.with == playing_ || same(pending_) || same(notJoining_)) return;
+  if (c.from != playing_ || c.at < playIndex_ || c.at >= playing_->size() || c.with->empty())
+    return;  // too late, or for another play: it goes on as it was
+  const JointAngles& here = (*playing_)[c.at];
+  const JointAngles& first = c.with->front();
+  for (std::size_t i = 0; i < lola::kJointCount; ++i) {
+    if (std::abs(here[i] - first[i]) > 1e-6) {
+      ++continuationsNotJoining_;
+      notJoining_ = c;  // judged once
+      return;
+    }
+  }
+  pending_ = c;
+}
+
+void MotionModule::takeContinuation() {
+  if (pending_.with == nullptr || pending_.from != playing_ || playIndex_ != pending_.at) return;
+  playing_ = pending_.with;  // lastPlayed_ stays the play asked for: it is not played again
+  playIndex_ = 0;
+  pending_ = {};
+  ++continuationsTaken_;
+  armDeadline(static_cast<double>(playing_->size()) * kCycleS);
 }
 
 void MotionModule::onFault(Fault fault) noexcept {
@@ -253,7 +280,10 @@ void MotionModule::handleRequests(const lola::SensorFrame& sensors, const Reques
         lastPlayed_ = requests.play;
         playIndex_ = 0;
         state_ = State::Playing;
+        pending_ = {};
         armDeadline(static_cast<double>(playing_->size()) * kCycleS);
+      } else if (state_ == State::Playing) {
+        noteContinuation(requests.continuation);
       }
       break;
     case State::SittingDown:

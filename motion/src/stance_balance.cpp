@@ -23,7 +23,9 @@ void StanceBalance::observe(const lola::SensorFrame& sensors) {
 
 double StanceBalance::apply(JointAngles& q, Support support, const lola::SensorFrame& sensors,
                             const std::optional<Eigen::Vector2d>& zmpInSoleM) {
-  if (!config_.enabled || !imuLive_ || support == Support::Both) return 0.0;
+  if (!config_.enabled || !imuLive_) return 0.0;
+  release(q, support);
+  if (support == Support::Both) return 0.0;
   const kin::Side side = support == Support::Left ? kin::Side::Left : kin::Side::Right;
   // The torso's orientation if the support sole lies flat: the inverse of the sole's in the
   // torso frame. Its roll and pitch are what the IMU should read.
@@ -47,9 +49,20 @@ double StanceBalance::apply(JointAngles& q, Support support, const lola::SensorF
                      config_.copPitchGainRadPerM * cop.x(),
                  -limit, limit);
   distribute(q, side, roll, pitch);
+  held_[kin::sideIndex(side)] = {roll, pitch};
   const double size = std::max(std::abs(roll), std::abs(pitch));
   maxApplied_ = std::max(maxApplied_, size);
   return size;
+}
+
+void StanceBalance::release(JointAngles& q, Support support) {
+  const double keep = 1.0 - config_.releasePerFrame;
+  for (kin::Side side : {kin::Side::Left, kin::Side::Right}) {
+    if (kin::supportOn(side) == support) continue;  // set anew below
+    Correction& c = held_[kin::sideIndex(side)];
+    c = {keep * c.roll, keep * c.pitch};
+    distribute(q, side, c.roll, c.pitch);
+  }
 }
 
 void StanceBalance::distribute(JointAngles& q, kin::Side side, double roll, double pitch) const {

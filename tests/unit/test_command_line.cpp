@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "naokick/app/command_line.hpp"
+#include "naokick/walk/velocity_changes.hpp"
 
 namespace naokick::app {
 namespace {
@@ -60,6 +61,39 @@ TEST(CommandLine, AWalkTakesThreeNumbersAndExcludesAKickAndTheOtherWalk) {
   EXPECT_EQ(exitCodeOf({"--walk", "0.1,0,0", "--walk-to", "1,0,0"}), 2);
   EXPECT_EQ(exitCodeOf({"--walk", "0.1,0,0", "--kick-ball", "0.15,0", "--kick-target", "1,0"}), 2);
   EXPECT_EQ(exitCodeOf({"--walk-to", "1,0,0", "--auto", "--images", "x.png"}), 2);
+}
+
+TEST(CommandLine, AWalkThatChangesOnTheWayIsSeededOrWrittenOutAndExcludesTheOthers) {
+  CommandLine out;
+  EXPECT_EQ(exitCodeOf({"--walk-random", "7", "--for", "600"}, out), -1);
+  EXPECT_EQ(out.walkRandomSeed, 7U);
+  EXPECT_EQ(out.walkForS, 600.0);
+  EXPECT_TRUE(out.steeredWalkRequested());
+  EXPECT_EQ(exitCodeOf({"--walk-changes", "0:0.1,0,0;3:0,0.05,0.3", "--for", "8"}), -1);
+  EXPECT_EQ(exitCodeOf({"--walk", "0.1,0,0", "--for", "40"}), -1) << "renewed as it goes";
+  EXPECT_EQ(exitCodeOf({"--walk-random", "7", "--walk", "0.1,0,0"}), 2);
+  EXPECT_EQ(exitCodeOf({"--walk-random", "7", "--walk-changes", "0:0.1,0,0"}), 2);
+  EXPECT_EQ(exitCodeOf({"--walk-changes", "0:0.1,0,0", "--walk-to", "1,0,0"}), 2);
+  EXPECT_EQ(exitCodeOf({"--walk-random", "7", "--kick-ball", "0.15,0", "--kick-target", "1,0"}), 2);
+  EXPECT_EQ(exitCodeOf({"--walk-random", "x"}), 2);
+  EXPECT_EQ(exitCodeOf({"--walk-random", "7", "--for", "4000"}), 2);
+}
+
+TEST(CommandLine, WrittenOutChangesNameTheItemAtFault) {
+  const auto refusal = [](const std::string& text) {
+    try {
+      (void)walk::parseVelocityChanges(text, "--walk-changes");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(walk::parseVelocityChanges("0:0.1,0,0;2.5:0,-0.05,0.3", "--walk-changes").size(), 2U);
+  EXPECT_NE(refusal("0:0.1,0,0;2.5").find("'2.5' is not T:vx,vy,ω"), std::string::npos);
+  EXPECT_NE(refusal("1:0.1,0,0").find("start at 0"), std::string::npos);
+  EXPECT_NE(refusal("0:0.1,0,0;3:0,0,0;2:0,0,0").find("'2:0,0,0'"), std::string::npos);
+  EXPECT_NE(refusal("0:0.1,0").find("--walk-changes"), std::string::npos);
+  EXPECT_NE(refusal("0:0.1,nan,0").find("--walk-changes"), std::string::npos);
 }
 
 TEST(CommandLine, AnApproachNeedsAKickAndMayHaveTheBottomCamera) {

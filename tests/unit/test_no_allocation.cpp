@@ -39,6 +39,7 @@ struct TickRun {
   int frames = 0;
   bool finished = false;
   std::uint64_t playsCompleted = 0;
+  std::uint64_t continuationsTaken = 0;
   bool imuLive = false;
   double maxSagCorrectionRad = 0.0;
   walk::OdometryEstimate odometry;  // updated after every answer, as the loop does
@@ -47,7 +48,8 @@ struct TickRun {
 /// Stand (chest press at frame 10), play a knee dip, sit (press at frame 1200) — or, from
 /// `faultAtFrame` on, the fault's hold and sit-down — decode → tick → encode every frame, with
 /// the allocations counted.
-TickRun standPlaySit(int faultAtFrame, const model::JointTrajectory* play = nullptr) {
+TickRun standPlaySit(int faultAtFrame, const model::JointTrajectory* play = nullptr,
+                     const motion::Continuation& continuation = {}) {
   TickRun run;
   const auto& cfg = test::realConfig();
   motion::MotionModule module(test::realRobot(), cfg);
@@ -70,8 +72,10 @@ TickRun standPlaySit(int faultAtFrame, const model::JointTrajectory* play = null
     dip->push(q, k >= 50 && k < 250 ? model::Support::Left : model::Support::Both);
   }
   body.gyroscope = {1e-3F, 0.0F, 0.0F};
-  const motion::Requests requests{
-      .stand = false, .stop = false, .play = play != nullptr ? play : dip.get()};
+  const motion::Requests requests{.stand = false,
+                                  .stop = false,
+                                  .play = play != nullptr ? play : dip.get(),
+                                  .continuation = continuation};
 
   std::optional<test::CountAllocations> counting;  // stops counting on any early return
   counting.emplace();
@@ -105,6 +109,7 @@ TickRun standPlaySit(int faultAtFrame, const model::JointTrajectory* play = null
   run.frames = frames;
   run.finished = module.finished();
   run.playsCompleted = module.playsCompleted();
+  run.continuationsTaken = module.continuationsTaken();
   run.imuLive = module.balance().imuLive();
   run.maxSagCorrectionRad = module.sag().maxCorrectionRad();
   run.odometry = odometry.estimate();
@@ -137,6 +142,27 @@ TEST(NoAllocation, DecodeTickEncodeThroughAWalk) {
   EXPECT_EQ(run.allocations, 0U);
   EXPECT_EQ(run.odometry.updates, static_cast<std::uint64_t>(run.frames)) << "every frame";
   EXPECT_GT(run.odometry.pathM, 0.05) << "the odometry followed the walk's legs";
+}
+
+/// The same walk changed under way (walk::planWalkOn, planned before the count): the tick
+/// switches to the new trajectory on the boundary's cycle.
+TEST(NoAllocation, DecodeTickEncodeThroughAWalkChangedUnderWay) {
+  const auto& cfg = test::realConfig();
+  const walk::WalkConfig walkCfg =
+      walk::loadWalkConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "walk.yaml");
+  const walk::WalkBody body{test::realRobot(), cfg.stand.postureRad, cfg.safety.speedFraction};
+  const walk::WalkPlan plan = walk::planWalk(body, walkCfg, walk::velocityRequest(0.1, 0, 0, 2.0));
+  ASSERT_TRUE(plan.accepted) << plan.message;
+  const walk::WalkBoundary& b = plan.boundaries[4];
+  const walk::WalkPlan on =
+      walk::planWalkOn(body, walkCfg, b, walk::velocityRequest(0.0, 0.05, -0.3, 2.0));
+  ASSERT_TRUE(on.accepted) << on.message;
+  const TickRun run =
+      standPlaySit(-1, plan.trajectory.get(), {plan.trajectory.get(), b.tick, on.trajectory.get()});
+  EXPECT_TRUE(run.finished) << "stood up and sat down within " << run.frames << " frames";
+  EXPECT_EQ(run.continuationsTaken, 1U);
+  EXPECT_EQ(run.playsCompleted, 1U);
+  EXPECT_EQ(run.allocations, 0U);
 }
 
 /// A fault in the middle of the play: the hold, the sit-down and the release allocate nothing.

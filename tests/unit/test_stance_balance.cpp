@@ -96,6 +96,29 @@ TEST(StanceBalance, GyroDampsAndTheCorrectionIsBounded) {
   EXPECT_NEAR(b.maxCorrectionRad(), 0.15, 1e-9);
 }
 
+TEST(StanceBalance, ALegNoLongerSupportingLetsItsCorrectionGoByTheShareAFrame) {
+  BalanceConfig c = gains();
+  c.releasePerFrame = 0.25;
+  StanceBalance b(c, test::realRobot().model);
+  const JointAngles stand = test::realConfig().stand.postureRad;
+  const auto tilted = imu(0.05F, 0.0F);
+  b.observe(tilted);
+  JointAngles q = stand;
+  b.apply(q, Support::Left, tilted);
+  const double held = q[Joint::LHipRoll] - stand[Joint::LHipRoll];
+  ASSERT_GT(std::abs(held), 0.02);
+  // Both feet down, then the right foot alone: the left leg's correction goes by a quarter a
+  // frame, whatever the IMU says now; the right leg's is its own.
+  double expected = held;
+  for (Support s : {Support::Both, Support::Both, Support::Right}) {
+    q = stand;
+    b.apply(q, s, tilted);
+    expected *= 0.75;
+    EXPECT_NEAR(q[Joint::LHipRoll] - stand[Joint::LHipRoll], expected, 1e-9);
+  }
+  EXPECT_GT(std::abs(q[Joint::RHipRoll] - stand[Joint::RHipRoll]), 0.02);
+}
+
 /// The stand's IMU with the support foot's FSRs (kg, FL FR RL RR) loaded so.
 lola::SensorFrame loaded(Support support, std::array<float, 4> kg) {
   lola::SensorFrame s = imu(0.0F, 0.0F);

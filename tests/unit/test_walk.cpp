@@ -21,6 +21,7 @@ using model::Side;
 
 using test::Fixture;
 using test::fixture;
+using test::soleGapM;
 
 std::array<GroundPose, 2> standSoles() { return {GroundPose{0, 0.05, 0}, GroundPose{0, -0.05, 0}}; }
 
@@ -46,23 +47,6 @@ TEST(Footsteps, ForwardStepsAlternateRampAndCloseUpSideBySide) {
     EXPECT_LE(std::abs(length - lastLength), 2.0 * c.accelerationMps2 * c.stepS * c.stepS + 1e-9);
     lastLength = length;
   }
-}
-
-/// How far every corner of the swing sole at `swing` lies past the support sole's inner edge,
-/// seen from the support sole (negative: they overlap).
-double soleGapM(const GroundPose& support, const GroundPose& swing, Side swingSide) {
-  const model::SoleOutline& o = fixture().robot.model.sole;
-  const double sign = model::sideSign(swingSide);  // the swing foot's side of the support's
-  double gap = INFINITY;
-  for (double x : {o.frontM, -o.backM}) {
-    for (double y : {sign * o.outerM, -sign * o.innerM}) {
-      const Eigen::Vector2d world = swing.apply({x, y});
-      const Eigen::Vector2d inSupport =
-          Eigen::Rotation2Dd(-support.yaw) * (world - Eigen::Vector2d(support.x, support.y));
-      gap = std::min(gap, sign * inSupport.y() - o.innerM);
-    }
-  }
-  return gap;
 }
 
 TEST(Footsteps, SidewaysAndTurningAreLedByTheFootOnThatSideAndTheFeetNeverCross) {

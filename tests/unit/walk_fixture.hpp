@@ -20,4 +20,22 @@ inline const Fixture& fixture() {
   return f;
 }
 
+/// How far every corner of the swing sole at `swing` lies past the support sole's inner edge,
+/// seen from the support sole (negative: they overlap).
+inline double soleGapM(const walk::GroundPose& support, const walk::GroundPose& swing,
+                       model::Side swingSide) {
+  const model::SoleOutline& o = fixture().robot.model.sole;
+  const double sign = model::sideSign(swingSide);  // the swing foot's side of the support's
+  double gap = INFINITY;
+  for (double x : {o.frontM, -o.backM}) {
+    for (double y : {sign * o.outerM, -sign * o.innerM}) {
+      const Eigen::Vector2d world = swing.apply({x, y});
+      const Eigen::Vector2d inSupport =
+          Eigen::Rotation2Dd(-support.yaw) * (world - Eigen::Vector2d(support.x, support.y));
+      gap = std::min(gap, sign * inSupport.y() - o.innerM);
+    }
+  }
+  return gap;
+}
+
 }  // namespace naokick::walk::test

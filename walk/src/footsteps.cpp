@@ -29,18 +29,20 @@ Side firstSwing(const WalkRequest& r) {
 /// Whether `swing` is the foot on the side a motion of sign `v` goes (it takes the motion).
 bool leads(Side swing, double v) { return swing == Side::Left ? v > 0.0 : v < 0.0; }
 
-/// How many steps the ramp up (and down) takes inside the acceleration limits.
-int rampSteps(const WalkRequest& r, const WalkConfig& c) {
-  const double linearS = std::max(std::abs(r.vxMps), std::abs(r.vyMps)) / c.accelerationMps2;
-  const double turnS = std::abs(r.omegaRadPerS) / c.turnAccelerationRadPerS2;
+Eigen::Vector3d velocityOf(const WalkRequest& r) { return {r.vxMps, r.vyMps, r.omegaRadPerS}; }
+
+/// How many steps a change of velocity by `dv` (vx, vy, ω) takes inside the acceleration limits.
+int rampSteps(const Eigen::Vector3d& dv, const WalkConfig& c) {
+  const double linearS = std::max(std::abs(dv.x()), std::abs(dv.y())) / c.accelerationMps2;
+  const double turnS = std::abs(dv.z()) / c.turnAccelerationRadPerS2;
   return static_cast<int>(std::ceil(std::max(linearS, turnS) / c.stepS));
 }
 
-/// The walk frame's motion on step k of n at full speed's fraction `s`, taken by `swing`.
-GroundPose stepMotion(const WalkRequest& r, const WalkConfig& c, Side swing, double s) {
-  const double t = s * c.stepS;
-  return {r.vxMps * t, leads(swing, r.vyMps) ? 2.0 * r.vyMps * t : 0.0,
-          leads(swing, r.omegaRadPerS) ? 2.0 * r.omegaRadPerS * t : 0.0};
+/// The walk frame's motion over one step at velocity `v` (vx, vy, ω), taken by `swing`.
+GroundPose stepMotion(const Eigen::Vector3d& v, const WalkConfig& c, Side swing) {
+  const double t = c.stepS;
+  return {v.x() * t, leads(swing, v.y()) ? 2.0 * v.y() * t : 0.0,
+          leads(swing, v.z()) ? 2.0 * v.z() * t : 0.0};
 }
 
 bool samePose(const GroundPose& a, const GroundPose& b) {
@@ -154,12 +156,16 @@ class StepWriter {
  public:
   StepWriter(FootstepPlan& plan, const std::array<GroundPose, 2>& standSoles)
       : plan_(plan), stand_(standSoles), feet_(standSoles) {}
+  StepWriter(FootstepPlan& plan, const std::array<GroundPose, 2>& standSoles, const StepState& from)
+      : plan_(plan), stand_(standSoles), feet_(from.feet), w_(from.frame) {}
   /// W moved by `d`, the swing sole to its stand place in the new W; when the step turns, that
   /// much wider (turning W about its origin swings the sole's heel toward the other foot).
-  void step(Side swing, const GroundPose& d) {
+  /// `velocity` is noted with the step.
+  void step(Side swing, const GroundPose& d, const Eigen::Vector3d& velocity) {
     w_ = w_.then(d);
     const double wider = model::sideSign(swing) * kWiderPerTurnMPerRad * std::abs(d.yaw);
     stepTo(swing, w_.then(stand_[model::sideIndex(swing)]).then({0.0, wider, 0.0}));
+    plan_.steps.back().velocity = velocity;
   }
   /// Each foot not yet at its stand place in W steps there, `first` first.
   void closeUp(Side first) {
@@ -175,8 +181,9 @@ class StepWriter {
 
  private:
   void stepTo(Side side, const GroundPose& to) {
-    plan_.steps.push_back(
-        {side, feet_[model::sideIndex(side)], to, feet_[model::sideIndex(model::otherSide(side))]});
+    plan_.steps.push_back({side, feet_[model::sideIndex(side)], to,
+                           feet_[model::sideIndex(model::otherSide(side))], w_,
+                           Eigen::Vector3d::Zero()});
     feet_[model::sideIndex(side)] = to;
   }
   FootstepPlan& plan_;
@@ -196,7 +203,10 @@ void walkTo(const GroundPose& to, double share, const WalkConfig& c, StepWriter&
   for (int k = 0; k < most; ++k) {
     const GroundPose rest = relative(out.w(), to);
     if (std::hypot(rest.x, rest.y) < 1e-4 && std::abs(rest.yaw) < 1e-3) return;
-    out.step(swing, stepToward(rest, c, swing, share * std::min(1.0, (k + 1) / ramp)));
+    const double s = share * std::min(1.0, (k + 1) / ramp);
+    const GroundPose d = stepToward(rest, c, swing, s);
+    // A leading step takes twice the sideways and turning motion (see stepMotion).
+    out.step(swing, d, Eigen::Vector3d(d.x, d.y / 2.0, d.yaw / 2.0) / c.stepS);
     swing = model::otherSide(swing);
   }
 }
@@ -216,11 +226,33 @@ FootstepPlan planFootsteps(const WalkRequest& r, const WalkConfig& c,
   }
   StepWriter out(plan, standSoles);
   const int n = std::max(1, static_cast<int>(std::lround(r.forS / c.stepS)));
-  const double ramp = static_cast<double>(rampSteps(r, c) + 1);
+  const double ramp = static_cast<double>(rampSteps(velocityOf(r), c) + 1);
   Side swing = firstSwing(r);
   for (int k = 0; k < n; ++k) {
-    const double s = std::min({1.0, (k + 1) / ramp, (n - k) / ramp});
-    out.step(swing, stepMotion(r, c, swing, s));
+    const Eigen::Vector3d v = velocityOf(r) * std::min({1.0, (k + 1) / ramp, (n - k) / ramp});
+    out.step(swing, stepMotion(v, c, swing), v);
+    swing = model::otherSide(swing);
+  }
+  out.closeUp(swing);
+  return plan;
+}
+
+FootstepPlan continueFootsteps(const WalkRequest& r, const WalkConfig& c,
+                               const std::array<GroundPose, 2>& standSoles, const StepState& from) {
+  FootstepPlan plan;
+  StepWriter out(plan, standSoles, from);
+  const Eigen::Vector3d target = velocityOf(r);
+  const int n = std::max(1, static_cast<int>(std::lround(r.forS / c.stepS)));
+  const double change = static_cast<double>(rampSteps(target - from.velocity, c) + 1);
+  const double down =
+      static_cast<double>(rampSteps(target.cwiseAbs().cwiseMax(from.velocity.cwiseAbs()), c) + 1);
+  Side swing = model::otherSide(from.lastSwing);
+  for (int k = 0; k < n; ++k) {
+    // Toward the new velocity, then down to a stop at the end: each inside the limits.
+    const Eigen::Vector3d toward =
+        from.velocity + (target - from.velocity) * std::min(1.0, (k + 1) / change);
+    const Eigen::Vector3d v = toward * std::min(1.0, (n - k) / down);
+    out.step(swing, stepMotion(v, c, swing), v);
     swing = model::otherSide(swing);
   }
   out.closeUp(swing);

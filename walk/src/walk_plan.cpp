@@ -96,6 +96,12 @@ class Schedule {
     }
     feet_[sw] = step.to;
   }
+  /// One tick with the feet where they are and the ZMP's reference at `zmp`.
+  void hold(const Vector2d& zmp, model::Support support, Side ikSupport) {
+    ticks_.push_back(
+        {{feet_[kLeft].isometry(), feet_[kRight].isometry()}, zmp, support, ikSupport});
+  }
+  std::size_t size() const { return ticks_.size(); }
   Vector2d centreOf(Side s) const {
     return feet_[model::sideIndex(s)].apply(m_.sole.centreInSoleM(s));
   }
@@ -107,14 +113,28 @@ class Schedule {
   std::vector<TickPlan> ticks_;
 };
 
-std::vector<TickPlan> scheduleOf(const WalkBody& body, const WalkConfig& c, const StandFrame& stand,
-                                 const FootstepPlan& plan) {
-  Schedule s(body.robot.model, stand.soles);
-  const Vector2d standCom = stand.com.head<2>();
-  const Side first = model::otherSide(plan.steps.front().swing);
-  s.shiftZmp(standCom, s.centreOf(first), lola::cyclesIn(c.startS), first);
-  Side last = first;
+/// Where the schedule starts: the stand, or a boundary of a walk under way.
+struct ScheduleStart {
+  const StandFrame& stand;
+  const WalkBoundary* from = nullptr;
+};
+
+/// The ticks of `plan` from `start`; `atStep` gets each step's boundary tick.
+std::vector<TickPlan> scheduleOf(const WalkBody& body, const WalkConfig& c,
+                                 const ScheduleStart& start, const FootstepPlan& plan,
+                                 std::vector<std::size_t>& atStep) {
+  const WalkBoundary* from = start.from;
+  Schedule s(body.robot.model, from != nullptr ? from->steps.feet : start.stand.soles);
+  const Vector2d standCom = start.stand.com.head<2>();
+  Side last = model::otherSide(plan.steps.front().swing);
+  if (from != nullptr) {
+    last = model::otherSide(from->steps.lastSwing);
+    s.hold(s.centreOf(last), from->support, last);  // tick 0: the boundary, as it was planned
+  } else {
+    s.shiftZmp(standCom, s.centreOf(last), lola::cyclesIn(c.startS), last);
+  }
   for (const Footstep& step : plan.steps) {
+    atStep.push_back(s.size() - 1);
     const Side support = model::otherSide(step.swing);
     s.shiftZmp(s.centreOf(last), s.centreOf(support), lola::cyclesIn(c.doubleSupportS), support);
     s.swing(step, lola::cyclesIn(c.stepS - c.doubleSupportS), c.stepHeightM);
@@ -132,8 +152,9 @@ struct ComPath {
   std::vector<Vector3d> x, y;  // position, velocity, acceleration per tick
 };
 
-ComPath comPathOf(const WalkConfig& c, const StandFrame& stand,
+ComPath comPathOf(const WalkConfig& c, const ScheduleStart& start,
                   const std::vector<TickPlan>& ticks) {
+  const StandFrame& stand = start.stand;
   ComPath p{previewGains(kDt, stand.com.z(), lola::cyclesIn(c.previewHorizonS),
                          {c.trackingWeight, c.jerkWeight}),
             {},
@@ -143,8 +164,9 @@ ComPath comPathOf(const WalkConfig& c, const StandFrame& stand,
     rx.push_back(t.zmpRef.x());
     ry.push_back(t.zmpRef.y());
   }
-  p.x = comForZmp(p.gains, rx, stand.com.x());
-  p.y = comForZmp(p.gains, ry, stand.com.y());
+  const WalkBoundary* from = start.from;
+  p.x = comForZmp(p.gains, rx, from ? from->comX : Vector3d(stand.com.x(), 0.0, 0.0));
+  p.y = comForZmp(p.gains, ry, from ? from->comY : Vector3d(stand.com.y(), 0.0, 0.0));
   return p;
 }
 
@@ -252,12 +274,13 @@ void judgeZmp(const WalkBody& body, const ComPath& com, const TickPlan& t, std::
 }
 
 /// Every tick's pose into the trajectory, judged; false (and refused) at the first that fails.
-bool buildTrajectory(const WalkBody& body, const StandFrame& stand,
+bool buildTrajectory(const WalkBody& body, const ScheduleStart& start,
                      const std::vector<TickPlan>& ticks, const ComPath& com, WalkPlan& plan) {
+  const StandFrame& stand = start.stand;
   WalkDiagnostics& d = plan.diagnostics;
   plan.trajectory = std::make_unique<model::JointTrajectory>();
-  model::JointAngles last = body.standRad;
-  plan.trajectory->push(body.standRad);
+  model::JointAngles last = start.from ? start.from->q : body.standRad;
+  plan.trajectory->push(last, start.from ? start.from->support : model::Support::Both);
   for (std::size_t k = 1; k < ticks.size(); ++k) {
     const double t = static_cast<double>(k) * kDt;
     const bool final = k + 1 == ticks.size();
@@ -281,16 +304,56 @@ bool buildTrajectory(const WalkBody& body, const StandFrame& stand,
   return true;
 }
 
-WalkPlan planOnce(const WalkBody& body, const WalkConfig& config, const WalkRequest& request) {
+/// The boundary before step i of `plan` (whose schedule put it at `tick`).
+WalkBoundary boundaryAt(const WalkPlan& plan, const ScheduleStart& start, const ComPath& com,
+                        std::size_t i, std::size_t tick) {
+  const std::vector<Footstep>& steps = plan.footsteps.steps;
+  const Footstep& step = steps[i];
+  WalkBoundary b;
+  b.tick = tick;
+  b.steps.feet[model::sideIndex(step.swing)] = step.from;
+  b.steps.feet[model::sideIndex(model::otherSide(step.swing))] = step.support;
+  if (i > 0) {
+    b.steps.frame = steps[i - 1].frame;
+    b.steps.lastSwing = steps[i - 1].swing;
+    b.steps.velocity = steps[i - 1].velocity;
+  } else if (start.from != nullptr) {
+    b.steps.frame = start.from->steps.frame;
+    b.steps.lastSwing = start.from->steps.lastSwing;
+    b.steps.velocity = start.from->steps.velocity;
+  } else {
+    b.steps.lastSwing = model::otherSide(step.swing);
+  }
+  b.comX = com.x[tick];
+  b.comY = com.y[tick];
+  b.q = (*plan.trajectory)[tick];
+  b.support = plan.trajectory->support(tick);
+  return b;
+}
+
+/// The footsteps of `request` from `start`.
+FootstepPlan footstepsFrom(const WalkConfig& config, const ScheduleStart& start,
+                           const WalkRequest& request) {
+  if (start.from == nullptr) return planFootsteps(request, config, start.stand.soles);
+  return continueFootsteps(request, config, start.stand.soles, start.from->steps);
+}
+
+WalkPlan planOnce(const WalkBody& body, const WalkConfig& config, const WalkRequest& request,
+                  const WalkBoundary* from) {
   WalkPlan plan;
   plan.request = request;
-  if (std::string why = requestRefusal(request, config); !why.empty()) {
+  std::string why = requestRefusal(request, config);
+  if (why.empty() && from != nullptr && request.to)
+    why = "walk: a walk-to does not continue a walk";
+  if (!why.empty()) {
     refuse(plan, std::move(why));
     return plan;
   }
   const StandFrame stand = standFrame(body);
-  plan.footsteps = planFootsteps(request, config, stand.soles);
-  const std::vector<TickPlan> ticks = scheduleOf(body, config, stand, plan.footsteps);
+  const ScheduleStart start{stand, from};
+  plan.footsteps = footstepsFrom(config, start, request);
+  std::vector<std::size_t> atStep;
+  const std::vector<TickPlan> ticks = scheduleOf(body, config, start, plan.footsteps, atStep);
   if (ticks.size() > model::JointTrajectory::kCapacity) {
     refuse(plan, fmt::format("walk: {} ticks do not fit in a trajectory ({}); {}", ticks.size(),
                              model::JointTrajectory::kCapacity,
@@ -298,15 +361,17 @@ WalkPlan planOnce(const WalkBody& body, const WalkConfig& config, const WalkRequ
                                         : fmt::format("ask for less than {} s", request.forS)));
     return plan;
   }
-  const ComPath com = comPathOf(config, stand, ticks);
+  const ComPath com = comPathOf(config, start, ticks);
   plan.diagnostics.ticks = ticks.size();
   plan.diagnostics.durationS = static_cast<double>(ticks.size()) * kDt;
-  if (!buildTrajectory(body, stand, ticks, com, plan)) return plan;
+  if (!buildTrajectory(body, start, ticks, com, plan)) return plan;
   if (plan.diagnostics.minZmpMarginM < 0.0) {
     refuse(plan, fmt::format("walk: the planned ZMP leaves the support sole by {:.1f} mm",
                              -1e3 * plan.diagnostics.minZmpMarginM));
     return plan;
   }
+  for (std::size_t i = 0; i < atStep.size(); ++i)
+    plan.boundaries.push_back(boundaryAt(plan, start, com, i, atStep[i]));
   plan.accepted = true;
   return plan;
 }
@@ -332,15 +397,20 @@ nlohmann::json requestJson(const WalkRequest& r) {
 constexpr std::array<double, 3> kWalkToShares{0.8, 0.65, 0.5};
 
 WalkPlan planWalk(const WalkBody& body, const WalkConfig& config, const WalkRequest& request) {
-  if (!request.to) return planOnce(body, config, request);
+  if (!request.to) return planOnce(body, config, request, nullptr);
   WalkPlan plan;
   for (double share : kWalkToShares) {
     WalkRequest smaller = request;
     smaller.toSpeedShare = share;
-    plan = planOnce(body, config, smaller);
+    plan = planOnce(body, config, smaller, nullptr);
     if (plan.accepted || !plan.speedRefused) return plan;
   }
   return plan;
+}
+
+WalkPlan planWalkOn(const WalkBody& body, const WalkConfig& config, const WalkBoundary& from,
+                    const WalkRequest& request) {
+  return planOnce(body, config, request, &from);
 }
 
 nlohmann::json walkSummary(const WalkPlan& plan) {

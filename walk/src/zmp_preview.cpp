@@ -58,10 +58,15 @@ PreviewGains previewGains(double dtS, double comHeightM, std::size_t horizon,
 
 std::vector<Eigen::Vector3d> comForZmp(const PreviewGains& g, const std::vector<double>& ref,
                                        double startM) {
+  return comForZmp(g, ref, Eigen::Vector3d(startM, 0.0, 0.0));
+}
+
+std::vector<Eigen::Vector3d> comForZmp(const PreviewGains& g, const std::vector<double>& ref,
+                                       const Eigen::Vector3d& start) {
   const CartTable m = cartTable(g.dtS, g.comHeightM);
   std::vector<Eigen::Vector3d> out;
   out.reserve(ref.size());
-  Eigen::Vector3d x(startM, 0.0, 0.0);
+  Eigen::Vector3d x = start;
   const std::size_t last = ref.empty() ? 0 : ref.size() - 1;
   for (std::size_t k = 0; k < ref.size(); ++k) {
     out.push_back(x);

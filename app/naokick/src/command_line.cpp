@@ -93,9 +93,18 @@ KickOptions addKickOptions(CLI::App& cli, CommandLine& o) {
                               "walk at vx,vy,ω (m/s forward, m/s left, rad/s left) once standing, "
                               "then stand again (walk.yaml's limits)")
                    ->check(numberList(3, "vx,vy,ω in m/s and rad/s"));
-  cli.add_option("--for", o.walkForS, "with --walk: seconds at that velocity, ramps included")
-      ->needs(walk)
-      ->check(CLI::Range(0.1, 60.0));
+  auto* forS = cli.add_option("--for", o.walkForS,
+                              "with --walk: seconds at that velocity, ramps included (longer than "
+                              "walk.yaml's limits.longest_walk_s: renewed as it goes); with "
+                              "--walk-random: the whole walk's")
+                   ->check(CLI::Range(0.1, 3600.0));
+  auto* random = cli.add_option("--walk-random", o.walkRandomSeed,
+                                "walk --for seconds at seeded random velocities, a new one every "
+                                "2-5 s inside 80 % of walk.yaml's limits, changed while walking");
+  auto* changes = cli.add_option("--walk-changes", o.walkChanges,
+                                 "walk --for seconds changing velocity on the way: 'T:vx,vy,ω;…' "
+                                 "(s from the walk's start, the first at 0; m/s, m/s, rad/s)");
+  forS->each([&o](const std::string&) { o.walkForGiven = true; });
   auto* walkTo = cli.add_option("--walk-to", o.walkTo,
                                 "walk to x,y,θ in {R} (m, m, degrees) once standing, then stand")
                      ->check(numberList(3, "x,y in m and θ in degrees"));
@@ -105,6 +114,12 @@ KickOptions addKickOptions(CLI::App& cli, CommandLine& o) {
       ->needs(k.ball);
   walk->excludes(k.ball)->excludes(k.autoFlag)->excludes(walkTo);
   walkTo->excludes(k.ball)->excludes(k.autoFlag);
+  random->excludes(k.ball)->excludes(k.autoFlag)->excludes(walk)->excludes(walkTo);
+  changes->excludes(k.ball)
+      ->excludes(k.autoFlag)
+      ->excludes(walk)
+      ->excludes(walkTo)
+      ->excludes(random);
   return k;
 }
 
@@ -140,6 +155,8 @@ std::optional<std::string> misuse(const CommandLine& o) {
   const bool ball = !o.kick.ball.empty();
   const bool target = !o.kick.target.empty() || !o.kick.goal.empty();
   if (ball && !target) return "--kick-ball needs --kick-target or --kick-goal";
+  if (o.walkForGiven && o.walk.empty() && !o.steeredWalkRequested())
+    return "--for needs --walk, --walk-random or --walk-changes";
   if (o.kicks > 1 && !ball) return "--kicks needs --kick-ball";
   if (!o.kick.distance.empty() && !ball) return "--kick-distance needs --kick-ball";
   if (!o.autoKick && !ball && target)

@@ -93,6 +93,7 @@ struct Loop {
              (o == AutoOutcome::Planned && module.playsCompleted() > 0);
     }
     if (options.approach != nullptr) return options.approach->done(module.playsCompleted());
+    if (options.steering != nullptr) return options.steering->done(module.playsCompleted());
     return options.play == nullptr || module.playsCompleted() >= options.kicks;
   }
 
@@ -111,6 +112,7 @@ struct Loop {
     queueNextKick();
     // An input from this tick for the next: the plan it hands over is played one tick later.
     if (options.autoKick != nullptr) options.autoKick->afterTick(sensors, module.state(), requests);
+    if (options.steering != nullptr) options.steering->afterTick(module, requests);
     if (options.approach != nullptr && options.odometry != nullptr) {
       options.approach->afterTick(sensors, module.state(), module.playsCompleted(),
                                   options.odometry->estimate(), requests);

@@ -69,7 +69,7 @@ PlannedKick plannedKick(const CommandLine& cl, const NaokickConfig& c) {
 /// Plans the walk asked for on the command line before anything moves: a refused plan is
 /// reported and the robot just stands.
 walk::WalkPlan plannedWalk(const CommandLine& cl, const NaokickConfig& c) {
-  if (!cl.walkRequested()) return {};
+  if (!cl.walkRequested() || cl.walkForS > c.walk.longestWalkS) return {};
   walk::WalkPlan w =
       walk::planWalk(c.walkBody(), c.walk,
                      walk::parseWalkRequest(cl.walk, cl.walkForS, cl.walkTo, "--walk (vx,vy,ω)",
@@ -83,6 +83,23 @@ walk::WalkPlan plannedWalk(const CommandLine& cl, const NaokickConfig& c) {
     spdlog::error("{}; standing instead", w.message);
   }
   return w;
+}
+
+/// A walk for longer than one plan holds (walk.yaml limits.longest_walk_s) is renewed at its
+/// velocity as it goes; --walk-random changes it every few seconds, --walk-changes as written.
+std::unique_ptr<WalkSteering> steeredWalk(const CommandLine& cl, const NaokickConfig& c) {
+  if (cl.walkRandomSeed) {
+    return std::make_unique<WalkSteering>(
+        c, walk::randomVelocityChanges(*cl.walkRandomSeed, cl.walkForS, c.walk), cl.walkForS);
+  }
+  if (!cl.walkChanges.empty()) {
+    return std::make_unique<WalkSteering>(
+        c, walk::parseVelocityChanges(cl.walkChanges, "--walk-changes"), cl.walkForS);
+  }
+  if (cl.walk.empty() || cl.walkForS <= c.walk.longestWalkS) return nullptr;
+  const walk::WalkRequest r = walk::parseWalkRequest(cl.walk, cl.walkForS, "", "--walk", "");
+  return std::make_unique<WalkSteering>(
+      c, std::vector<walk::VelocityChange>{{0.0, r.vxMps, r.vyMps, r.omegaRadPerS}}, cl.walkForS);
 }
 
 /// --approach: a kick refused from here is walked to first (from the stance it is straight).
@@ -102,6 +119,7 @@ Session::Session(const CommandLine& cl, const config::ConfigDir& dir)
   kick_ = plannedKick(cl, *config_);
   walk_ = plannedWalk(cl, *config_);
   approach_ = plannedApproach(cl, *config_, kick_);
+  steering_ = steeredWalk(cl, *config_);
   if (!cl.recordPath.empty()) recorder_ = std::make_unique<lola::FrameLogWriter>(cl.recordPath);
   module_ = std::make_unique<motion::MotionModule>(config_->robot, config_->motion);
   if (kick_.trajectory && !module_->joinsStand(*kick_.trajectory)) {
@@ -121,6 +139,7 @@ void Session::startVision() {
   // The vision thread sets its own policy and CPUs first thing (setUpVisionThread).
   if (vision_) vision_->start();
   if (approach_) approach_->start();
+  if (steering_) steering_->start();
 }
 
 void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool>& stop,
@@ -135,6 +154,10 @@ void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool
   if (approach_) {
     options.play = approach_->walk();
     options.approach = approach_.get();
+  }
+  if (steering_) {
+    options.play = steering_->walk();
+    options.steering = steering_.get();
   }
   options.kicks = cl_.kicks;
   if (kick_.trajectory && cl_.kicks > 1) {
@@ -156,6 +179,7 @@ void Session::run(lola::Client& client, EventLog& events, const std::atomic<bool
   runLoop(client, *module_, events, options, report_);
   if (vision_) vision_->stop();
   if (approach_) approach_->stop();
+  if (steering_) steering_->stop();
   if (recorder_) recorded_ = recorder_->counts();
   recorder_.reset();  // flushes
 }
@@ -219,10 +243,15 @@ nlohmann::json Session::report(const lola::ClientStats& cs) const {
                      {"dropped", recorded_->dropped}};
   }
   if (cl_.kickRequested()) j["kick"] = kick_.summary;
-  if (cl_.walkRequested()) j["walk"] = walk::walkSummary(walk_);
+  if (cl_.walkRequested() && !steering_) j["walk"] = walk::walkSummary(walk_);
   j["odometry"] = walk::odometryJson(odometry_.estimate());
   if (vision_) j["auto"] = vision_->summary();
   if (approach_) j["approach"] = approach_->summary();
+  if (steering_) {
+    j["walk_steering"] = steering_->summary();
+    j["walk_steering"]["continuations"]["taken_by_module"] = module_->continuationsTaken();
+    j["walk_steering"]["continuations"]["not_joining"] = module_->continuationsNotJoining();
+  }
   return j;
 }
 

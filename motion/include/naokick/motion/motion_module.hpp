@@ -79,6 +79,16 @@ struct MotionStats {
   SafetyStop stop = SafetyStop::None;
 };
 
+/// A motion changed under way (a walk's new velocity): while `from` plays, at its cycle `at`,
+/// go on with `with`, whose first pose must be `from`'s at `at`. Taken once; one that comes too
+/// late (`from` has passed `at` or is no longer playing) or does not join is ignored, and the
+/// play goes on as it was.
+struct Continuation {
+  const JointTrajectory* from = nullptr;
+  std::size_t at = 0;
+  const JointTrajectory* with = nullptr;
+};
+
 /// What the outside world asks of this tick (chest presses are read from the frame itself).
 struct Requests {
   bool stand = false;  // e.g. --stand on the command line
@@ -86,6 +96,8 @@ struct Requests {
   /// Play this trajectory once the robot stands (it must start and end on the stand posture).
   /// The module keeps a pointer: the trajectory must outlive the play.
   const JointTrajectory* play = nullptr;
+  /// While playing: where to go on with another trajectory (the module keeps the pointers).
+  Continuation continuation{};
 };
 
 class MotionModule {
@@ -114,8 +126,14 @@ class MotionModule {
   Fault fault() const { return fault_; }
 
   State state() const { return state_; }
-  /// How many trajectories have been played to their end.
+  /// How many trajectories have been played to their end (a continued one counts once).
   std::uint64_t playsCompleted() const { return playsCompleted_; }
+  /// What plays now and its next cycle (null when nothing plays), for whoever plans its
+  /// continuation; continuations taken, and ignored because they did not join.
+  const JointTrajectory* playing() const { return playing_; }
+  std::size_t playIndex() const { return playIndex_; }
+  std::uint64_t continuationsTaken() const { return continuationsTaken_; }
+  std::uint64_t continuationsNotJoining() const { return continuationsNotJoining_; }
   /// Not real-time safe (for checking a plan before it is handed over): does `t` start and end
   /// within `toleranceRad` of the stand posture on every joint?
   bool joinsStand(const JointTrajectory& t, double toleranceRad = 1e-6) const;
@@ -149,6 +167,10 @@ class MotionModule {
   void checkDeadline();
   void holdMeasured(const lola::SensorFrame& sensors);
   void advance();
+  /// A continuation asked while playing is kept for its cycle when it joins.
+  void noteContinuation(const Continuation& c);
+  /// At the kept continuation's cycle: go on with it.
+  void takeContinuation();
   /// The plan's ZMP for the pose the sensors answer now (sag.latency_frames back); none when
   /// nothing is playing or the plan has none there.
   std::optional<Eigen::Vector2d> plannedZmpAnswered() const;
@@ -178,6 +200,10 @@ class MotionModule {
   const JointTrajectory* lastPlayed_ = nullptr;  // a trajectory is played once per request
   std::size_t playIndex_ = 0;
   std::uint64_t playsCompleted_ = 0;
+  Continuation pending_;
+  Continuation notJoining_;  // the last one judged not to join (not judged again)
+  std::uint64_t continuationsTaken_ = 0;
+  std::uint64_t continuationsNotJoining_ = 0;
   bool chestWasDown_ = false;
   bool standRequested_ = false;
   bool resyncPending_ = true;  // the first frame is a "reconnect" too

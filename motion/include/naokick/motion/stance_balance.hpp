@@ -10,6 +10,7 @@
 // zero gyro and angles, and feeding that back would bend the kick. Real-time safe.
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 
 #include "naokick/lola/frames.hpp"
@@ -27,7 +28,9 @@ class StanceBalance {
   void observe(const lola::SensorFrame& sensors);
   /// Adds the correction to the support leg of `q` (the planned pose) when `support` is a
   /// single support and the balance is on and the IMU alive; `zmpInSoleM` is the plan's ZMP for
-  /// the pose the sensors answer (none: no CoP term). Returns the correction's size.
+  /// the pose the sensors answer (none: no CoP term). A leg that no longer supports alone keeps
+  /// what it had, let go by release_per_frame a frame. Returns the support leg's correction's
+  /// size (0 in double support).
   double apply(JointAngles& q, Support support, const lola::SensorFrame& sensors,
                const std::optional<Eigen::Vector2d>& zmpInSoleM = std::nullopt);
 
@@ -42,12 +45,20 @@ class StanceBalance {
   Eigen::Vector2d copError(model::Side side, const lola::SensorFrame& sensors,
                            const std::optional<Eigen::Vector2d>& zmpInSoleM);
   void distribute(JointAngles& q, model::Side side, double roll, double pitch) const;
+  /// Lets go of a share of each leg's correction but the support's, and applies what is left.
+  void release(JointAngles& q, Support support);
+
+  struct Correction {
+    double roll = 0.0;
+    double pitch = 0.0;
+  };
 
   BalanceConfig config_;
   const model::RobotModel& model_;
   bool imuLive_ = false;
   double maxApplied_ = 0.0;
   double maxCopError_ = 0.0;
+  std::array<Correction, 2> held_{};  // each leg's (left, right) as last applied
 };
 
 }  // namespace naokick::motion

@@ -73,6 +73,9 @@ struct Footstep {
   GroundPose from;     // the swing sole before the step
   GroundPose to;       // … and where it lands
   GroundPose support;  // the support sole, which stays
+  GroundPose frame;    // the walk's frame W after the step
+  /// The walk's velocity over the step (vx, vy, ω); zero on the closing steps.
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
 };
 
 struct FootstepPlan {
@@ -92,5 +95,23 @@ inline constexpr double kLongestWalkToM = 3.0;
 /// the stand (left, right) in the start frame. Not real-time safe (allocates).
 [[nodiscard]] FootstepPlan planFootsteps(const WalkRequest& request, const WalkConfig& config,
                                          const std::array<GroundPose, 2>& standSoles);
+
+/// A walk under way, between two steps: where the feet and W are, the foot that stepped last
+/// and the velocity of its step.
+struct StepState {
+  std::array<GroundPose, 2> feet;  // left, right, in the start frame
+  GroundPose frame;                // W
+  model::Side lastSwing = model::Side::Left;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // vx, vy, ω
+};
+
+/// The footsteps that carry a walk on from `from` at the velocity of `request` (which must pass
+/// requestRefusal; a walk-to is not continued): the velocity changed from `from.velocity` to
+/// the new one inside the acceleration limits, held, ramped down and closed up as a walk from
+/// the stand is, `request.forS` after `from`. The feet alternate on from the last swing. Not
+/// real-time safe (allocates).
+[[nodiscard]] FootstepPlan continueFootsteps(const WalkRequest& request, const WalkConfig& config,
+                                             const std::array<GroundPose, 2>& standSoles,
+                                             const StepState& from);
 
 }  // namespace naokick::walk

@@ -32,6 +32,10 @@ struct PreviewGains {
 [[nodiscard]] std::vector<Eigen::Vector3d> comForZmp(const PreviewGains& gains,
                                                      const std::vector<double>& reference,
                                                      double startM);
+/// The same from the state `start` (position, velocity, acceleration): a walk carried on.
+[[nodiscard]] std::vector<Eigen::Vector3d> comForZmp(const PreviewGains& gains,
+                                                     const std::vector<double>& reference,
+                                                     const Eigen::Vector3d& start);
 
 /// The cart-table's ZMP of a CoM state.
 [[nodiscard]] double zmpOf(const PreviewGains& gains, const Eigen::Vector3d& com);

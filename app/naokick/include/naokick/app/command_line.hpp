@@ -25,7 +25,10 @@ struct CommandLine {
   bool autoKick = false;       // --auto: the paper's flow
   std::string walk;            // --walk vx,vy,ω: walk at this velocity …
   double walkForS = 3.0;       // … --for this long, then stand
-  std::string walkTo;          // --walk-to x,y,θ: walk to this pose in {R} (m, m, deg)
+  bool walkForGiven = false;
+  std::optional<std::uint64_t> walkRandomSeed;  // --walk-random: velocities changed on the way
+  std::string walkChanges;                      // --walk-changes "T:vx,vy,ω;…"
+  std::string walkTo;  // --walk-to x,y,θ: walk to this pose in {R} (m, m, deg)
   AutoKickOptions autoOptions;
   bool noRealtime = false;
   std::optional<int> realtimePriority;
@@ -34,6 +37,7 @@ struct CommandLine {
 
   bool kickRequested() const { return !kick.ball.empty(); }
   bool walkRequested() const { return !walk.empty() || !walkTo.empty(); }
+  bool steeredWalkRequested() const { return walkRandomSeed.has_value() || !walkChanges.empty(); }
 };
 
 /// Reads and checks argv. Returns the code to exit with (0 after --help, 2 for a bad command

@@ -8,6 +8,7 @@
 #include "naokick/app/approach.hpp"
 #include "naokick/app/auto_kick.hpp"
 #include "naokick/app/event_log.hpp"
+#include "naokick/app/walk_steering.hpp"
 #include "naokick/lola/client.hpp"
 #include "naokick/lola/frame_log.hpp"
 #include "naokick/motion/latency_histogram.hpp"
@@ -33,6 +34,8 @@ struct LoopOptions {
   walk::LegOdometry* odometry = nullptr;
   /// --approach: the walk (as `play`), then the kick it plans; needs `odometry`.
   Approach* approach = nullptr;
+  /// --walk-random: the walk (as `play`) and its continuations as its velocity changes.
+  WalkSteering* steering = nullptr;
   std::uint64_t overrunBudgetUs = 1000;  // a longer tick is counted (and logged) as an overrun
   /// The frame the caller already received (to learn the robot's ids), and when: answered
   /// first if it is younger than kFirstFrameMaxAge, else left for the next (LoLA's newest).

@@ -60,7 +60,8 @@ class Session {
   walk::WalkPlan walk_;                                // --walk: planned before anything moves
   std::unique_ptr<model::JointTrajectory> kickAgain_;  // --kicks: the copy played every other time
   std::unique_ptr<AutoKick> vision_;
-  std::unique_ptr<Approach> approach_;  // --approach with a ball out of reach
+  std::unique_ptr<Approach> approach_;      // --approach with a ball out of reach
+  std::unique_ptr<WalkSteering> steering_;  // --walk-random
   std::unique_ptr<lola::FrameLogWriter> recorder_;
   std::unique_ptr<motion::MotionModule> module_;
   walk::LegOdometry odometry_{config_->robot.model};  // from the first frame on
