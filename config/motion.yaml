@@ -121,11 +121,12 @@ balance:
   roll_hip_share: 1.0       # of the roll correction at the hip: at the ankle it tips the sole
   pitch_hip_share: 0.0      # of the pitch correction at the hip; the rest at the ankle
   max_correction_rad: 0.15
-  # A leg's correction once it no longer supports alone (double support, or the other foot's
-  # single support) is let go by this share a frame: at once (1.0) the support ankle's pitch
-  # jumped up to 0.069 rad in a tick as a walk's support changed, past its speed, and the safety
-  # filter held it back (a backward, sideways and turning walk in the physics body).
-  release_per_frame: 0.1
+  # A leg's correction once both feet are down is let go by this share a frame (a leg in the
+  # air is let go of at once). 1.0: at once. Gradual release was tried for the walk, whose support
+  # changes every step (the support ankle's pitch jumps up to 0.069 rad in a tick there, and the
+  # safety filter holds it to the joint's speed): in the physics body's soak (scripts/walk-soak
+  # --seeds 1-10 --walk-for 120) 0.1 fell 8 times of 10, 0.3 4 times, 1.0 3 times (simulated).
+  release_per_frame: 1.0
   # The support foot's centre of pressure from its FSRs (nao_v6.yaml fsr) against the plan's
   # ZMP (moved into the sensors' rectangle: they can place a CoP nowhere else): an error past
   # the dead band makes the ankle (pitch) and hip (roll, roll_hip_share) give way toward the

@@ -323,9 +323,10 @@ set_tests_properties(sim.table2_kick sim.straight_kick sim.left_kick sim.stand_s
 naokick_sim_driver(walk)
 add_test(NAME sim.walk_forward COMMAND integration_sim_walk --gtest_filter=SimWalk.Forward*)
 add_test(NAME sim.walk_turn COMMAND integration_sim_walk --gtest_filter=SimWalk.Turning*)
+add_test(NAME sim.walk_changes COMMAND integration_sim_walk --gtest_filter=SimWalk.AVelocity*)
 add_test(NAME sim.walk_turn_mean_gyro COMMAND integration_sim_walk
          --gtest_filter=SimWalk.WithTheFrameMeanGyro*)
-set_tests_properties(sim.walk_forward sim.walk_turn sim.walk_turn_mean_gyro PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
+set_tests_properties(sim.walk_forward sim.walk_turn sim.walk_changes sim.walk_turn_mean_gyro PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 LABELS sim)
 
 # The approach (naokick --approach): a far ball walked to by the odometry, then kicked.
 naokick_sim_driver(approach)

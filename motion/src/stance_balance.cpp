@@ -56,7 +56,9 @@ double StanceBalance::apply(JointAngles& q, Support support, const lola::SensorF
 }
 
 void StanceBalance::release(JointAngles& q, Support support) {
-  const double keep = 1.0 - config_.releasePerFrame;
+  // Let go gradually while both feet are down; a leg in the air (the other alone supports) is
+  // let go of at once, so that its sole lands as planned.
+  const double keep = support == Support::Both ? 1.0 - config_.releasePerFrame : 0.0;
   for (kin::Side side : {kin::Side::Left, kin::Side::Right}) {
     if (kin::supportOn(side) == support) continue;  // set anew below
     Correction& c = held_[kin::sideIndex(side)];

@@ -23,9 +23,10 @@ struct SimWalkRun {
   nlohmann::json report;   // naokick's
 };
 
-/// Walks `velocity` for `forS` in the physics body: the stand (≈ 300 frames), the walk, 150 more.
-SimWalkRun walkInSim(const std::string& name, const std::string& velocity, const std::string& forS,
-                     int frames, const std::string& config = NAOKICK_CONFIG_DIR) {
+/// Walks as `walk` (naokick's options) in the physics body: the stand (≈ 300 frames), the walk,
+/// 150 more.
+SimWalkRun walkInSim(const std::string& name, const std::vector<std::string>& walk, int frames,
+                     const std::string& config = NAOKICK_CONFIG_DIR) {
   const fs::path dir = scratchDir(name);
   const fs::path sock = dir / "lola.sock";
   ChildProcess fake({NAOKICK_FAKELOLA, "--sim", "--lockstep", "--socket", sock.string(), "--ball",
@@ -33,9 +34,11 @@ SimWalkRun walkInSim(const std::string& name, const std::string& velocity, const
                      "--outcome", (dir / "outcome.json").string(), "--config", config},
                     (dir / "fake.txt").string());
   if (!waitForSocket(sock, 10s)) ADD_FAILURE() << readText(dir / "fake.txt");
-  ChildProcess nao({NAOKICK_BINARY, "--lola", sock.string(), "--walk", velocity, "--for", forS,
-                    "--no-realtime", "--report", (dir / "nao.json").string(), "--config", config},
-                   (dir / "nao.txt").string());
+  std::vector<std::string> args{NAOKICK_BINARY,  "--lola",   sock.string(),
+                                "--no-realtime", "--report", (dir / "nao.json").string(),
+                                "--config",      config};
+  args.insert(args.end(), walk.begin(), walk.end());
+  ChildProcess nao(args, (dir / "nao.txt").string());
   const auto fakeExit = fake.waitFor(100s);
   EXPECT_TRUE(fakeExit.has_value()) << "fakelola did not finish";
   nao.signal(SIGTERM);
@@ -44,6 +47,12 @@ SimWalkRun walkInSim(const std::string& name, const std::string& velocity, const
   std::cout << name << " walk: " << run.outcome["walk"].dump()
             << "\nplanned: " << run.report["walk"].dump() << "\n";
   return run;
+}
+
+/// Walks `velocity` for `forS`, planned whole.
+SimWalkRun walkInSim(const std::string& name, const std::string& velocity, const std::string& forS,
+                     int frames, const std::string& config = NAOKICK_CONFIG_DIR) {
+  return walkInSim(name, {"--walk", velocity, "--for", forS}, frames, config);
 }
 
 /// How far the torso went (x, y in m, yaw in deg) from the release to the last frame.
@@ -116,6 +125,29 @@ TEST(SimWalk, TurningOnTheSpotTurnsAsPlanned) {
   EXPECT_LT(d[2], 1.3 * planned);
   EXPECT_LT(std::hypot(d[0], d[1]), 0.08);
   // The gyro's heading falls ≈ 12 % short in a commanded turn (docs/walk.md, "Odometry").
+  expectOdometryNearTruth(run, 0.2);
+}
+
+// A walk changed on the way (naokick --walk-changes: the planning thread's continuation, taken by
+// the tick on a step boundary): forward at 0.1 m/s, then from 2.5 s turning at 0.5 rad/s.
+// Measured as this test was written: forward 0.20 m, turned 52.8° of the planned 0.21 m and
+// 51.6°; the odometry turned 46.5° (the sampled gyro reads turns short, docs/walk.md).
+TEST(SimWalk, AVelocityChangedOnTheWayIsWalked) {
+  const SimWalkRun run = walkInSim("sim-walk-changes",
+                                   {"--walk-changes", "0:0.1,0,0;2.5:0,0,0.5", "--for", "5"}, 1200);
+  EXPECT_FALSE(run.outcome["fell"].get<bool>());
+  const auto& steering = run.report["walk_steering"];
+  std::cout << "steering: " << steering["continuations"].dump() << "\n";
+  EXPECT_EQ(steering["continuations"]["taken_by_module"].get<int>(), 1);
+  EXPECT_EQ(steering["continuations"]["not_joining"].get<int>(), 0);
+  EXPECT_EQ(run.report["kicks_played"].get<int>(), 1) << "one walk, continued";
+  EXPECT_EQ(run.report["safety"]["clamped"].get<int>(), 0);
+  const auto& planned = steering["planned_odometry"];
+  const auto d = movedInStartFrame(run);
+  EXPECT_GT(d[0], 0.6 * planned[0].get<double>());
+  EXPECT_GT(planned[2].get<double>(), 30.0);
+  EXPECT_GT(d[2], 0.7 * planned[2].get<double>());
+  EXPECT_LT(d[2], 1.3 * planned[2].get<double>());
   expectOdometryNearTruth(run, 0.2);
 }
 

@@ -96,7 +96,7 @@ TEST(StanceBalance, GyroDampsAndTheCorrectionIsBounded) {
   EXPECT_NEAR(b.maxCorrectionRad(), 0.15, 1e-9);
 }
 
-TEST(StanceBalance, ALegNoLongerSupportingLetsItsCorrectionGoByTheShareAFrame) {
+TEST(StanceBalance, BothFeetDownLetTheCorrectionGoByTheShareAFrameALiftedLegAtOnce) {
   BalanceConfig c = gains();
   c.releasePerFrame = 0.25;
   StanceBalance b(c, test::realRobot().model);
@@ -107,15 +107,18 @@ TEST(StanceBalance, ALegNoLongerSupportingLetsItsCorrectionGoByTheShareAFrame) {
   b.apply(q, Support::Left, tilted);
   const double held = q[Joint::LHipRoll] - stand[Joint::LHipRoll];
   ASSERT_GT(std::abs(held), 0.02);
-  // Both feet down, then the right foot alone: the left leg's correction goes by a quarter a
-  // frame, whatever the IMU says now; the right leg's is its own.
+  // Both feet down: the left leg's correction goes by a quarter a frame, whatever the IMU says
+  // now. Then the right foot alone: the left, in the air, has none; the right its own.
   double expected = held;
-  for (Support s : {Support::Both, Support::Both, Support::Right}) {
+  for (int k = 0; k < 2; ++k) {
     q = stand;
-    b.apply(q, s, tilted);
+    b.apply(q, Support::Both, tilted);
     expected *= 0.75;
     EXPECT_NEAR(q[Joint::LHipRoll] - stand[Joint::LHipRoll], expected, 1e-9);
   }
+  q = stand;
+  b.apply(q, Support::Right, tilted);
+  EXPECT_EQ(q[Joint::LHipRoll], stand[Joint::LHipRoll]);
   EXPECT_GT(std::abs(q[Joint::RHipRoll] - stand[Joint::RHipRoll]), 0.02);
 }
 

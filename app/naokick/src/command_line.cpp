@@ -100,7 +100,13 @@ KickOptions addKickOptions(CLI::App& cli, CommandLine& o) {
                    ->check(CLI::Range(0.1, 3600.0));
   auto* random = cli.add_option("--walk-random", o.walkRandomSeed,
                                 "walk --for seconds at seeded random velocities, a new one every "
-                                "2-5 s inside 80 % of walk.yaml's limits, changed while walking");
+                                "2-5 s inside --walk-share of walk.yaml's limits' ellipse, changed "
+                                "while walking");
+  cli.add_option("--walk-share", o.walkRandomShare,
+                 "with --walk-random: the share of the limits' ellipse the velocities lie in")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 1.0))
+      ->needs(random);
   auto* changes = cli.add_option("--walk-changes", o.walkChanges,
                                  "walk --for seconds changing velocity on the way: 'T:vx,vy,ω;…' "
                                  "(s from the walk's start, the first at 0; m/s, m/s, rad/s)");

@@ -90,7 +90,8 @@ walk::WalkPlan plannedWalk(const CommandLine& cl, const NaokickConfig& c) {
 std::unique_ptr<WalkSteering> steeredWalk(const CommandLine& cl, const NaokickConfig& c) {
   if (cl.walkRandomSeed) {
     return std::make_unique<WalkSteering>(
-        c, walk::randomVelocityChanges(*cl.walkRandomSeed, cl.walkForS, c.walk), cl.walkForS);
+        c, walk::randomVelocityChanges(*cl.walkRandomSeed, cl.walkForS, c.walk, cl.walkRandomShare),
+        cl.walkForS);
   }
   if (!cl.walkChanges.empty()) {
     return std::make_unique<WalkSteering>(

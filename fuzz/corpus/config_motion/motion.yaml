@@ -65,7 +65,7 @@ balance:
   roll_hip_share: 1.0       # of the roll correction at the hip: at the ankle it tips the sole
   pitch_hip_share: 0.0      # of the pitch correction at the hip; the rest at the ankle
   max_correction_rad: 0.15
-  release_per_frame: 0.1
+  release_per_frame: 1.0
 
 sag:
   # Single support only: each support-leg joint's error (commanded latency_frames ago against

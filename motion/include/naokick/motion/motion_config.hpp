@@ -51,8 +51,8 @@ struct BalanceConfig {
   double rollHipShare = 0.0;   // of the roll correction at the hip (the rest at the ankle)
   double pitchHipShare = 0.0;  // of the pitch correction at the hip
   double maxCorrectionRad = 0.0;
-  /// A leg's correction once it no longer supports alone is let go by this share a frame (not at
-  /// once: a walk's support changes every step).
+  /// A leg's correction once both feet are down is let go by this share a frame (1: at once); a
+  /// leg in the air is let go of at once.
   double releasePerFrame = 1.0;
   /// The support foot's centre of pressure (FSRs) this far from the plan's ZMP or farther adds a
   /// correction (foot damping, StanceBalance).

@@ -28,9 +28,9 @@ class StanceBalance {
   void observe(const lola::SensorFrame& sensors);
   /// Adds the correction to the support leg of `q` (the planned pose) when `support` is a
   /// single support and the balance is on and the IMU alive; `zmpInSoleM` is the plan's ZMP for
-  /// the pose the sensors answer (none: no CoP term). A leg that no longer supports alone keeps
-  /// what it had, let go by release_per_frame a frame. Returns the support leg's correction's
-  /// size (0 in double support).
+  /// the pose the sensors answer (none: no CoP term). With both feet down a leg keeps what it
+  /// had, let go by release_per_frame a frame; a leg in the air has none. Returns the support
+  /// leg's correction's size (0 in double support).
   double apply(JointAngles& q, Support support, const lola::SensorFrame& sensors,
                const std::optional<Eigen::Vector2d>& zmpInSoleM = std::nullopt);
 

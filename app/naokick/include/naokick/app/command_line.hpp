@@ -27,6 +27,7 @@ struct CommandLine {
   double walkForS = 3.0;       // … --for this long, then stand
   bool walkForGiven = false;
   std::optional<std::uint64_t> walkRandomSeed;  // --walk-random: velocities changed on the way
+  double walkRandomShare = 0.8;                 // … inside this share of the limits' ellipse
   std::string walkChanges;                      // --walk-changes "T:vx,vy,ω;…"
   std::string walkTo;  // --walk-to x,y,θ: walk to this pose in {R} (m, m, deg)
   AutoKickOptions autoOptions;
