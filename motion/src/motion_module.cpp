@@ -316,12 +316,13 @@ const lola::ActuatorFrame& MotionModule::tick(const lola::SensorFrame& sensors,
     holdMeasured(sensors);
   } else {
     // The support of the pose advance() is about to play, before it may finish the play.
-    const Support support = state_ == State::Playing && playing_ != nullptr
-                                ? playing_->support(playIndex_)
-                                : Support::Both;
+    const bool plays = state_ == State::Playing && playing_ != nullptr;
+    const Support support = plays ? playing_->support(playIndex_) : Support::Both;
+    // A play without the stance balance (a walk, walk.yaml) lets its corrections go.
+    const Support balanced = plays && !playing_->balanced() ? Support::Both : support;
     sag_.observe(sensors, support, balance_.imuLive());
     advance();
-    balance_.apply(position_, support, sensors, plannedZmpAnswered());
+    balance_.apply(position_, balanced, sensors, plannedZmpAnswered());
     sag_.apply(position_, support);
   }
   finalise();

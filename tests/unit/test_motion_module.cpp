@@ -240,6 +240,35 @@ TEST(MotionModule, PlaysATrajectoryOnceFromStandingAndReturnsToStanding) {
   EXPECT_EQ(m.state(), State::Standing) << "the same request is not played twice";
 }
 
+/// The dip with its middle in single support on the left, balanced by the tick or not.
+std::unique_ptr<JointTrajectory> leftSupportDip(const MotionConfig& cfg, bool balanced) {
+  auto t = std::make_unique<JointTrajectory>();
+  const auto dip = kneeDip(cfg, 200);
+  for (std::size_t k = 0; k < dip->size(); ++k)
+    t->push((*dip)[k], k >= 50 && k < 150 ? Support::Left : Support::Both);
+  t->setBalanced(balanced);
+  return t;
+}
+
+/// The largest stance-balance correction while `t` plays, the IMU live and the torso tilted.
+double balanceWhilePlaying(const JointTrajectory& t) {
+  MotionModule m(realRobot(), realConfig());
+  Body body;
+  body.frame.gyroscope = {1e-3F, 0.0F, 0.0F};
+  Requests req{.stand = true, .play = &t};
+  EXPECT_GT(runUntil(m, body, State::Playing, 2000, req), 0);
+  body.frame.angles = {0.05F, 0.03F};
+  for (int k = 0; k < 400 && m.state() == State::Playing; ++k) body.follow(m.tick(body.frame, req));
+  EXPECT_EQ(m.playsCompleted(), 1U);
+  return m.balance().maxCorrectionRad();
+}
+
+TEST(MotionModule, APlayMarkedUnbalancedIsPlayedWithoutTheStanceBalance) {
+  const auto& cfg = realConfig();
+  EXPECT_GT(balanceWhilePlaying(*leftSupportDip(cfg, true)), 0.01);
+  EXPECT_EQ(balanceWhilePlaying(*leftSupportDip(cfg, false)), 0.0);
+}
+
 TEST(MotionModule, ATrajectoryIsNotPlayedWhileStandingUpAndAPressStopsIt) {
   const auto& cfg = realConfig();
   MotionModule m(realRobot(), cfg);

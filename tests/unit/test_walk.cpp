@@ -109,6 +109,20 @@ TEST(Footsteps, AWalkToEndsOnItsTargetInsideTheLimitsWithTheFeetApart) {
   EXPECT_NE(requestRefusal(walkToRequest({0.0, 0.0, 4.0}), c).find("180"), std::string::npos);
 }
 
+TEST(WalkPlan, TheTrajectoryCarriesWalkYamlsStanceBalanceSwitch) {
+  Fixture f;
+  for (bool on : {false, true}) {
+    f.walk.stanceBalance = on;
+    const WalkPlan p = planWalk(f.body(), f.walk, velocityRequest(0.1, 0, 0, 1.0));
+    ASSERT_TRUE(p.accepted) << p.message;
+    EXPECT_EQ(p.trajectory->balanced(), on);
+    const WalkPlan on2 = planWalkOn(f.body(), f.walk, p.boundaries[1], p.request);
+    ASSERT_TRUE(on2.accepted) << on2.message;
+    EXPECT_EQ(on2.trajectory->balanced(), on);
+  }
+  EXPECT_TRUE(fixture().walk.stanceBalance) << "walk.yaml ships with it on";
+}
+
 TEST(WalkPlan, AWalkToIsPlannedAndItsOdometryIsTheTarget) {
   const Fixture& f = fixture();
   const WalkPlan p = planWalk(f.body(), f.walk, walkToRequest({0.4, 0.15, 0.6}));

@@ -147,9 +147,9 @@ std::string requestRefusal(const WalkRequest& r, const WalkConfig& c) {
 
 namespace {
 
-/// A turning step lands the sole this much farther out per radian it turns: at 0.45 rad (the
-/// turning limit's step) 11 mm, which keeps the soles ≥ 10 mm apart (tested).
-constexpr double kWiderPerTurnMPerRad = 0.025;
+/// A turning step lands the sole this much farther out per radian it turns: at 0.63 rad (the
+/// turning limit's step) 22 mm, which keeps the soles ≥ 10 mm apart (tested).
+constexpr double kWiderPerTurnMPerRad = 0.035;
 
 /// The steps for the request (velocity or target) into `plan`; the final W returned.
 class StepWriter {

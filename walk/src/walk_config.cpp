@@ -17,6 +17,7 @@ WalkConfig readWalkConfig(const YamlNode& root) {
   c.startS = gait.number("start_s", 0.1, 3.0);
   c.endS = gait.number("end_s", 0.1, 3.0);
   c.settleS = gait.number("settle_s", 0.0, 3.0);
+  c.stanceBalance = gait.boolean("stance_balance");
 
   const YamlNode preview = root.child("zmp_preview");
   c.previewHorizonS = preview.number("horizon_s", 0.2, 3.0);

@@ -275,10 +275,12 @@ void judgeZmp(const WalkBody& body, const ComPath& com, const TickPlan& t, std::
 
 /// Every tick's pose into the trajectory, judged; false (and refused) at the first that fails.
 bool buildTrajectory(const WalkBody& body, const ScheduleStart& start,
-                     const std::vector<TickPlan>& ticks, const ComPath& com, WalkPlan& plan) {
+                     const std::vector<TickPlan>& ticks, const ComPath& com, bool stanceBalance,
+                     WalkPlan& plan) {
   const StandFrame& stand = start.stand;
   WalkDiagnostics& d = plan.diagnostics;
   plan.trajectory = std::make_unique<model::JointTrajectory>();
+  plan.trajectory->setBalanced(stanceBalance);
   model::JointAngles last = start.from ? start.from->q : body.standRad;
   plan.trajectory->push(last, start.from ? start.from->support : model::Support::Both);
   for (std::size_t k = 1; k < ticks.size(); ++k) {
@@ -364,7 +366,7 @@ WalkPlan planOnce(const WalkBody& body, const WalkConfig& config, const WalkRequ
   const ComPath com = comPathOf(config, start, ticks);
   plan.diagnostics.ticks = ticks.size();
   plan.diagnostics.durationS = static_cast<double>(ticks.size()) * kDt;
-  if (!buildTrajectory(body, start, ticks, com, plan)) return plan;
+  if (!buildTrajectory(body, start, ticks, com, config.stanceBalance, plan)) return plan;
   if (plan.diagnostics.minZmpMarginM < 0.0) {
     refuse(plan, fmt::format("walk: the planned ZMP leaves the support sole by {:.1f} mm",
                              -1e3 * plan.diagnostics.minZmpMarginM));

@@ -20,7 +20,13 @@ class JointTrajectory {
  public:
   static constexpr std::size_t kCapacity = 1500;  // 18 s at 83 Hz
 
-  void clear() { size_ = 0; }
+  void clear() {
+    size_ = 0;
+    balanced_ = true;
+  }
+  /// Whether the tick's stance balance corrects the support leg while this plays (a kick: yes).
+  void setBalanced(bool on) { balanced_ = on; }
+  bool balanced() const { return balanced_; }
   /// Appends one cycle's pose; false when full. Not for the tick (it is for planning).
   bool push(const JointAngles& q, Support support = Support::Both) {
     if (size_ == kCapacity) return false;
@@ -55,6 +61,7 @@ class JointTrajectory {
   std::array<Support, kCapacity> support_{};
   std::array<Eigen::Vector2f, kCapacity> zmp_{};
   std::size_t size_ = 0;
+  bool balanced_ = true;
 };
 
 }  // namespace naokick::model

@@ -16,6 +16,7 @@ struct WalkConfig {
   double startS = 0.0;          // before the first step: the CoM onto the first support foot
   double endS = 0.0;            // after the last step: the ZMP back between the feet
   double settleS = 0.0;         // then held while the CoM comes to rest over it
+  bool stanceBalance = false;   // the tick's stance balance (motion.yaml balance) while walking
   // zmp_preview
   double previewHorizonS = 0.0;
   double trackingWeight = 0.0;  // on the ZMP's error (per m²)
