@@ -4,10 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 #include "following_body.hpp"
 #include "naokick/walk/walk_plan.hpp"
+#include "walk_fixture.hpp"
 
 namespace naokick::motion {
 namespace {
@@ -16,14 +15,13 @@ using test::realConfig;
 using test::realRobot;
 using Body = test::FollowingBody;
 
+/// A forward walk of the shipped config and its continuations (walk_fixture.hpp).
 struct Walks {
-  walk::WalkConfig config =
-      walk::loadWalkConfig(std::filesystem::path(NAOKICK_CONFIG_DIR) / "walk.yaml");
-  walk::WalkBody body{realRobot(), realConfig().stand.postureRad,
-                      realConfig().safety.speedFraction};
-  walk::WalkPlan first = walk::planWalk(body, config, walk::velocityRequest(0.1, 0.0, 0.0, 4.0));
+  const walk::test::Fixture& f = walk::test::fixture();
+  walk::WalkPlan first =
+      walk::planWalk(f.body(), f.walk, walk::velocityRequest(0.1, 0.0, 0.0, 4.0));
   walk::WalkPlan on(std::size_t boundary, const walk::WalkRequest& r) const {
-    return walk::planWalkOn(body, config, first.boundaries[boundary], r);
+    return walk::planWalkOn(f.body(), f.walk, first.boundaries[boundary], r);
   }
 };
 

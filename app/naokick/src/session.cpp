@@ -69,7 +69,7 @@ PlannedKick plannedKick(const CommandLine& cl, const NaokickConfig& c) {
 /// Plans the walk asked for on the command line before anything moves: a refused plan is
 /// reported and the robot just stands.
 walk::WalkPlan plannedWalk(const CommandLine& cl, const NaokickConfig& c) {
-  if (!cl.walkRequested() || cl.walkForS > c.walk.longestWalkS) return {};
+  if (!cl.walkRequested()) return {};
   walk::WalkPlan w =
       walk::planWalk(c.walkBody(), c.walk,
                      walk::parseWalkRequest(cl.walk, cl.walkForS, cl.walkTo, "--walk (vx,vy,ω)",
@@ -98,7 +98,8 @@ std::unique_ptr<WalkSteering> steeredWalk(const CommandLine& cl, const NaokickCo
         c, walk::parseVelocityChanges(cl.walkChanges, "--walk-changes"), cl.walkForS);
   }
   if (cl.walk.empty() || cl.walkForS <= c.walk.longestWalkS) return nullptr;
-  const walk::WalkRequest r = walk::parseWalkRequest(cl.walk, cl.walkForS, "", "--walk", "");
+  const walk::WalkRequest r =
+      walk::parseWalkRequest(cl.walk, cl.walkForS, "", "--walk (vx,vy,ω)", "--walk-to (x,y,θ)");
   return std::make_unique<WalkSteering>(
       c, std::vector<walk::VelocityChange>{{0.0, r.vxMps, r.vyMps, r.omegaRadPerS}}, cl.walkForS);
 }
@@ -118,9 +119,9 @@ Session::Session(const CommandLine& cl, const config::ConfigDir& dir)
   applyCommandLine(cl, *config_);
   if (cl.autoKick) vision_ = std::make_unique<AutoKick>(cl.autoOptions, *config_);
   kick_ = plannedKick(cl, *config_);
-  walk_ = plannedWalk(cl, *config_);
-  approach_ = plannedApproach(cl, *config_, kick_);
   steering_ = steeredWalk(cl, *config_);
+  if (!steering_) walk_ = plannedWalk(cl, *config_);  // a walk planned whole
+  approach_ = plannedApproach(cl, *config_, kick_);
   if (!cl.recordPath.empty()) recorder_ = std::make_unique<lola::FrameLogWriter>(cl.recordPath);
   module_ = std::make_unique<motion::MotionModule>(config_->robot, config_->motion);
   if (kick_.trajectory && !module_->joinsStand(*kick_.trajectory)) {

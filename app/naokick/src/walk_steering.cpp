@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <numbers>
 
@@ -17,8 +16,17 @@ walk::WalkRequest requestOf(const walk::VelocityChange& v, double share, double 
   return walk::velocityRequest(share * v.vxMps, share * v.vyMps, share * v.omegaRadPerS, forS);
 }
 
-/// Where a joint would be too fast at the limits' edge, the same direction is walked slower.
-constexpr std::array<double, 4> kShares{1.0, 0.8, 0.65, 0.5};
+/// Where a joint would be too fast at the limits' edge, the same direction is walked slower:
+/// `plan(share)` at each of these until one is accepted or refused for another reason.
+template <typename Plan>
+walk::WalkPlan slowerWhereTooFast(const Plan& plan) {
+  walk::WalkPlan w;
+  for (double share : {1.0, 0.8, 0.65, 0.5}) {
+    w = plan(share);
+    if (w.accepted || !w.speedRefused) break;
+  }
+  return w;
+}
 
 nlohmann::json velocityJson(const walk::VelocityChange& v) {
   return {v.vxMps, v.vyMps, v.omegaRadPerS * 180.0 / std::numbers::pi};
@@ -32,11 +40,9 @@ WalkSteering::WalkSteering(const NaokickConfig& config, std::vector<walk::Veloci
   if (changes_.empty()) changes_.push_back({});
   velocity_ = changes_.front();
   const double firstS = std::min(config.walk.longestWalkS, forS_);
-  for (double share : kShares) {
-    current_ = std::make_unique<walk::WalkPlan>(
-        walk::planWalk(config.walkBody(), config.walk, requestOf(velocity_, share, firstS)));
-    if (current_->accepted || !current_->speedRefused) break;
-  }
+  current_ = std::make_unique<walk::WalkPlan>(slowerWhereTooFast([&](double share) {
+    return walk::planWalk(config.walkBody(), config.walk, requestOf(velocity_, share, firstS));
+  }));
   endsAtS_ = firstS;
   log_.push_back({{"at_s", 0.0},
                   {"velocity", velocityJson(velocity_)},
@@ -139,11 +145,9 @@ bool WalkSteering::offer(const walk::VelocityChange& change, std::size_t index, 
   const double boundaryS = walkTimeOf(*b);
   const double forS = std::min(config_.walk.longestWalkS, forS_ - boundaryS);
   if (forS < config_.walk.stepS) return false;
-  auto plan = std::make_unique<walk::WalkPlan>();
-  for (double share : kShares) {
-    *plan = walk::planWalkOn(config_.walkBody(), config_.walk, *b, requestOf(change, share, forS));
-    if (plan->accepted || !plan->speedRefused) break;
-  }
+  auto plan = std::make_unique<walk::WalkPlan>(slowerWhereTooFast([&](double share) {
+    return walk::planWalkOn(config_.walkBody(), config_.walk, *b, requestOf(change, share, forS));
+  }));
   entry["from_walk_s"] = boundaryS;
   entry["walk"] = walk::walkSummary(*plan);
   log_.push_back(entry);
